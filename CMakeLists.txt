@@ -1,0 +1,75 @@
+cmake_minimum_required(VERSION 3.25)
+project(erythro VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(ERYTHRO_SANITIZE "Build with address + undefined-behaviour sanitizers" OFF)
+option(ERYTHRO_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(ERYTHRO_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+set(ERYTHRO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+    -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
+
+add_library(erythro_options INTERFACE)
+target_compile_options(erythro_options INTERFACE ${ERYTHRO_WARNINGS})
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  target_compile_options(erythro_options INTERFACE -O3)
+endif()
+if(ERYTHRO_SANITIZE)
+  target_compile_options(erythro_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(erythro_options INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The preset data file is compiled into the library so the binary works from any directory.
+file(READ ${CMAKE_SOURCE_DIR}/data/presets.toml ERYTHRO_PRESETS_TOML)
+configure_file(${CMAKE_SOURCE_DIR}/src/config/embedded_presets.cpp.in
+               ${CMAKE_BINARY_DIR}/generated/embedded_presets.cpp @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/data/presets.toml)
+
+file(GLOB_RECURSE ERYTHRO_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
+add_library(erythro_lib STATIC ${ERYTHRO_LIB_SOURCES} ${CMAKE_BINARY_DIR}/generated/embedded_presets.cpp)
+target_include_directories(erythro_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
+target_compile_definitions(erythro_lib PUBLIC ERYTHRO_VERSION="${PROJECT_VERSION}")
+target_link_libraries(erythro_lib
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE tomlplusplus::tomlplusplus erythro_options)
+# Eigen's headers are not -Wconversion clean; treat them as system headers.
+get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+target_include_directories(erythro_lib SYSTEM PUBLIC ${_eigen_inc})
+
+file(GLOB ERYTHRO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
+add_executable(erythro ${ERYTHRO_CLI_SOURCES})
+target_link_libraries(erythro PRIVATE erythro_lib CLI11::CLI11 erythro_options)
+
+if(ERYTHRO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB_RECURSE ERYTHRO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
+  add_executable(erythro_tests ${ERYTHRO_TEST_SOURCES})
+  target_include_directories(erythro_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_compile_definitions(erythro_tests PRIVATE
+    ERYTHRO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
+    ERYTHRO_CLI_PATH="$<TARGET_FILE:erythro>")
+  target_link_libraries(erythro_tests PRIVATE erythro_lib GTest::gtest GTest::gtest_main erythro_options)
+  add_dependencies(erythro_tests erythro)
+  include(GoogleTest)
+  gtest_discover_tests(erythro_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
+if(ERYTHRO_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  file(GLOB ERYTHRO_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
+  add_executable(erythro_bench ${ERYTHRO_BENCH_SOURCES})
+  target_link_libraries(erythro_bench PRIVATE erythro_lib benchmark::benchmark benchmark::benchmark_main erythro_options)
+endif()

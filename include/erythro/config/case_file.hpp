@@ -1,0 +1,57 @@
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "erythro/config/model_parameters.hpp"
+
+namespace erythro {
+
+// Values a case file or the command line may override on top of a preset. Internal units.
+struct ModelOverrides {
+  std::optional<int> n;
+  std::optional<double> radius_um;
+  std::optional<double> reduction;   // R_A / R_V
+  std::optional<double> k_stretch;   // k_l / k_L
+  std::optional<double> k_bend;      // k_b / k_B
+  std::optional<double> k_area;      // k_a / k_A
+  std::optional<double> k_volume;    // k_V
+  std::optional<double> alpha0_deg;
+  std::optional<CoefficientScaling> scaling;
+};
+
+// Run settings a case file may give (all optional; defaults live with the scenario).
+struct RunSettings {
+  std::optional<int> refine;                 // number of adaptive refinements (>= 0)
+  std::optional<std::string> minimizer;      // "fire", "lbfgs" or "damped"
+  std::optional<double> force_tolerance;     // relative to the force scale, > 0
+  std::optional<long> max_iterations;        // > 0
+  std::optional<std::uint64_t> seed;         // perturbation seed
+  std::optional<double> perturbation_um;     // amplitude of the symmetry-breaking perturbation, >= 0
+  std::optional<int> snapshot_every;         // iterations between VTK snapshots, >= 0 (0 = none)
+};
+
+// A TOML case file:
+//   [case]   scenario = "rest", preset = "T3.3"            (both required)
+//   [model]  n = 482, radius = "3.3 um", R_V = 0.6, k_L = "2.1e-4 N/m", k_B = "5.3e-15 J/rad",
+//            k_A = "1.4e11 J/m^4", k_V = "7e-10 J", alpha0 = "180 deg", scaling = "none"
+//            (2D: R_A, k_l, k_b, k_a instead; names of the other dimension are refused)
+//   [run]    refine = 1, minimizer = "fire", force_tolerance = 1e-6, max_iterations = 200000,
+//            seed = 1, perturbation = "1 nm", snapshot_every = 500
+// Unknown tables or keys, wrong types, wrong or missing units and out-of-range values throw
+// InputError naming "<file>: <table>.<key>", the value and what is allowed.
+struct CaseFile {
+  std::string scenario;
+  std::string preset;
+  ModelOverrides model;
+  RunSettings run;
+};
+CaseFile parse_case_toml(std::string_view text, std::string_view source_name);
+CaseFile load_case_file(const std::filesystem::path& path);
+
+// base with the overrides applied, then validate()d.
+ModelParameters apply_overrides(ModelParameters base, const ModelOverrides& overrides);
+
+}  // namespace erythro

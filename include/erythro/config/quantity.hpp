@@ -1,0 +1,32 @@
+#pragma once
+#include <string>
+#include <string_view>
+
+namespace erythro {
+
+// Physical kinds a configuration value can have. Each accepts a fixed set of unit spellings
+// (listed by allowed_units) and is converted to erythro's internal units (core/units.hpp).
+enum class QuantityKind {
+  Length,            // internal um;        accepts m, mm, um, nm
+  Force,             // internal pN;        accepts N, nN, pN
+  Energy,            // internal pN*um;     accepts J, pN*um, pN um, kBT (at 310 K)
+  BendingStiffness,  // internal pN*um/rad; accepts J/rad, J, pN*um/rad, pN*um
+  StretchStiffness,  // internal pN/um;     accepts N/m, mN/m, uN/m, pN/um, pN/nm
+  AreaStiffness,     // internal pN/um^3;   accepts J/m^4, N/m^3, pN/um^3. (The thesis prints
+                     //                     k_A in "N/m^2"; that is refused with an explanation.)
+  Angle,             // internal degrees;   accepts deg, rad
+  Time,              // internal s;         accepts s, ms, us
+  Dimensionless,     // a bare number
+};
+
+// Human-readable list of accepted units for the kind, e.g. "N/m, mN/m, uN/m, pN/um, pN/nm".
+std::string allowed_units(QuantityKind kind);
+std::string_view internal_unit(QuantityKind kind);
+
+// Parses "<number> <unit>" (space optional: "5um", "2.1e-4 N/m") into internal units.
+// Dimensionless: a bare number. Throws InputError naming `field`, the text given, and the
+// allowed units when the unit is missing, unknown or of the wrong kind, or the number is not
+// finite.
+double parse_quantity(std::string_view text, QuantityKind kind, std::string_view field);
+
+}  // namespace erythro

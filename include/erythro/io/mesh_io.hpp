@@ -1,0 +1,53 @@
+#pragma once
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "erythro/mesh/membrane.hpp"
+
+namespace erythro {
+
+// Shape read from a file: positions (um) and, for 3D, the validated surface connectivity.
+struct MeshData {
+  int dim = 3;
+  std::shared_ptr<const SurfaceTopology> surface;  // null for a 2D ring
+  Eigen::VectorXd positions;                       // um, size dim*N
+};
+
+// A per-point or per-cell data array for VTK output. values.size() == components * count.
+struct VtkField {
+  std::string name;  // include the unit, e.g. "displacement_um", "bending_energy_J"
+  int components = 1;
+  std::vector<double> values;
+};
+
+// OFF (3D only): "OFF", counts line, vertices, then "3 a b c" faces. Positions in um.
+void write_off(const std::filesystem::path& path, const SurfaceTopology& surface,
+               const Eigen::VectorXd& positions);
+// Reads an OFF file; the connectivity is validated by SurfaceTopology (closed, manifold,
+// consistently oriented, genus 0), and the orientation must be outward (positive signed volume):
+// otherwise throws MeshError naming the file and the defect. Malformed text -> InputError naming
+// the file and line.
+MeshData read_off(const std::filesystem::path& path);
+
+// VTK XML PolyData, ASCII. 3D: triangles in <Polys>. 2D: points at z = 0 and one closed
+// polyline in <Lines> (the ring order). Optional point and cell data arrays.
+void write_vtp(const std::filesystem::path& path, int dim, const SurfaceTopology* surface,
+               const Eigen::VectorXd& positions, const std::vector<VtkField>& point_fields = {},
+               const std::vector<VtkField>& cell_fields = {});
+// Reads a .vtp written by erythro (or any ASCII PolyData with triangle <Polys>, or one closed
+// <Lines> polyline for 2D). Same validation as read_off.
+MeshData read_vtp(const std::filesystem::path& path);
+
+// By extension: .off or .vtp.
+MeshData read_mesh(const std::filesystem::path& path);
+
+// ParaView collection of snapshots: each entry a time value and a file path relative to the
+// .pvd's directory.
+struct PvdEntry {
+  double time = 0.0;
+  std::string file;
+};
+void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries);
+
+}  // namespace erythro

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs erythro's build and test dependencies from Debian 12 packages (run as root).
+set -euo pipefail
+packages=(
+  g++ cmake ninja-build pkg-config git
+  libeigen3-dev          # Eigen: vectors, small dense algebra
+  liblbfgspp-dev         # LBFGS++: L-BFGS minimiser (header-only, on Eigen)
+  libtomlplusplus-dev    # toml++: case files and the preset data file
+  nlohmann-json3-dev     # nlohmann-json: summary.json and `erythro energy` output
+  libcli11-dev           # CLI11: command-line parsing
+  libfmt-dev             # fmt: formatting of messages and tables
+  libgtest-dev libgmock-dev   # GoogleTest: unit tests under ctest
+  libbenchmark-dev       # Google Benchmark: benchmarks
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+echo "erythro dependencies present: ${packages[*]}"
