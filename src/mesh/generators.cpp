@@ -164,6 +164,12 @@ bool perfect_square_of(int value, int& root) {
 }
 }  // namespace
 
+bool is_geodesic_sphere_count(int num_vertices) {
+  int r = 0;
+  return num_vertices > 2 && (((num_vertices - 2) % 30 == 0 && perfect_square_of((num_vertices - 2) / 30, r)) ||
+                              ((num_vertices - 2) % 10 == 0 && perfect_square_of((num_vertices - 2) / 10, r)));
+}
+
 std::string describe_sphere_count(int num_vertices) {
   int r = 0;
   if ((num_vertices - 2) % 30 == 0 && perfect_square_of((num_vertices - 2) / 30, r))

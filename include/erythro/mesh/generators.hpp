@@ -20,6 +20,9 @@ Membrane make_icosphere(GeodesicClass cls, int n, double radius_um);
 // class II sphere has that vertex count, listing the nearest counts that exist.
 Membrane make_sphere_with_count(int num_vertices, double radius_um);
 
+// True when a class I or class II geodesic sphere has exactly num_vertices vertices.
+bool is_geodesic_sphere_count(int num_vertices);
+
 // Human-readable description of the mesh family realising num_vertices, e.g. "class II (4,4)".
 std::string describe_sphere_count(int num_vertices);
 
