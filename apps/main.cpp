@@ -1,7 +1,39 @@
-// erythro command-line interface: parses arguments and calls the library. (Commands are added
-// in apps/commands_*.cpp.)
+// erythro: coarse-grained particle simulation of red-blood-cell membrane mechanics.
 #include <cstdio>
-int main() {
-  std::puts("erythro: under construction");
-  return 0;
+#include <exception>
+#include <map>
+
+#include "commands.hpp"
+#include "erythro/core/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace erythro::cli;
+  CLI::App app{"erythro " ERYTHRO_VERSION ": coarse-grained particle model of red blood cell membrane mechanics"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", ERYTHRO_VERSION);
+  std::map<CLI::App*, Runner> runners;
+  for (auto add : {add_rest_command, add_mesh_command, add_energy_command, add_presets_command}) {
+    Runner r = add(app);
+    runners[app.get_subcommands({}).back()] = std::move(r);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : kExitBadInput;
+  }
+  try {
+    for (auto& [sub, run] : runners)
+      if (sub->parsed()) return run();
+  } catch (const erythro::InputError& e) {
+    std::fprintf(stderr, "erythro: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const erythro::MeshError& e) {
+    std::fprintf(stderr, "erythro: %s\n", e.what());
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "erythro: error: %s\n", e.what());
+    return kExitError;
+  }
+  return kExitError;
 }

@@ -1,0 +1,23 @@
+#pragma once
+// The erythro CLI: each command registers its options on a CLI11 subcommand and returns a
+// function to run after parsing. Commands only parse and call the library.
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+namespace erythro::cli {
+
+// Exit codes shared by all commands.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitError = 1;        // unexpected failure (I/O, ...)
+inline constexpr int kExitBadInput = 2;     // an input was refused
+inline constexpr int kExitNotConverged = 3; // a minimisation did not converge (limits, stagnation)
+inline constexpr int kExitDiverged = 4;     // a minimisation diverged (NaN/Inf, runaway energy)
+
+using Runner = std::function<int()>;
+Runner add_rest_command(CLI::App& app);
+Runner add_mesh_command(CLI::App& app);
+Runner add_energy_command(CLI::App& app);
+Runner add_presets_command(CLI::App& app);
+
+}  // namespace erythro::cli

@@ -1,0 +1,29 @@
+#pragma once
+#include <vector>
+
+#include "erythro/config/model_parameters.hpp"
+#include "erythro/energy/energy_model.hpp"
+#include "erythro/mesh/membrane.hpp"
+
+namespace erythro {
+
+// Optional per-interaction fields (spontaneous-curvature regions, membrane defects, local
+// stiffening). Empty vectors mean uniform values from ModelParameters.
+// 2D: "interaction" = link (stretch) or particle (bending). 3D: edge (stretch, bending) or
+// triangle (local area).
+struct InteractionFields {
+  std::vector<double> alpha0_rad;        // per bending interaction, radians, replaces alpha0
+  std::vector<double> stretch_factor;    // per stretch interaction, multiplies k_l / k_L
+  std::vector<double> bend_factor;       // per bending interaction, multiplies k_b / k_B
+  std::vector<double> area_factor;       // 3D, per triangle, multiplies k_A
+};
+
+// The CGPM energy of the membrane (2D: E_l + E_b + E_a, Eq. 3.4; 3D: E_L + E_A + E_B + E_V,
+// Eq. 3.9). Reference lengths and areas are those of membrane.reference (the initial circle or
+// sphere, as refined); A_ref = R_A * A(reference polygon), V_ref = R_V * V(reference polyhedron),
+// so that R = 1 gives zero energy at the reference state. Local coefficients are multiplied by
+// params.local_factor() (the k/N convention switch). Throws InputError on mismatched sizes.
+EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& params,
+                               const InteractionFields& fields = {});
+
+}  // namespace erythro

@@ -1,0 +1,42 @@
+#pragma once
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "erythro/energy/energy_term.hpp"
+
+namespace erythro {
+
+// The total energy of a membrane: a list of independent terms. Adding a mechanism means adding
+// a term, never editing this class. Positions x: size dim*N (um); energies pN*um; gradients pN.
+class EnergyModel {
+ public:
+  EnergyModel(int dim, int num_particles) : dim_(dim), num_particles_(num_particles) {}
+
+  void add(std::unique_ptr<EnergyTerm> term) { terms_.push_back(std::move(term)); }
+
+  int dim() const { return dim_; }
+  int num_particles() const { return num_particles_; }
+  int num_dofs() const { return dim_ * num_particles_; }
+  std::size_t num_terms() const { return terms_.size(); }
+  const EnergyTerm& term(std::size_t i) const { return *terms_[i]; }
+
+  // Total energy. If grad is non-empty it is overwritten with dE/dx. If per_term is non-empty
+  // (size num_terms()) it receives each term's energy.
+  double evaluate(std::span<const double> x, std::span<double> grad,
+                  std::span<double> per_term = {}) const;
+
+  // Largest characteristic force of the terms (pN): the force scale of relative tolerances.
+  double force_scale() const;
+
+  // Largest per-particle force magnitude |dE/dx_i| (pN) of a gradient.
+  double max_particle_force(std::span<const double> grad) const;
+
+ private:
+  int dim_;
+  int num_particles_;
+  std::vector<std::unique_ptr<EnergyTerm>> terms_;
+};
+
+}  // namespace erythro

@@ -1,0 +1,28 @@
+#pragma once
+#include <span>
+#include <string_view>
+
+namespace erythro {
+
+// One energy mechanism of the membrane (HOOMD-style evaluator): value and gradient in one pass.
+// Positions are flat, particle i at [dim*i, dim*i + dim), um. A term owns its per-interaction
+// coefficients and reference values; it never allocates in evaluate().
+class EnergyTerm {
+ public:
+  virtual ~EnergyTerm() = default;
+
+  // Short stable identifier used in outputs, e.g. "stretch", "bending", "volume".
+  virtual std::string_view name() const = 0;
+  // The thesis symbol, e.g. "E_L".
+  virtual std::string_view symbol() const = 0;
+
+  // Energy in pN*um at positions x (size dim*N, um). When grad is non-empty (size dim*N), the
+  // gradient dE/dx in pN is ADDED to it (so terms accumulate into one buffer).
+  virtual double evaluate(std::span<const double> x, std::span<double> grad) const = 0;
+
+  // A force magnitude (pN) characteristic of this term at the reference state, used to make
+  // convergence tolerances relative: e.g. k_L * l0 for springs, k_B / l0 for bending.
+  virtual double characteristic_force() const = 0;
+};
+
+}  // namespace erythro

@@ -1,0 +1,81 @@
+#pragma once
+// 3D energy terms of the CGPM surface (thesis Sec. 3.2.3, App. B). Positions flat
+// [x0 y0 z0 x1 ...] in um; connectivity from a SurfaceTopology (outward-oriented triangles).
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "erythro/energy/energy_term.hpp"
+#include "erythro/mesh/surface_topology.hpp"
+
+namespace erythro {
+
+// E_L = sum_edges k_e/2 (l_e - l0_e)^2 (Eq. 3.10). k: size N_edges, pN/um; l0: um.
+class SurfaceStretch final : public EnergyTerm {
+ public:
+  SurfaceStretch(std::shared_ptr<const SurfaceTopology> topo, std::vector<double> k, std::vector<double> l0);
+  std::string_view name() const override { return "stretch"; }
+  std::string_view symbol() const override { return "E_L"; }
+  double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  double characteristic_force() const override;
+
+ private:
+  std::shared_ptr<const SurfaceTopology> topo_;
+  std::vector<double> k_, l0_;
+};
+
+// E_A = sum_triangles k_t/2 (A_t - A0_t)^2 (Eq. 3.11), local only (no global area term, as in
+// the thesis). k: size N_triangles, pN/um^3 (from J/m^4); A0: um^2.
+class SurfaceLocalArea final : public EnergyTerm {
+ public:
+  SurfaceLocalArea(std::shared_ptr<const SurfaceTopology> topo, std::vector<double> k, std::vector<double> a0);
+  std::string_view name() const override { return "local_area"; }
+  std::string_view symbol() const override { return "E_A"; }
+  double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  double characteristic_force() const override;
+
+ private:
+  std::shared_ptr<const SurfaceTopology> topo_;
+  std::vector<double> k_, a0_;
+};
+
+// E_B = sum_edges k_e/2 tan^2((alpha_e - alpha0_e)/2) (Eq. 3.12). alpha_e is the internal
+// dihedral angle across the edge: pi - beta where convex, pi + beta where concave, beta the angle
+// between the outward normals of the two triangles (App. B, B.21); alpha in (0, 2 pi).
+// k: size N_edges, pN*um; alpha0: radians; l0_mean: um (force scale only).
+class SurfaceBending final : public EnergyTerm {
+ public:
+  SurfaceBending(std::shared_ptr<const SurfaceTopology> topo, std::vector<double> k,
+                 std::vector<double> alpha0_rad, double l0_mean_um);
+  std::string_view name() const override { return "bending"; }
+  std::string_view symbol() const override { return "E_B"; }
+  double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  double characteristic_force() const override;
+
+  // Internal angle (radians) across hinge h of positions x.
+  static double internal_angle(std::span<const double> x, const Hinge& h);
+
+ private:
+  std::shared_ptr<const SurfaceTopology> topo_;
+  std::vector<double> k_, alpha0_;
+  double l0_mean_;
+};
+
+// E_V = k_V/2 ((V - V_ref)/V_ref)^2 (Eqs. 3.13-3.14), V the enclosed volume by the divergence
+// theorem. k_V: pN*um; v_ref: um^3; l0_mean: um (force scale only).
+class SurfaceVolume final : public EnergyTerm {
+ public:
+  SurfaceVolume(std::shared_ptr<const SurfaceTopology> topo, double k_v, double v_ref_um3, double l0_mean_um);
+  std::string_view name() const override { return "volume"; }
+  std::string_view symbol() const override { return "E_V"; }
+  double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  double characteristic_force() const override;
+
+  static double enclosed_volume(std::span<const double> x, const SurfaceTopology& topo);
+
+ private:
+  std::shared_ptr<const SurfaceTopology> topo_;
+  double k_, v_ref_, l0_mean_;
+};
+
+}  // namespace erythro

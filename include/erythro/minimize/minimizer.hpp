@@ -1,0 +1,110 @@
+#pragma once
+#include <functional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "erythro/energy/energy_model.hpp"
+
+namespace erythro {
+
+enum class MinimizerKind { Fire, Lbfgs, Damped };
+std::string to_string(MinimizerKind kind);
+// "fire", "lbfgs", "damped"; throws InputError(field, text, allowed).
+MinimizerKind parse_minimizer(const std::string& text, const std::string& field = "minimizer");
+
+enum class Termination {
+  Converged,         // max particle force below the tolerance
+  MaxIterations,
+  MaxEvaluations,
+  TimeLimit,
+  Stagnated,         // no progress in the force over stagnation_window iterations
+  Diverged,          // NaN/Inf energy or force, or runaway energy
+  LineSearchFailed,  // L-BFGS: repeated line-search failures after restarts
+  Cancelled,         // the callback asked to stop
+};
+std::string to_string(Termination t);
+
+// What the progress callback sees (every callback_every iterations).
+struct MinimizerProgress {
+  long iteration = 0;
+  long evaluations = 0;
+  double energy = 0;          // pN*um
+  double max_force = 0;       // pN
+  double force_tolerance = 0; // pN
+  std::span<const double> x;  // current positions, um
+};
+// Return false to cancel the minimisation.
+using MinimizerCallback = std::function<bool(const MinimizerProgress&)>;
+
+// Options shared by all minimisers, with defaults. validate() throws InputError naming the field.
+struct MinimizerOptions {
+  // Convergence: max_i |F_i| < force_tolerance * force_scale_pN.
+  double force_tolerance = 1e-6;   // relative, > 0
+  double force_scale_pN = 0;       // pN; 0 = EnergyModel::force_scale() (the terms' characteristic forces)
+  long max_iterations = 2'000'000; // > 0
+  long max_evaluations = 4'000'000;// > 0
+  double max_wall_s = 0;           // s; 0 = no limit
+  // Stagnation: stop when the smallest max-force seen has not dropped by 1% within this many
+  // iterations (0 = off).
+  long stagnation_window = 20'000;
+  // Cap on any particle's displacement per step, um (FIRE and damped dynamics; L-BFGS caps the
+  // line-search step so that its first trial moves no particle further).
+  double max_displacement_um = 0.02;
+  // Divergence: energy above divergence_factor * max(E_start, force_scale * 1 um).
+  double divergence_factor = 1e6;
+
+  // FIRE 2.0 (Guenole et al. 2020). dt in units where particle mass = 1 (energy-minimisation time).
+  double fire_dt0 = 0;             // 0 = 0.1 / sqrt(lambda_max), lambda_max by power iteration
+  double fire_dt_max_factor = 10;  // dt_max = factor * dt0
+  double fire_dt_min_factor = 0.02;
+  double fire_alpha0 = 0.25;
+  double fire_f_alpha = 0.99;
+  double fire_f_inc = 1.1;
+  double fire_f_dec = 0.5;
+  int fire_n_delay = 20;
+
+  // Thesis damped dynamics (Eqs. 3.2-3.3): v <- c v + (F/m) dt; x <- x + v dt, with dt growing
+  // geometrically from dt0 to dt_max as the run proceeds.
+  double damped_c = 0.9;           // in (0, 1)
+  double damped_mass = 1.0;        // > 0
+  double damped_dt0 = 0;           // 0 = 0.1 / sqrt(lambda_max / m)
+  double damped_dt_max_factor = 10; // dt_max = factor * dt0 (capped for stability at 1.9 / sqrt(lambda_max/m))
+  double damped_dt_growth = 1.0005; // per iteration, >= 1
+
+  // L-BFGS (LBFGS++).
+  int lbfgs_memory = 10;
+  int lbfgs_max_restarts = 50;
+
+  long callback_every = 200;
+  MinimizerCallback callback;
+
+  void validate() const;
+};
+
+struct MinimizerSummary {
+  MinimizerKind kind = MinimizerKind::Fire;
+  Termination termination = Termination::MaxIterations;
+  std::string message;
+  long iterations = 0;
+  long evaluations = 0;
+  double energy = 0;                   // pN*um
+  std::vector<double> term_energy;     // pN*um, per EnergyModel term
+  double max_force = 0;                // pN
+  double force_tolerance_abs = 0;      // pN
+  double wall_s = 0;
+  bool converged() const { return termination == Termination::Converged; }
+};
+
+// Minimises model's energy from x (updated in place). Never throws for numerical trouble:
+// divergence, stagnation and limits are reported in the summary.
+MinimizerSummary minimize(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x,
+                          const MinimizerOptions& options);
+
+// Largest eigenvalue (per unit mass) of the energy Hessian at x, by power iteration with
+// finite-difference Hessian-vector products. Used to choose stable time steps.
+double estimate_max_curvature(const EnergyModel& model, const Eigen::VectorXd& x, int iterations = 30);
+
+}  // namespace erythro

@@ -1,0 +1,93 @@
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "erythro/analysis/shape_metrics.hpp"
+#include "erythro/config/model_parameters.hpp"
+#include "erythro/minimize/minimizer.hpp"
+#include "erythro/mesh/membrane.hpp"
+
+namespace erythro {
+
+// Progress of a resting-shape run, for terminals and logs.
+struct RestProgress {
+  int stage = 0;          // 0 = initial mesh, k = after k refinements
+  int n = 0;              // particles in this stage
+  long iteration = 0;     // within the stage
+  double energy = 0;      // pN*um
+  double max_force = 0;   // pN
+  double force_tolerance = 0;  // pN
+};
+
+struct RestOptions {
+  std::string preset;               // name, for the record
+  ModelParameters params;           // params.n = particles of the first stage
+  int refine = 0;                   // adaptive refinements after the first stage (Sec. 3.2.4)
+  MinimizerKind minimizer = MinimizerKind::Fire;
+  MinimizerOptions minimizer_options;
+  // Symmetry breaking: the initial circle/sphere gets seeded radial noise of this amplitude (um),
+  // so that the minimiser does not stop on the uniformly shrunk circle/sphere (a saddle).
+  double perturbation_um = 1e-3;
+  std::uint64_t seed = 1;
+  // After convergence, a shape that is still a uniformly shrunk sphere/circle while R < 1 is a
+  // saddle: perturb it again (amplitude max(perturbation, 1% of r)) and continue, up to this many
+  // times. 0 disables the check.
+  int saddle_retries = 3;
+  long record_every = 100;          // iterations between energy.csv rows
+  long snapshot_every = 2000;       // iterations between VTK snapshots (0 = stage ends only)
+  std::function<void(const RestProgress&)> progress;  // optional, called every record_every
+};
+
+struct RestStage {
+  int n = 0;
+  MinimizerSummary summary;
+  int saddle_escapes = 0;
+};
+
+struct EnergyRecord {
+  int stage = 0;
+  long iteration = 0;        // cumulative over stages
+  double total = 0;          // pN*um
+  std::vector<double> terms; // pN*um, per term
+  double max_force = 0;      // pN
+};
+
+struct Snapshot {
+  int stage = 0;
+  long iteration = 0;  // cumulative
+  std::shared_ptr<const SurfaceTopology> surface;  // 3D
+  Eigen::VectorXd positions;
+};
+
+struct RestResult {
+  Membrane membrane;                    // final shape (and its reference)
+  std::vector<RestStage> stages;
+  std::vector<std::string> term_names;  // e.g. "stretch", ...
+  std::vector<std::string> term_symbols;
+  std::vector<EnergyRecord> energy_history;
+  std::vector<Snapshot> snapshots;
+  ShapeMetrics metrics;
+  ProfileDeviation evans_fung, ponder;
+  bool converged = false;               // every stage converged
+  std::string termination;              // of the last stage (or the first non-converged one)
+  long iterations = 0, evaluations = 0;
+  double wall_s = 0;
+  int saddle_escapes = 0;
+};
+
+// Sphere/circle -> resting shape: reduce the enclosed volume/area by R_V/R_A and minimise,
+// refining `refine` times. Returns everything the outputs need; never writes files.
+RestResult run_rest(const RestOptions& options);
+
+// Writes summary.json, profile.csv, evans_fung.csv, ponder.csv, energy.csv, shape.vtp,
+// snapshots/*.vtp and shapes.pvd into dir (created). Every file is written atomically and
+// summary.json last, so a directory with a summary.json is complete.
+void write_rest_outputs(const RestResult& result, const RestOptions& options, const std::filesystem::path& dir);
+
+// The summary as JSON (what summary.json holds).
+std::string rest_summary_json(const RestResult& result, const RestOptions& options);
+
+}  // namespace erythro

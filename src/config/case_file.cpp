@@ -1,0 +1,197 @@
+#include "erythro/config/case_file.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "erythro/config/presets.hpp"
+#include "erythro/core/error.hpp"
+#include "model_keys.hpp"
+#include "toml_document.hpp"
+
+namespace erythro {
+namespace {
+
+using config_detail::ModelKeyStatus;
+using config_detail::TomlNode;
+
+// The scenarios a case file may name. The one list: a new scenario adds its name here.
+constexpr std::string_view kScenarios[] = {"rest"};
+constexpr std::string_view kMinimizers[] = {"fire", "lbfgs", "damped"};
+constexpr std::string_view kRunKeys[] = {"refine",  "minimizer", "force_tolerance", "max_iterations",
+                                         "seed",    "perturbation", "snapshot_every"};
+
+template <std::size_t N>
+bool contains(const std::string_view (&list)[N], std::string_view name) {
+  for (std::string_view s : list)
+    if (s == name) return true;
+  return false;
+}
+
+template <std::size_t N>
+std::string join(const std::string_view (&list)[N]) {
+  return config_detail::join(std::vector<std::string_view>(std::begin(list), std::end(list)));
+}
+
+int read_int_in(const TomlNode& node, const std::string& field, std::int64_t min, const char* allowed) {
+  const std::int64_t v = config_detail::read_integer(node, field);
+  if (v < min || v > std::numeric_limits<int>::max()) throw InputError(field, node.text, allowed);
+  return static_cast<int>(v);
+}
+
+void read_case_table(const TomlNode& table, const std::string& source, CaseFile& out) {
+  for (const TomlNode& member : table.members) {
+    const std::string field = fmt::format("{}: case.{}", source, member.key);
+    if (member.key == "scenario") {
+      out.scenario = config_detail::read_string(member, field);
+      if (!contains(kScenarios, out.scenario))
+        throw InputError(field, out.scenario, "one of: " + join(kScenarios));
+    } else if (member.key == "preset") {
+      out.preset = config_detail::read_string(member, field);
+    } else {
+      throw InputError(field, member.text, "unknown key in [case]; allowed: scenario, preset");
+    }
+  }
+  if (table.find("scenario") == nullptr)
+    throw InputError(source + ": case.scenario", "(missing)", "a required key; one of: " + join(kScenarios));
+  if (table.find("preset") == nullptr) {
+    std::string names;
+    for (const Preset& p : builtin_presets()) names += (names.empty() ? "" : ", ") + p.name;
+    throw InputError(source + ": case.preset", "(missing)", "a required key; one of: " + names);
+  }
+}
+
+void read_model_table(const TomlNode& table, const std::string& source, const Preset& preset, CaseFile& out) {
+  const int dim = preset.params.dim;
+  const std::string keys = config_detail::join(config_detail::model_keys(dim));
+  for (const TomlNode& member : table.members) {
+    const std::string field = fmt::format("{}: model.{}", source, member.key);
+    if (member.key == "dim")
+      throw InputError(field, member.text,
+                       fmt::format("not settable: the dimension comes from the preset ({} is {}D); choose a preset "
+                                   "of the other dimension instead; [model] keys: {}",
+                                   preset.name, dim, keys));
+    switch (config_detail::read_model_key(member, dim, field, out.model)) {
+      case ModelKeyStatus::Stored: break;
+      case ModelKeyStatus::OtherDimension:
+        throw InputError(field, member.text,
+                         fmt::format("a key of {}D models, but preset {} is {}D; its [model] keys: {}",
+                                     dim == 2 ? 3 : 2, preset.name, dim, keys));
+      case ModelKeyStatus::Unknown:
+        throw InputError(field, member.text,
+                         fmt::format("unknown key in [model] for {}D preset {}; allowed: {}", dim, preset.name, keys));
+    }
+  }
+  try {
+    (void)apply_overrides(preset.params, out.model);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: model.{}", source, e.field()), e.value(), e.allowed());
+  }
+}
+
+void read_run_table(const TomlNode& table, const std::string& source, RunSettings& out) {
+  for (const TomlNode& member : table.members) {
+    const std::string field = fmt::format("{}: run.{}", source, member.key);
+    if (member.key == "refine") {
+      out.refine = read_int_in(member, field, 0, "an integer >= 0 (number of adaptive refinements)");
+    } else if (member.key == "minimizer") {
+      const std::string& name = config_detail::read_string(member, field);
+      if (!contains(kMinimizers, name)) throw InputError(field, name, "one of: " + join(kMinimizers));
+      out.minimizer = name;
+    } else if (member.key == "force_tolerance") {
+      const double tol = config_detail::read_number(member, field);
+      if (!std::isfinite(tol) || !(tol > 0.0))
+        throw InputError(field, member.text, "a finite number > 0 (relative to the force scale)");
+      out.force_tolerance = tol;
+    } else if (member.key == "max_iterations") {
+      const std::int64_t iterations = config_detail::read_integer(member, field);
+      if (iterations <= 0 || iterations > std::numeric_limits<long>::max())
+        throw InputError(field, member.text, "an integer > 0");
+      out.max_iterations = static_cast<long>(iterations);
+    } else if (member.key == "seed") {
+      const std::int64_t seed = config_detail::read_integer(member, field);
+      if (seed < 0) throw InputError(field, member.text, "an integer >= 0");
+      out.seed = static_cast<std::uint64_t>(seed);
+    } else if (member.key == "perturbation") {
+      const double amplitude = config_detail::read_quantity(member, QuantityKind::Length, field);
+      if (!(amplitude >= 0.0)) throw InputError(field, member.text, "a length >= 0, e.g. \"1 nm\"");
+      out.perturbation_um = amplitude;
+    } else if (member.key == "snapshot_every") {
+      out.snapshot_every =
+          read_int_in(member, field, 0, "an integer >= 0 (iterations between VTK snapshots; 0 = none)");
+    } else {
+      throw InputError(field, member.text, "unknown key in [run]; allowed: " + join(kRunKeys));
+    }
+  }
+}
+
+}  // namespace
+
+CaseFile parse_case_toml(std::string_view text, std::string_view source_name) {
+  const std::string source(source_name);
+  const TomlNode document = config_detail::parse_toml_document(text, source_name);
+  const TomlNode* case_table = nullptr;
+  const TomlNode* model_table = nullptr;
+  const TomlNode* run_table = nullptr;
+  for (const TomlNode& entry : document.members) {
+    const std::string field = fmt::format("{}: {}", source, entry.key);
+    if (entry.type != TomlNode::Type::Table)
+      throw InputError(field, entry.text, "keys belong in a table: [case], [model] or [run]");
+    if (entry.key == "case") {
+      case_table = &entry;
+    } else if (entry.key == "model") {
+      model_table = &entry;
+    } else if (entry.key == "run") {
+      run_table = &entry;
+    } else {
+      throw InputError(field, entry.text, "unknown table; allowed: [case], [model], [run]");
+    }
+  }
+  if (case_table == nullptr)
+    throw InputError(source + ": case", "(missing)", "a required table: [case] with scenario and preset");
+
+  CaseFile out;
+  read_case_table(*case_table, source, out);
+  const Preset* preset = nullptr;
+  try {
+    preset = &find_preset(out.preset);
+  } catch (const InputError& e) {
+    throw InputError(source + ": case.preset", e.value(), e.allowed());
+  }
+  if (model_table != nullptr) read_model_table(*model_table, source, *preset, out);
+  if (run_table != nullptr) read_run_table(*run_table, source, out.run);
+  return out;
+}
+
+CaseFile load_case_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(fmt::format("cannot read case file {}: it is a directory", path.string()));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("cannot open case file {}: no such readable file", path.string()));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw Error(fmt::format("cannot read case file {}", path.string()));
+  return parse_case_toml(text.str(), path.string());
+}
+
+ModelParameters apply_overrides(ModelParameters base, const ModelOverrides& overrides) {
+  if (overrides.n) base.n = *overrides.n;
+  if (overrides.radius_um) base.radius_um = *overrides.radius_um;
+  if (overrides.reduction) base.reduction = *overrides.reduction;
+  if (overrides.k_stretch) base.k_stretch = *overrides.k_stretch;
+  if (overrides.k_bend) base.k_bend = *overrides.k_bend;
+  if (overrides.k_area) base.k_area = *overrides.k_area;
+  if (overrides.k_volume) base.k_volume = *overrides.k_volume;
+  if (overrides.alpha0_deg) base.alpha0_deg = *overrides.alpha0_deg;
+  if (overrides.scaling) base.scaling = *overrides.scaling;
+  base.validate();
+  return base;
+}
+
+}  // namespace erythro

@@ -1,0 +1,112 @@
+#include "erythro/config/presets.hpp"
+
+#include <iterator>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "erythro/config/case_file.hpp"
+#include "erythro/core/error.hpp"
+#include "model_keys.hpp"
+#include "toml_document.hpp"
+
+namespace erythro {
+namespace {
+
+using config_detail::ModelKeyStatus;
+using config_detail::TomlNode;
+
+constexpr std::string_view kTextKeys[] = {"title", "provenance", "notes"};
+
+std::string allowed_keys(int dim) {
+  return fmt::format("title, provenance, notes, dim, {}", config_detail::join(config_detail::model_keys(dim)));
+}
+
+Preset read_preset(const TomlNode& table, const std::string& source) {
+  const std::string prefix = fmt::format("{}: preset {}: ", source, table.key);
+  Preset preset;
+  preset.name = table.key;
+
+  const TomlNode* dim_node = table.find("dim");
+  if (dim_node == nullptr) throw InputError(prefix + "dim", "(missing)", "a required key: 2 (ring) or 3 (surface)");
+  const std::int64_t dim64 = config_detail::read_integer(*dim_node, prefix + "dim");
+  if (dim64 != 2 && dim64 != 3) throw InputError(prefix + "dim", dim_node->text, "2 (ring) or 3 (surface)");
+  const int dim = static_cast<int>(dim64);
+  const int other_dim = dim == 2 ? 3 : 2;
+
+  ModelOverrides model;
+  for (const TomlNode& member : table.members) {
+    const std::string field = prefix + member.key;
+    if (member.key == "dim") continue;
+    if (member.key == "title") {
+      preset.title = config_detail::read_string(member, field);
+    } else if (member.key == "provenance") {
+      preset.provenance = config_detail::read_string(member, field);
+    } else if (member.key == "notes") {
+      preset.notes = config_detail::read_string(member, field);
+    } else {
+      switch (config_detail::read_model_key(member, dim, field, model)) {
+        case ModelKeyStatus::Stored: break;
+        case ModelKeyStatus::OtherDimension:
+          throw InputError(field, member.text,
+                           fmt::format("a key of {}D presets, but this preset has dim = {}; its keys: {}", other_dim,
+                                       dim, allowed_keys(dim)));
+        case ModelKeyStatus::Unknown:
+          throw InputError(field, member.text, fmt::format("unknown key; allowed: {}", allowed_keys(dim)));
+      }
+    }
+  }
+
+  std::vector<std::string_view> required(std::begin(kTextKeys), std::end(kTextKeys));
+  for (std::string_view k : config_detail::model_keys(dim))
+    if (k != "scaling") required.push_back(k);
+  for (std::string_view k : required) {
+    if (table.find(k) == nullptr)
+      throw InputError(prefix + std::string(k), "(missing)",
+                       fmt::format("a required key of a {}D preset (required: dim, {}; optional: scaling)", dim,
+                                   config_detail::join(required)));
+  }
+
+  ModelParameters base;
+  base.dim = dim;
+  try {
+    preset.params = apply_overrides(base, model);
+  } catch (const InputError& e) {
+    throw InputError(prefix + e.field(), e.value(), e.allowed());
+  }
+  return preset;
+}
+
+}  // namespace
+
+std::vector<Preset> parse_presets(std::string_view toml_text, std::string_view source_name) {
+  const std::string source(source_name);
+  const TomlNode document = config_detail::parse_toml_document(toml_text, source_name);
+  std::vector<Preset> presets;
+  for (const TomlNode& entry : document.members) {
+    if (entry.type != TomlNode::Type::Table)
+      throw InputError(fmt::format("{}: {}", source, entry.key), entry.text,
+                       "a preset table such as [\"T3.3\"]; top-level keys are not allowed");
+    presets.push_back(read_preset(entry, source));
+  }
+  return presets;
+}
+
+const std::vector<Preset>& builtin_presets() {
+  static const std::vector<Preset> presets = parse_presets(embedded_presets_toml(), "built-in data/presets.toml");
+  return presets;
+}
+
+const Preset& find_preset(std::string_view name) {
+  const std::vector<Preset>& presets = builtin_presets();
+  std::string names;
+  for (const Preset& p : presets) {
+    if (p.name == name) return p;
+    if (!names.empty()) names += ", ";
+    names += p.name;
+  }
+  throw InputError("preset", std::string(name), "one of: " + names);
+}
+
+}  // namespace erythro

@@ -1,0 +1,78 @@
+#include "erythro/energy/build_energy_model.hpp"
+
+#include <cmath>
+#include <numeric>
+#include <string>
+
+#include "erythro/core/error.hpp"
+#include "erythro/energy/ring_terms.hpp"
+#include "erythro/energy/surface_terms.hpp"
+
+namespace erythro {
+namespace {
+
+std::vector<double> per_interaction(std::size_t count, double value, const std::vector<double>& factor,
+                                    const char* field) {
+  std::vector<double> out(count, value);
+  if (factor.empty()) return out;
+  if (factor.size() != count)
+    throw InputError(field, std::to_string(factor.size()) + " entries", "one entry per interaction (" + std::to_string(count) + ")");
+  for (std::size_t i = 0; i < count; ++i) out[i] *= factor[i];
+  return out;
+}
+
+std::vector<double> angles(std::size_t count, double alpha0_deg, const std::vector<double>& field) {
+  if (field.empty()) return std::vector<double>(count, alpha0_deg * M_PI / 180.0);
+  if (field.size() != count)
+    throw InputError("alpha0 field", std::to_string(field.size()) + " entries",
+                     "one entry per bending interaction (" + std::to_string(count) + ")");
+  return field;
+}
+
+double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+
+}  // namespace
+
+EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& params, const InteractionFields& fields) {
+  const int n = membrane.num_particles();
+  const double f = params.local_factor();
+  EnergyModel model(membrane.dim, n);
+  const auto& ref = membrane.reference;
+  if (membrane.dim == 2) {
+    std::vector<double> l0(n);
+    for (int i = 0; i < n; ++i) {
+      const int j = (i + 1) % n;
+      l0[i] = (ref.segment<2>(2 * j) - ref.segment<2>(2 * i)).norm();
+    }
+    const double lm = mean(l0);
+    model.add(std::make_unique<RingStretch>(per_interaction(n, f * params.k_stretch, fields.stretch_factor, "stretch_factor"), l0));
+    model.add(std::make_unique<RingBending>(per_interaction(n, f * params.k_bend, fields.bend_factor, "bend_factor"),
+                                            angles(n, params.alpha0_deg, fields.alpha0_rad), lm));
+    const double a_ref = params.reduction * RingArea::signed_area({ref.data(), static_cast<std::size_t>(ref.size())});
+    model.add(std::make_unique<RingArea>(params.k_area, a_ref, lm));
+    return model;
+  }
+  const auto& topo = membrane.surface;
+  const auto ne = static_cast<std::size_t>(topo->num_edges());
+  const auto nt = static_cast<std::size_t>(topo->num_triangles());
+  std::vector<double> l0(ne), a0(nt);
+  for (std::size_t e = 0; e < ne; ++e) {
+    const auto [a, b] = topo->edges()[e];
+    l0[e] = (ref.segment<3>(3 * b) - ref.segment<3>(3 * a)).norm();
+  }
+  for (std::size_t t = 0; t < nt; ++t) {
+    const auto [i0, i1, i2] = topo->triangles()[t];
+    const Eigen::Vector3d p0 = ref.segment<3>(3 * i0);
+    a0[t] = 0.5 * (ref.segment<3>(3 * i1) - p0).cross(ref.segment<3>(3 * i2) - p0).norm();
+  }
+  const double lm = mean(l0);
+  model.add(std::make_unique<SurfaceStretch>(topo, per_interaction(ne, f * params.k_stretch, fields.stretch_factor, "stretch_factor"), l0));
+  model.add(std::make_unique<SurfaceLocalArea>(topo, per_interaction(nt, f * params.k_area, fields.area_factor, "area_factor"), a0));
+  model.add(std::make_unique<SurfaceBending>(topo, per_interaction(ne, f * params.k_bend, fields.bend_factor, "bend_factor"),
+                                             angles(ne, params.alpha0_deg, fields.alpha0_rad), lm));
+  const double v_ref = params.reduction * SurfaceVolume::enclosed_volume({ref.data(), static_cast<std::size_t>(ref.size())}, *topo);
+  model.add(std::make_unique<SurfaceVolume>(topo, params.k_volume, v_ref, lm));
+  return model;
+}
+
+}  // namespace erythro

@@ -1,0 +1,36 @@
+#include <cmath>
+
+#include "erythro/energy/ring_terms.hpp"
+
+namespace erythro {
+
+RingArea::RingArea(double k_a, double a_ref_um2, double l0_mean_um) : k_(k_a), a_ref_(a_ref_um2), l0_mean_(l0_mean_um) {}
+
+double RingArea::signed_area(std::span<const double> x) {
+  const int n = static_cast<int>(x.size()) / 2;
+  double a = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1 == n) ? 0 : i + 1;
+    a += x[2 * i] * x[2 * j + 1] - x[2 * j] * x[2 * i + 1];
+  }
+  return 0.5 * a;
+}
+
+double RingArea::evaluate(std::span<const double> x, std::span<double> grad) const {
+  const double a = signed_area(x);
+  const double rel = (a - a_ref_) / a_ref_;
+  if (!grad.empty()) {
+    const int n = static_cast<int>(x.size()) / 2;
+    const double c = k_ * rel / a_ref_;  // dE/dA
+    for (int i = 0; i < n; ++i) {
+      const int p = (i == 0) ? n - 1 : i - 1, q = (i + 1 == n) ? 0 : i + 1;
+      grad[2 * i] += c * 0.5 * (x[2 * q + 1] - x[2 * p + 1]);
+      grad[2 * i + 1] += c * 0.5 * (x[2 * p] - x[2 * q]);
+    }
+  }
+  return 0.5 * k_ * rel * rel;
+}
+
+double RingArea::characteristic_force() const { return k_ / a_ref_ * l0_mean_; }
+
+}  // namespace erythro

@@ -1,0 +1,39 @@
+#include <cmath>
+#include <numeric>
+
+#include "erythro/core/error.hpp"
+#include "erythro/energy/ring_terms.hpp"
+
+namespace erythro {
+
+RingStretch::RingStretch(std::vector<double> k, std::vector<double> l0) : k_(std::move(k)), l0_(std::move(l0)) {
+  if (k_.size() != l0_.size() || k_.size() < 3) throw Error("RingStretch: k and l0 need one entry per link (N >= 3)");
+}
+
+double RingStretch::evaluate(std::span<const double> x, std::span<double> grad) const {
+  const int n = static_cast<int>(k_.size());
+  double e = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1 == n) ? 0 : i + 1;
+    const double dx = x[2 * j] - x[2 * i], dy = x[2 * j + 1] - x[2 * i + 1];
+    const double l = std::sqrt(dx * dx + dy * dy);
+    const double dl = l - l0_[i];
+    e += 0.5 * k_[i] * dl * dl;
+    if (!grad.empty()) {
+      const double c = k_[i] * dl / l;
+      grad[2 * j] += c * dx;
+      grad[2 * j + 1] += c * dy;
+      grad[2 * i] -= c * dx;
+      grad[2 * i + 1] -= c * dy;
+    }
+  }
+  return e;
+}
+
+double RingStretch::characteristic_force() const {
+  double kmax = 0.0;
+  for (double k : k_) kmax = std::max(kmax, k);
+  return kmax * std::accumulate(l0_.begin(), l0_.end(), 0.0) / static_cast<double>(l0_.size());
+}
+
+}  // namespace erythro

@@ -1,0 +1,40 @@
+#include <algorithm>
+#include <numeric>
+
+#include "erythro/core/error.hpp"
+#include "erythro/energy/surface_terms.hpp"
+#include "vec3.hpp"
+
+namespace erythro {
+using detail::V3;
+
+SurfaceStretch::SurfaceStretch(std::shared_ptr<const SurfaceTopology> topo, std::vector<double> k, std::vector<double> l0)
+    : topo_(std::move(topo)), k_(std::move(k)), l0_(std::move(l0)) {
+  if (static_cast<int>(k_.size()) != topo_->num_edges() || l0_.size() != k_.size())
+    throw Error("SurfaceStretch: k and l0 need one entry per edge");
+}
+
+double SurfaceStretch::evaluate(std::span<const double> x, std::span<double> grad) const {
+  const auto& edges = topo_->edges();
+  double e = 0.0;
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const auto [a, b] = edges[i];
+    const V3 d = detail::load3(x, b) - detail::load3(x, a);
+    const double l = d.norm();
+    const double dl = l - l0_[i];
+    e += 0.5 * k_[i] * dl * dl;
+    if (!grad.empty()) {
+      const V3 f = (k_[i] * dl / l) * d;
+      detail::add3(grad, b, f);
+      detail::add3(grad, a, -f);
+    }
+  }
+  return e;
+}
+
+double SurfaceStretch::characteristic_force() const {
+  return *std::max_element(k_.begin(), k_.end()) * std::accumulate(l0_.begin(), l0_.end(), 0.0) /
+         static_cast<double>(l0_.size());
+}
+
+}  // namespace erythro

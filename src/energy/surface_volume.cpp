@@ -1,0 +1,36 @@
+#include "erythro/energy/surface_terms.hpp"
+#include "vec3.hpp"
+
+namespace erythro {
+using detail::V3;
+
+SurfaceVolume::SurfaceVolume(std::shared_ptr<const SurfaceTopology> topo, double k_v, double v_ref_um3, double l0_mean_um)
+    : topo_(std::move(topo)), k_(k_v), v_ref_(v_ref_um3), l0_mean_(l0_mean_um) {}
+
+double SurfaceVolume::enclosed_volume(std::span<const double> x, const SurfaceTopology& topo) {
+  double v = 0.0;
+  for (const auto& [i0, i1, i2] : topo.triangles())
+    v += detail::load3(x, i0).dot(detail::load3(x, i1).cross(detail::load3(x, i2)));
+  return v / 6.0;
+}
+
+double SurfaceVolume::evaluate(std::span<const double> x, std::span<double> grad) const {
+  const double v = enclosed_volume(x, *topo_);
+  const double rel = (v - v_ref_) / v_ref_;
+  if (!grad.empty()) {
+    const double c = k_ * rel / v_ref_ / 6.0;  // dE/dV times the 1/6 of dV
+    for (const auto& [i0, i1, i2] : topo_->triangles()) {
+      const V3 p0 = detail::load3(x, i0), p1 = detail::load3(x, i1), p2 = detail::load3(x, i2);
+      detail::add3(grad, i0, c * p1.cross(p2));
+      detail::add3(grad, i1, c * p2.cross(p0));
+      detail::add3(grad, i2, c * p0.cross(p1));
+    }
+  }
+  return 0.5 * k_ * rel * rel;
+}
+
+// dE/dx ~ k_V/V_ref^2 * dV * dV/dx; at a 100% volume deviation and dV/dx ~ l0^2 (a vertex's share of
+// the area): k_V l0^2 / V_ref.
+double SurfaceVolume::characteristic_force() const { return k_ * l0_mean_ * l0_mean_ / v_ref_; }
+
+}  // namespace erythro

@@ -1,0 +1,24 @@
+#pragma once
+// Private to the io module: escaping text for XML attribute values.
+#include <string>
+#include <string_view>
+
+namespace erythro::io_detail {
+
+inline std::string xml_escape(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+}  // namespace erythro::io_detail

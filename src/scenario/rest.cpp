@@ -1,0 +1,140 @@
+#include "erythro/scenario/rest.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "erythro/core/error.hpp"
+#include "erythro/energy/build_energy_model.hpp"
+#include "erythro/mesh/generators.hpp"
+
+namespace erythro {
+namespace {
+
+// Radial noise of amplitude `amp` (um) about the centroid, from a seeded generator.
+void perturb_radially(Membrane& m, double amp, std::mt19937_64& rng) {
+  if (amp <= 0) return;
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const int n = m.num_particles(), d = m.dim;
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(d);
+  for (int i = 0; i < n; ++i) c += m.positions.segment(d * i, d) / n;
+  for (int i = 0; i < n; ++i) {
+    Eigen::VectorXd p = m.positions.segment(d * i, d) - c;
+    const double r = p.norm();
+    if (r > 0) m.positions.segment(d * i, d) += (amp * u(rng) / r) * p;
+  }
+}
+
+// A uniformly shrunk sphere/circle: the gyration tensor is isotropic to within 1%.
+bool is_isotropic(const Membrane& m) {
+  const int n = m.num_particles(), d = m.dim;
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(d);
+  for (int i = 0; i < n; ++i) c += m.positions.segment(d * i, d) / n;
+  Eigen::MatrixXd g = Eigen::MatrixXd::Zero(d, d);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::VectorXd p = m.positions.segment(d * i, d) - c;
+    g += p * p.transpose() / n;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(g);
+  const double lo = es.eigenvalues().minCoeff(), hi = es.eigenvalues().maxCoeff();
+  return hi > 0 && (hi - lo) / hi < 0.01;
+}
+
+}  // namespace
+
+RestResult run_rest(const RestOptions& options) {
+  options.params.validate();
+  options.minimizer_options.validate();
+  if (options.refine < 0 || options.refine > 4)
+    throw InputError("refine", std::to_string(options.refine), "an integer from 0 to 4 (each refinement ~4x the particles in 3D, 2x in 2D)");
+  if (!(options.perturbation_um >= 0) || !std::isfinite(options.perturbation_um))
+    throw InputError("perturbation", std::to_string(options.perturbation_um) + " um", "a length >= 0");
+  const auto t0 = std::chrono::steady_clock::now();
+  const ModelParameters& p = options.params;
+  RestResult res;
+  Membrane m = p.dim == 2 ? make_ring(p.n, p.radius_um) : make_sphere_with_count(p.n, p.radius_um);
+  std::mt19937_64 rng(options.seed);
+  perturb_radially(m, options.perturbation_um, rng);
+
+  long offset = 0;  // cumulative iterations
+  res.converged = true;
+  for (int stage = 0; stage <= options.refine; ++stage) {
+    if (stage > 0) m = refine(m);
+    ModelParameters sp = p;
+    sp.n = m.num_particles();  // the k/N switch follows the refined count
+    const EnergyModel model = build_energy_model(m, sp);
+    if (res.term_names.empty()) {
+      for (std::size_t i = 0; i < model.num_terms(); ++i) {
+        res.term_names.emplace_back(model.term(i).name());
+        res.term_symbols.emplace_back(model.term(i).symbol());
+      }
+    }
+    MinimizerOptions mo = options.minimizer_options;
+    std::vector<double> per_term(model.num_terms());
+    auto user_callback = mo.callback;
+    mo.callback_every = std::max<long>(1, options.record_every);
+    long snapshot_next = options.snapshot_every;
+    mo.callback = [&](const MinimizerProgress& pr) {
+      EnergyRecord rec{stage, offset + pr.iteration, 0.0, per_term, pr.max_force};
+      rec.total = model.evaluate(pr.x, {}, rec.terms);
+      res.energy_history.push_back(std::move(rec));
+      if (options.snapshot_every > 0 && pr.iteration >= snapshot_next && res.snapshots.size() < 400) {
+        Snapshot s{stage, offset + pr.iteration, m.surface,
+                   Eigen::Map<const Eigen::VectorXd>(pr.x.data(), static_cast<Eigen::Index>(pr.x.size()))};
+        res.snapshots.push_back(std::move(s));
+        snapshot_next += options.snapshot_every;
+      }
+      if (options.progress) options.progress({stage, m.num_particles(), pr.iteration, pr.energy, pr.max_force, pr.force_tolerance});
+      return user_callback ? user_callback(pr) : true;
+    };
+    RestStage st;
+    st.n = m.num_particles();
+    if (res.snapshots.empty() || res.snapshots.back().stage != stage)
+      res.snapshots.push_back(Snapshot{stage, offset, m.surface, m.positions});
+    for (int attempt = 0;; ++attempt) {
+      MinimizerSummary s = minimize(options.minimizer, model, m.positions, mo);
+      st.summary.iterations += s.iterations;
+      st.summary.evaluations += s.evaluations;
+      const long its = st.summary.iterations, evs = st.summary.evaluations;
+      st.summary = s;
+      st.summary.iterations = its;
+      st.summary.evaluations = evs;
+      offset += s.iterations;
+      const bool saddle = s.converged() && p.reduction < 0.999 && is_isotropic(m);
+      if (!saddle || attempt >= options.saddle_retries || options.saddle_retries == 0) {
+        if (saddle) {
+          st.summary.message = "stopped on the uniformly shrunk " + std::string(p.dim == 2 ? "circle" : "sphere") +
+                               " (a saddle), not a resting shape";
+          st.summary.termination = Termination::Stagnated;
+        }
+        break;
+      }
+      ++st.saddle_escapes;
+      perturb_radially(m, std::max(options.perturbation_um, 0.01 * p.radius_um), rng);
+    }
+    res.saddle_escapes += st.saddle_escapes;
+    res.iterations += st.summary.iterations;
+    res.evaluations += st.summary.evaluations;
+    const bool ok = st.summary.converged();
+    if (res.converged && !ok) res.termination = to_string(st.summary.termination);
+    res.converged = res.converged && ok;
+    res.stages.push_back(std::move(st));
+    // Stage-end snapshot and energy record.
+    EnergyRecord rec{stage, offset, 0.0, per_term, res.stages.back().summary.max_force};
+    rec.total = model.evaluate({m.positions.data(), static_cast<std::size_t>(m.positions.size())}, {}, rec.terms);
+    res.energy_history.push_back(std::move(rec));
+    res.snapshots.push_back(Snapshot{stage, offset, m.surface, m.positions});
+    if (!ok && (res.stages.back().summary.termination == Termination::Diverged ||
+                res.stages.back().summary.termination == Termination::Cancelled))
+      break;  // refining a diverged shape makes no sense
+  }
+  if (res.converged) res.termination = "converged";
+  res.membrane = std::move(m);
+  res.metrics = measure_shape(res.membrane);
+  res.evans_fung = compare_to_reference(res.metrics.section, evans_fung_1972());
+  res.ponder = compare_to_reference(res.metrics.section, ponder_fit());
+  res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return res;
+}
+
+}  // namespace erythro

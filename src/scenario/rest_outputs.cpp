@@ -1,0 +1,163 @@
+// Files of a resting-shape run (see write_rest_outputs in scenario/rest.hpp).
+#include <cmath>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "erythro/core/units.hpp"
+#include "erythro/io/atomic_file.hpp"
+#include "erythro/io/csv_table.hpp"
+#include "erythro/io/mesh_io.hpp"
+#include "erythro/mesh/generators.hpp"
+#include "erythro/scenario/rest.hpp"
+
+namespace erythro {
+namespace {
+
+using nlohmann::ordered_json;
+
+ordered_json coefficients_json(const ModelParameters& p) {
+  ordered_json c;
+  c["radius_um"] = p.radius_um;
+  if (p.dim == 2) {
+    c["R_A"] = p.reduction;
+    c["k_l_N_per_m"] = p.k_stretch / (units::N / units::m);
+    c["k_b_J_per_rad"] = p.k_bend / units::J;
+    c["k_a_J"] = p.k_area / units::J;
+  } else {
+    c["R_V"] = p.reduction;
+    c["k_L_N_per_m"] = p.k_stretch / (units::N / units::m);
+    c["k_B_J_per_rad"] = p.k_bend / units::J;
+    c["k_A_J_per_m4"] = p.k_area / (units::J / std::pow(units::m, 4));
+    c["k_V_J"] = p.k_volume / units::J;
+  }
+  c["alpha0_deg"] = p.alpha0_deg;
+  c["scaling"] = to_string(p.scaling);
+  c["local_factor"] = p.local_factor();
+  return c;
+}
+
+ordered_json deviation_json(const ProfileDeviation& d) { return {{"rms_um", d.rms_um}, {"max_um", d.max_um}}; }
+
+}  // namespace
+
+std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
+  const ShapeMetrics& mt = r.metrics;
+  ordered_json j;
+  j["erythro_version"] = ERYTHRO_VERSION;
+  j["scenario"] = "rest";
+  j["dim"] = o.params.dim;
+  j["n"] = r.membrane.num_particles();
+  j["n_initial"] = o.params.n;
+  j["refine"] = o.refine;
+  j["mesh"] = o.params.dim == 2 ? fmt::format("ring of {} particles", r.membrane.num_particles())
+                                : describe_sphere_count(r.membrane.num_particles());
+  j["preset"] = o.preset;
+  j["minimizer"] = to_string(o.minimizer);
+  j["converged"] = r.converged;
+  j["termination"] = r.termination;
+  j["iterations"] = r.iterations;
+  j["evaluations"] = r.evaluations;
+  j["wall_s"] = r.wall_s;
+  const MinimizerSummary& last = r.stages.back().summary;
+  ordered_json e;
+  for (std::size_t i = 0; i < r.term_names.size(); ++i) e[r.term_names[i]] = units::to_joule(last.term_energy[i]);
+  e["total"] = units::to_joule(last.energy);
+  j["energy_J"] = e;
+  ordered_json sym;
+  for (std::size_t i = 0; i < r.term_names.size(); ++i) sym[r.term_names[i]] = r.term_symbols[i];
+  j["energy_terms"] = sym;
+  j["max_force_pN"] = last.max_force;
+  j["force_tolerance_pN"] = last.force_tolerance_abs;
+  j["diameter_um"] = mt.diameter_um;
+  if (o.params.dim == 3) j["diameter_minor_um"] = mt.diameter_minor_um;
+  j["thickness_max_um"] = mt.thickness_max_um;
+  j["thickness_min_um"] = mt.thickness_min_um;
+  if (o.params.dim == 3) {
+    j["area_um2"] = mt.area_um2;
+    j["volume_um3"] = mt.volume_um3;
+  } else {
+    j["perimeter_um"] = mt.perimeter_um;
+    j["section_area_um2"] = mt.section_area_um2;
+  }
+  j["reduced_volume"] = mt.reduced_volume;
+  j["branch"] = mt.branch;
+  j["concavity"] = mt.concavity;
+  j["gyration_eigenvalues_um2"] = {mt.gyration_eigenvalues[0], mt.gyration_eigenvalues[1], mt.gyration_eigenvalues[2]};
+  j["evans_fung"] = deviation_json(r.evans_fung);
+  j["ponder"] = deviation_json(r.ponder);
+  j["profile_alignment"] =
+      "centroid at the origin, axis of least gyration vertical, no scaling; rms over closest-point "
+      "distances both ways, max = Hausdorff distance";
+  j["saddle_escapes"] = r.saddle_escapes;
+  ordered_json stages = ordered_json::array();
+  for (const RestStage& s : r.stages) {
+    ordered_json sj;
+    sj["n"] = s.n;
+    sj["termination"] = to_string(s.summary.termination);
+    sj["message"] = s.summary.message;
+    sj["iterations"] = s.summary.iterations;
+    sj["evaluations"] = s.summary.evaluations;
+    sj["energy_J"] = units::to_joule(s.summary.energy);
+    sj["max_force_pN"] = s.summary.max_force;
+    sj["force_tolerance_pN"] = s.summary.force_tolerance_abs;
+    sj["wall_s"] = s.summary.wall_s;
+    sj["saddle_escapes"] = s.saddle_escapes;
+    stages.push_back(sj);
+  }
+  j["stages"] = stages;
+  j["model"] = coefficients_json(o.params);
+  j["perturbation_um"] = o.perturbation_um;
+  j["seed"] = o.seed;
+  j["force_tolerance_relative"] = o.minimizer_options.force_tolerance;
+  return j.dump(2) + "\n";
+}
+
+void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir);
+  std::filesystem::remove(dir / "summary.json");  // a stale summary must not vouch for new files
+  const int dim = o.params.dim;
+  {
+    CsvTable t({"x_um", "z_um"});
+    for (const auto& q : r.metrics.section) t.add_row({q.x(), q.y()});
+    t.write(dir / "profile.csv");
+  }
+  for (const DiscocyteProfile* ref : {&evans_fung_1972(), &ponder_fit()}) {
+    CsvTable t({"x_um", "z_um"});
+    for (const auto& q : ref->outline(400)) t.add_row({q.x(), q.y()});
+    t.write(dir / (ref->name + ".csv"));
+  }
+  {
+    std::vector<std::string> cols = {"iteration", "stage", "max_force_pN", "energy_total_J"};
+    for (const auto& s : r.term_symbols) cols.push_back(s + "_J");
+    CsvTable t(cols);
+    for (const EnergyRecord& e : r.energy_history) {
+      std::vector<double> row = {static_cast<double>(e.iteration), static_cast<double>(e.stage), e.max_force,
+                                 units::to_joule(e.total)};
+      for (double v : e.terms) row.push_back(units::to_joule(v));
+      t.add_row(row);
+    }
+    t.write(dir / "energy.csv");
+  }
+  auto displacement_field = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& ref) {
+    VtkField f{"displacement_um", 3, {}};
+    const int n = static_cast<int>(x.size()) / dim;
+    f.values.reserve(3 * static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) f.values.push_back(d < dim ? x[dim * i + d] - ref[dim * i + d] : 0.0);
+    return f;
+  };
+  write_vtp(dir / "shape.vtp", dim, r.membrane.surface.get(), r.membrane.positions,
+            {displacement_field(r.membrane.positions, r.membrane.reference)});
+  std::vector<PvdEntry> entries;
+  for (std::size_t i = 0; i < r.snapshots.size(); ++i) {
+    const Snapshot& s = r.snapshots[i];
+    const std::string name = fmt::format("snapshots/shape_{:04d}.vtp", i);
+    write_vtp(dir / name, dim, s.surface.get(), s.positions);
+    entries.push_back({static_cast<double>(s.iteration), name});
+  }
+  write_pvd(dir / "shapes.pvd", entries);
+  write_file_atomic(dir / "summary.json", rest_summary_json(r, o));
+}
+
+}  // namespace erythro

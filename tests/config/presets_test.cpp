@@ -1,0 +1,218 @@
+#include "erythro/config/presets.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "config/input_error_message.hpp"
+
+namespace erythro {
+namespace {
+
+using test::input_error_message;
+using ::testing::HasSubstr;
+
+// One preset's values in internal units, converted by hand from the thesis tables
+// (1 N/m = 1e6 pN/um, 1 J = 1e18 pN*um, 1 J/m^4 = 1e-6 pN/um^3).
+struct Expected {
+  const char* name;
+  int dim;
+  int n;
+  double radius_um;
+  double reduction;
+  double k_stretch;
+  double k_bend;
+  double k_area;
+  double k_volume;
+};
+
+const Expected kExpected[] = {
+    // Table 3.2: k_l 5.5e5 N/m, k_b 3.3e-10 J/rad (erythro's reading), k_a 1.0e-5 J.
+    {"T3.2", 2, 50, 3.0, 0.48, 5.5e11, 3.3e8, 1e13, 0.0},
+    // Table 3.2 as printed: k_b 3.3e-5 J/rad.
+    {"T3.2-printed", 2, 50, 3.0, 0.48, 5.5e11, 3.3e13, 1e13, 0.0},
+    // Table 3.3: k_L 1.8e-3 N/m, k_B 1.8e-14 J/rad, k_A 1.8e12 J/m^4, k_V 1.0e-10 J.
+    {"T3.3", 3, 482, 3.3, 0.6, 1800.0, 1.8e4, 1.8e6, 1e8},
+    // Table 4.1 2D: k_l 1.2e2 N/m, k_b 1.6e-14 J/rad, k_a 2.3e-10 J.
+    {"T4.1-2D", 2, 400, 3.0, 0.48, 1.2e8, 1.6e4, 2.3e8, 0.0},
+    // Table 4.1 3D: k_L 2.1e-4 N/m, k_B 5.3e-15 J/rad, k_A 1.4e11 J/m^4, k_V 7.0e-10 J.
+    {"T4.1-3D", 3, 1922, 3.3, 0.6, 210.0, 5300.0, 1.4e5, 7e8},
+    // Table 6.1: k_L 2.5e-5 N/m, k_B 9.9e-18 J/rad, k_A 2.5e9 J/m^4, k_V 2.4e-13 J.
+    {"T6.1", 3, 1922, 3.3, 0.6, 25.0, 9.9, 2500.0, 2.4e5},
+    // Table 7.1 2D: k_l 3.0e1 N/m, k_b 4.0e-15 J/rad, k_a 2.3e-10 J.
+    {"T7.1-2D", 2, 100, 3.0, 0.48, 3e7, 4000.0, 2.3e8, 0.0},
+    // Table 7.1 3D: k_L 2.1e-3 N/m, k_B 5.3e-15 J/rad, k_A 1.4e13 J/m^4, k_V 7.0e-10 J.
+    {"T7.1-3D", 3, 1922, 3.3, 0.6, 2100.0, 5300.0, 1.4e7, 7e8},
+};
+
+void expect_values(const Preset& p, const Expected& e) {
+  SCOPED_TRACE(e.name);
+  EXPECT_EQ(p.name, e.name);
+  EXPECT_EQ(p.params.dim, e.dim);
+  EXPECT_EQ(p.params.n, e.n);
+  EXPECT_DOUBLE_EQ(p.params.radius_um, e.radius_um);
+  EXPECT_DOUBLE_EQ(p.params.reduction, e.reduction);
+  EXPECT_DOUBLE_EQ(p.params.k_stretch, e.k_stretch);
+  EXPECT_DOUBLE_EQ(p.params.k_bend, e.k_bend);
+  EXPECT_DOUBLE_EQ(p.params.k_area, e.k_area);
+  EXPECT_DOUBLE_EQ(p.params.k_volume, e.k_volume);
+  EXPECT_DOUBLE_EQ(p.params.alpha0_deg, 180.0);
+  EXPECT_EQ(p.params.scaling, CoefficientScaling::None);
+  EXPECT_FALSE(p.title.empty());
+  EXPECT_THAT(p.provenance, HasSubstr("Table"));
+}
+
+TEST(Presets, EveryBuiltinPresetHasItsTableValues) {
+  const std::vector<Preset>& presets = builtin_presets();
+  ASSERT_EQ(presets.size(), std::size(kExpected));
+  for (std::size_t i = 0; i < presets.size(); ++i) expect_values(presets[i], kExpected[i]);  // document order
+  EXPECT_THAT(find_preset("T3.2").notes, HasSubstr("3.3e-10"));
+}
+
+TEST(Presets, DataFileOnDiskMatchesEmbeddedText) {
+  std::ifstream in(std::string(ERYTHRO_DATA_DIR) + "/presets.toml");
+  ASSERT_TRUE(in) << "cannot open data/presets.toml";
+  std::ostringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(), embedded_presets_toml());
+  const std::vector<Preset> from_disk = parse_presets(text.str(), "data/presets.toml");
+  ASSERT_EQ(from_disk.size(), std::size(kExpected));
+  for (std::size_t i = 0; i < from_disk.size(); ++i) expect_values(from_disk[i], kExpected[i]);
+}
+
+TEST(Presets, FindPresetByNameAndUnknownNameListsAll) {
+  EXPECT_EQ(find_preset("T4.1-3D").params.n, 1922);
+  EXPECT_EQ(&find_preset("T3.3"), &builtin_presets()[2]);  // parsed once, same object
+  const std::string msg = input_error_message([] { find_preset("T9.9"); });
+  EXPECT_THAT(msg, HasSubstr("invalid preset = T9.9: one of: "));
+  for (const Expected& e : kExpected) EXPECT_THAT(msg, HasSubstr(e.name));
+}
+
+// A valid 3D preset "P" and a valid 2D preset "Q" to break one line at a time.
+const std::string kValid3D = R"(["P"]
+title = "test 3D"
+provenance = "Table X"
+notes = ""
+dim = 3
+n = 482
+radius = "3.3 um"
+R_V = 0.6
+k_L = "1.8e-3 N/m"
+k_B = "1.8e-14 J/rad"
+k_A = "1.8e12 J/m^4"
+k_V = "1.0e-10 J"
+alpha0 = "180 deg"
+)";
+
+const std::string kValid2D = R"([Q]
+title = "test 2D"
+provenance = "Table Y"
+notes = "n"
+dim = 2
+n = 50
+radius = "3.0 um"
+R_A = 0.48
+k_l = "5.5e5 N/m"
+k_b = "3.3e-10 J/rad"
+k_a = "1.0e-5 J"
+alpha0 = "180 deg"
+)";
+
+// text with the line "key = ..." replaced by `line` (removed when line is empty).
+std::string with_line(const std::string& text, const std::string& key, const std::string& line) {
+  std::istringstream in(text);
+  std::string out, l;
+  bool found = false;
+  while (std::getline(in, l)) {
+    if (l.rfind(key + " = ", 0) == 0) {
+      found = true;
+      if (!line.empty()) out += line + "\n";
+    } else {
+      out += l + "\n";
+    }
+  }
+  EXPECT_TRUE(found) << key;
+  return out;
+}
+
+std::string preset_error(const std::string& text) {
+  return input_error_message([&] { parse_presets(text, "test.toml"); });
+}
+
+TEST(Presets, CustomTextParses) {
+  const std::vector<Preset> presets = parse_presets(kValid3D + "\n" + kValid2D, "test.toml");
+  ASSERT_EQ(presets.size(), 2u);
+  EXPECT_EQ(presets[0].name, "P");
+  EXPECT_DOUBLE_EQ(presets[0].params.k_area, 1.8e6);
+  EXPECT_EQ(presets[1].name, "Q");
+  EXPECT_EQ(presets[1].params.dim, 2);
+  const std::vector<Preset> scaled = parse_presets(kValid3D + "scaling = \"multiply_by_n\"\n", "test.toml");
+  EXPECT_EQ(scaled[0].params.scaling, CoefficientScaling::MultiplyByN);
+  EXPECT_DOUBLE_EQ(scaled[0].params.local_factor(), 482.0);
+}
+
+TEST(Presets, UnknownKeyRefused) {
+  const std::string msg = preset_error(kValid3D + "k_X = \"1 J\"\n");
+  EXPECT_THAT(msg, HasSubstr("invalid test.toml: preset P: k_X = 1 J: unknown key; allowed: "));
+  EXPECT_THAT(msg, HasSubstr("k_V"));
+}
+
+TEST(Presets, KeyOfOtherDimensionRefused) {
+  EXPECT_THAT(preset_error(kValid2D + "k_V = \"7e-10 J\"\n"),
+              HasSubstr("invalid test.toml: preset Q: k_V = 7e-10 J: a key of 3D presets, but this preset has dim = 2"));
+  EXPECT_THAT(preset_error(kValid3D + "R_A = 0.5\n"), HasSubstr("invalid test.toml: preset P: R_A = 0.5: a key of 2D"));
+  // Symbols differ only in case between the dimensions: k_l is the 2D stretch coefficient.
+  EXPECT_THAT(preset_error(kValid3D + "k_l = \"1 N/m\"\n"), HasSubstr("preset P: k_l = 1 N/m: a key of 2D"));
+}
+
+TEST(Presets, MissingKeyRefused) {
+  EXPECT_THAT(preset_error(with_line(kValid3D, "k_B", "")),
+              HasSubstr("invalid test.toml: preset P: k_B = (missing): a required key of a 3D preset"));
+  EXPECT_THAT(preset_error(with_line(kValid2D, "title", "")), HasSubstr("preset Q: title = (missing)"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "dim", "")), HasSubstr("preset P: dim = (missing)"));
+}
+
+TEST(Presets, WrongOrMissingUnitRefused) {
+  EXPECT_THAT(preset_error(with_line(kValid3D, "k_L", "k_L = \"1.8e-3 N\"")),
+              HasSubstr("invalid test.toml: preset P: k_L = 1.8e-3 N:"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "k_L", "k_L = \"1.8e-3\"")),
+              HasSubstr("invalid test.toml: preset P: k_L = 1.8e-3: missing unit"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "radius", "radius = 3.3")),
+              HasSubstr("invalid test.toml: preset P: radius = 3.3: missing unit"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "k_A", "k_A = \"1.8e12 N/m^2\"")),
+              HasSubstr("preset P: k_A = 1.8e12 N/m^2: the thesis prints k_A in N/m^2"));
+}
+
+TEST(Presets, WrongTomlTypeRefused) {
+  EXPECT_THAT(preset_error(with_line(kValid3D, "n", "n = 482.0")), HasSubstr("preset P: n = 482: a TOML integer"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "n", "n = \"482\"")), HasSubstr("preset P: n = 482: a TOML integer"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "R_V", "R_V = \"0.6\"")), HasSubstr("preset P: R_V = 0.6: a TOML number"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "title", "title = 5")), HasSubstr("preset P: title = 5: a TOML string"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "dim", "dim = 4")), HasSubstr("preset P: dim = 4: 2 (ring) or 3"));
+  EXPECT_THAT(preset_error("answer = 42\n" + kValid3D), HasSubstr("invalid test.toml: answer = 42: a preset table"));
+}
+
+TEST(Presets, OutOfRangeValuesRefused) {
+  EXPECT_THAT(preset_error(with_line(kValid3D, "R_V", "R_V = 0")), HasSubstr("invalid test.toml: preset P: R_V = 0:"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "R_V", "R_V = 1.2")),
+              HasSubstr("invalid test.toml: preset P: R_V = 1.2:"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "n", "n = 500")), HasSubstr("invalid test.toml: preset P: n = 500:"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "k_A", "k_A = \"-1.8e12 J/m^4\"")),
+              HasSubstr("invalid test.toml: preset P: k_A = -1.8e+12 J/m^4 (-1.8e+06 pN/um^3): a finite coefficient >= 0"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "k_V", "k_V = \"nan J\"")),
+              HasSubstr("invalid test.toml: preset P: k_V = nan J: the number is not finite"));
+  EXPECT_THAT(preset_error(with_line(kValid2D, "alpha0", "alpha0 = \"400 deg\"")),
+              HasSubstr("preset Q: alpha0 = 400 deg"));
+  EXPECT_THAT(preset_error(kValid3D + "scaling = \"per_n\"\n"), HasSubstr("preset P: scaling = per_n: one of:"));
+}
+
+TEST(Presets, TomlSyntaxErrorNamesSourceAndLine) {
+  EXPECT_THAT(preset_error("[P\ntitle = 1\n"), HasSubstr("invalid test.toml = TOML syntax at line 1"));
+}
+
+}  // namespace
+}  // namespace erythro

@@ -1,0 +1,120 @@
+#include "erythro/energy/surface_terms.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "energy/test_shapes.hpp"
+#include "support/gradient_check.hpp"
+
+namespace erythro {
+namespace {
+
+using testing_support::check_gradient;
+using testing_support::dimpled_sphere;
+using testing_support::rigid_balance;
+
+std::span<const double> cs(const Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
+std::span<double> ms(Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
+
+auto as_fn(const EnergyTerm& t) {
+  return [&t](std::span<const double> x, std::span<double> g) {
+    std::fill(g.begin(), g.end(), 0.0);
+    return t.evaluate(x, g);
+  };
+}
+
+std::vector<double> random_values(int n, double lo, double hi, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(lo, hi);
+  std::vector<double> v(n);
+  for (double& x : v) x = u(rng);
+  return v;
+}
+
+struct Terms {
+  SurfaceStretch stretch;
+  SurfaceLocalArea area;
+  SurfaceBending bending;
+  SurfaceVolume volume;
+  std::vector<const EnergyTerm*> all() const { return {&stretch, &area, &bending, &volume}; }
+};
+
+Terms random_terms(const Membrane& m, unsigned seed) {
+  const auto& t = m.surface;
+  const int ne = t->num_edges(), nt = t->num_triangles();
+  return Terms{SurfaceStretch(t, random_values(ne, 0.5, 2.0, seed), random_values(ne, 0.2, 0.6, seed + 1)),
+               SurfaceLocalArea(t, random_values(nt, 0.5, 2.0, seed + 2), random_values(nt, 0.05, 0.2, seed + 3)),
+               SurfaceBending(t, random_values(ne, 0.5, 2.0, seed + 4),
+                              random_values(ne, 150 * M_PI / 180, 210 * M_PI / 180, seed + 5), 0.4),
+               SurfaceVolume(t, 50.0, 60.0, 0.4)};
+}
+
+TEST(SurfaceTerms, DimpledShapeHasConvexAndConcaveHinges) {
+  const Membrane m = dimpled_sphere(482, 3.3, 0.02, 1);
+  int convex = 0, concave = 0;
+  for (const Hinge& h : m.surface->hinges()) (SurfaceBending::internal_angle(cs(m.positions), h) < M_PI ? convex : concave)++;
+  EXPECT_GT(convex, 50);
+  EXPECT_GT(concave, 20);
+}
+
+TEST(SurfaceTerms, SphereHingesAreConvex) {
+  const Membrane m = make_sphere_with_count(122, 1.0);
+  for (const Hinge& h : m.surface->hinges()) {
+    const double a = SurfaceBending::internal_angle(cs(m.positions), h);
+    EXPECT_LT(a, M_PI);
+    EXPECT_GT(a, 0.8 * M_PI);
+  }
+}
+
+TEST(SurfaceTerms, InternalAngleClosedForm) {
+  // Hinge along x with opposite vertices at (0.5, +-1, -h): both triangles tilt down by atan(h),
+  // so beta = 2 atan(h) and the convex internal angle is pi - 2 atan(h); with +h it is concave.
+  std::vector<std::array<int, 3>> tris = {{0, 1, 2}, {1, 0, 3}, {0, 2, 3}, {1, 3, 2}};  // tetrahedron-like closure
+  for (double h : {0.3, -0.3}) {
+    Eigen::VectorXd x(12);
+    x << 0, 0, 0, 1, 0, 0, 0.5, 1, -h, 0.5, -1, -h;
+    Hinge hinge{0, 1, 2, 3, 0, 1};
+    const double expected = h > 0 ? M_PI - 2 * std::atan(h) : M_PI + 2 * std::atan(-h);
+    EXPECT_NEAR(SurfaceBending::internal_angle(cs(x), hinge), expected, 1e-13);
+  }
+}
+
+TEST(SurfaceTerms, VolumeAndAreaOfRegularSolids) {
+  // The icosahedron (class I, n = 1) of circumradius 1: V = 5/12 (3 + sqrt5) a^3 with edge a.
+  const Membrane m = make_icosphere(GeodesicClass::I, 1, 1.0);
+  const double a = 1.0 / std::sin(2 * M_PI / 5);
+  EXPECT_NEAR(SurfaceVolume::enclosed_volume(cs(m.positions), *m.surface), 5.0 / 12.0 * (3 + std::sqrt(5.0)) * a * a * a, 1e-12);
+}
+
+TEST(SurfaceTerms, GradientsMatchFiniteDifferences) {
+  for (unsigned seed : {1u, 2u}) {
+    const Membrane m = dimpled_sphere(122, 3.3, 0.05, seed);
+    const Terms terms = random_terms(m, seed);
+    for (const EnergyTerm* t : terms.all()) {
+      const auto r = check_gradient(as_fn(*t), m.positions, 1e-6);
+      EXPECT_LT(r.relative(), 1e-6) << t->name() << " seed " << seed << " abs err " << r.max_abs_error;
+      EXPECT_GT(r.max_abs_grad, 0.0) << t->name();
+    }
+  }
+}
+
+TEST(SurfaceTerms, RigidMotionsGiveZeroNetForceAndTorque) {
+  const Membrane m = dimpled_sphere(482, 3.3, 0.05, 3);
+  const Terms terms = random_terms(m, 9);
+  const Eigen::Matrix3d rot = Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  for (const EnergyTerm* t : terms.all()) {
+    Eigen::VectorXd g = Eigen::VectorXd::Zero(m.positions.size());
+    const double e0 = t->evaluate(cs(m.positions), ms(g));
+    const auto bal = rigid_balance(3, m.positions, g);
+    EXPECT_LT(bal.net_force_rel, 1e-12) << t->name();
+    EXPECT_LT(bal.net_torque_rel, 1e-12) << t->name();
+    Eigen::VectorXd y = m.positions;
+    for (int i = 0; i < m.num_particles(); ++i) y.segment<3>(3 * i) = rot * y.segment<3>(3 * i) + Eigen::Vector3d(0.3, -2, 5);
+    EXPECT_NEAR(t->evaluate(cs(y), {}), e0, 1e-10 * std::max(1.0, std::abs(e0))) << t->name();
+  }
+}
+
+}  // namespace
+}  // namespace erythro

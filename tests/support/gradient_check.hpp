@@ -1,0 +1,68 @@
+#pragma once
+// Shared finite-difference gradient checker for energy terms and models.
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <span>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace erythro::testing_support {
+
+struct GradientCheckResult {
+  double max_abs_error = 0;   // max_i |g_fd - g_analytic|
+  double max_abs_grad = 0;    // max_i |g_analytic|
+  double relative() const { return max_abs_error / std::max(max_abs_grad, 1e-300); }
+};
+
+// Central differences with step h (um) on every coordinate. `energy(x, grad)` returns the energy
+// and, when grad is non-empty, writes (not adds) the gradient.
+inline GradientCheckResult check_gradient(
+    const std::function<double(std::span<const double>, std::span<double>)>& energy, Eigen::VectorXd x, double h) {
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(x.size());
+  energy({x.data(), static_cast<std::size_t>(x.size())}, {g.data(), static_cast<std::size_t>(g.size())});
+  GradientCheckResult r;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double xi = x[i];
+    x[i] = xi + h;
+    const double ep = energy({x.data(), static_cast<std::size_t>(x.size())}, {});
+    x[i] = xi - h;
+    const double em = energy({x.data(), static_cast<std::size_t>(x.size())}, {});
+    x[i] = xi;
+    const double fd = (ep - em) / (2 * h);
+    r.max_abs_error = std::max(r.max_abs_error, std::abs(fd - g[i]));
+    r.max_abs_grad = std::max(r.max_abs_grad, std::abs(g[i]));
+  }
+  return r;
+}
+
+// Net force and net torque (about the centroid) of a gradient: both vanish for an energy that is
+// invariant under rigid translation and rotation. Returned relative to sum |g_i| and
+// sum |x_i - c| |g_i|.
+struct RigidBalance {
+  double net_force_rel = 0;
+  double net_torque_rel = 0;
+};
+inline RigidBalance rigid_balance(int dim, const Eigen::VectorXd& x, const Eigen::VectorXd& g) {
+  const int n = static_cast<int>(x.size()) / dim;
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i)
+    for (int d = 0; d < dim; ++d) c[d] += x[dim * i + d] / n;
+  Eigen::Vector3d f = Eigen::Vector3d::Zero(), tq = Eigen::Vector3d::Zero();
+  double fs = 0, ts = 0;
+  for (int i = 0; i < n; ++i) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero(), gi = Eigen::Vector3d::Zero();
+    for (int d = 0; d < dim; ++d) {
+      p[d] = x[dim * i + d] - c[d];
+      gi[d] = g[dim * i + d];
+    }
+    f += gi;
+    tq += p.cross(gi);
+    fs += gi.norm();
+    ts += p.norm() * gi.norm();
+  }
+  return {f.norm() / std::max(fs, 1e-300), tq.norm() / std::max(ts, 1e-300)};
+}
+
+}  // namespace erythro::testing_support
