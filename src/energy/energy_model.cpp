@@ -20,7 +20,7 @@ double EnergyModel::evaluate(std::span<const double> x, std::span<double> grad,
 double EnergyModel::force_scale() const {
   double scale = 0.0;
   for (const auto& t : terms_) scale = std::max(scale, t->characteristic_force());
-  return scale;
+  return scale > 0 ? scale : 1.0;  // 1 pN when no term sets a scale
 }
 
 double EnergyModel::max_particle_force(std::span<const double> grad) const {

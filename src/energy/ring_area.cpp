@@ -31,6 +31,7 @@ double RingArea::evaluate(std::span<const double> x, std::span<double> grad) con
   return 0.5 * k_ * rel * rel;
 }
 
-double RingArea::characteristic_force() const { return k_ / a_ref_ * l0_mean_; }
+// A global penalty does not set the force scale (see SurfaceVolume::characteristic_force).
+double RingArea::characteristic_force() const { return 0.0; }
 
 }  // namespace erythro

@@ -13,6 +13,8 @@ SurfaceBending::SurfaceBending(std::shared_ptr<const SurfaceTopology> topo, std:
     : topo_(std::move(topo)), k_(std::move(k)), alpha0_(std::move(alpha0_rad)), l0_mean_(l0_mean_um) {
   if (static_cast<int>(k_.size()) != topo_->num_edges() || alpha0_.size() != k_.size())
     throw Error("SurfaceBending: k and alpha0 need one entry per edge");
+  cot_half_alpha0_.resize(alpha0_.size());
+  for (std::size_t i = 0; i < alpha0_.size(); ++i) cot_half_alpha0_[i] = std::tan(0.5 * (M_PI - alpha0_[i]));
 }
 
 // With e = v1 - v0, n0 = e x (a - v0) (outward normal of t0 = (v0, v1, a)) and
@@ -34,20 +36,28 @@ double SurfaceBending::evaluate(std::span<const double> x, std::span<double> gra
     const V3 p0 = detail::load3(x, h.v0), p1 = detail::load3(x, h.v1);
     const V3 pa = detail::load3(x, h.a), pb = detail::load3(x, h.b);
     const V3 e = p1 - p0;
-    const double le = e.norm();
+    const double le = std::sqrt(e.squaredNorm());
+    const double il = 1.0 / le;
     const V3 n0 = e.cross(pa - p0), n1 = (-e).cross(pb - p1);
-    const double alpha = M_PI - std::atan2(n0.cross(n1).dot(e) / le, n0.dot(n1));
-    const double t = std::tan(0.5 * (alpha - alpha0_[i]));
+    const double iq0 = 1.0 / n0.squaredNorm(), iq1 = 1.0 / n1.squaredNorm();
+    const double inv = std::sqrt(iq0 * iq1);
+    // beta (signed, convex > 0): cos = n0.n1/|n0||n1|, sin = (n0 x n1).ehat/|n0||n1|.
+    const double c = n0.dot(n1) * inv;
+    const double sn = n0.cross(n1).dot(e) * (inv * il);
+    // tau = tan(beta/2); alpha = pi - beta, so (alpha - alpha0)/2 = (pi - alpha0)/2 - beta/2 and
+    // t = tan((alpha - alpha0)/2) = (T0 - tau)/(1 + T0 tau), T0 = tan((pi - alpha0)/2).
+    const double tau = (c > -0.5) ? sn / (1.0 + c) : (1.0 - c) / sn;
+    const double t0 = cot_half_alpha0_[i];
+    const double t = (t0 - tau) / (1.0 + t0 * tau);
     energy += 0.5 * k_[i] * t * t;
     if (!grad.empty()) {
       const double de_dalpha = 0.5 * k_[i] * t * (1.0 + t * t);
       // Gradient of the dihedral angle (Bridson et al. 2003), in terms of alpha.
-      const V3 m0 = n0 / n0.squaredNorm(), m1 = n1 / n1.squaredNorm();
-      const V3 ehat = e / le;
+      const V3 m0 = iq0 * n0, m1 = iq1 * n1;
       const V3 ga = le * m0;
       const V3 gb = le * m1;
-      const V3 g0 = (pa - p1).dot(ehat) * m0 + (pb - p1).dot(ehat) * m1;
-      const V3 g1 = -(pa - p0).dot(ehat) * m0 - (pb - p0).dot(ehat) * m1;
+      const V3 g0 = ((pa - p1).dot(e) * il) * m0 + ((pb - p1).dot(e) * il) * m1;
+      const V3 g1 = -(ga + gb + g0);  // translation invariance: the four gradients sum to zero
       detail::add3(grad, h.a, de_dalpha * ga);
       detail::add3(grad, h.b, de_dalpha * gb);
       detail::add3(grad, h.v0, de_dalpha * g0);

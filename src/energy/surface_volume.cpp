@@ -29,8 +29,9 @@ double SurfaceVolume::evaluate(std::span<const double> x, std::span<double> grad
   return 0.5 * k_ * rel * rel;
 }
 
-// dE/dx ~ k_V/V_ref^2 * dV * dV/dx; at a 100% volume deviation and dV/dx ~ l0^2 (a vertex's share of
-// the area): k_V l0^2 / V_ref.
-double SurfaceVolume::characteristic_force() const { return k_ * l0_mean_ * l0_mean_ / v_ref_; }
+// A global penalty is meant to be stiff: its force at any sizeable deviation (k_V l0^2 / V_ref at
+// 100%) is not a force the converged membrane carries, and letting it set the tolerance stopped
+// FIRE on the uniformly shrunk sphere (a saddle). The local elastic terms set the force scale.
+double SurfaceVolume::characteristic_force() const { return 0.0; }
 
 }  // namespace erythro

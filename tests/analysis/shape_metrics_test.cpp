@@ -120,8 +120,9 @@ TEST(ShapeMetrics, EvansFungSurfaceMatchesPublishedAndFormula) {
   const double h = max_edge_length(m);
   ASSERT_LT(h, 0.25);
   // Mesh tolerance: the cut points lie on edges (chords); a chord of length h on a curve of
-  // curvature radius >= rho deviates by at most h^2 / (8 rho). The profile's tightest radius is
-  // at the rim, (C0 + C2 + C4)^2 / (4 R0) = 1.15 um; take rho = 0.5 um for margin.
+  // curvature radius >= rho deviates by at most h^2 / (8 rho). The profile's tightest meridian
+  // radius is 0.98 um (just outside the rim top, r = 3.03 um; 1.15 um at r = R0), its parallel
+  // radii are larger; take rho = 0.5 um for margin.
   const double tol = h * h / (8 * 0.5);
   const ShapeMetrics s = measure_shape(m);
   EXPECT_NEAR(s.diameter_um, 7.82, tol);
@@ -137,8 +138,8 @@ TEST(ShapeMetrics, EvansFungSurfaceMatchesPublishedAndFormula) {
   const double a_exact = profile_area_by_quadrature(ef), v_exact = profile_volume(ef);
   EXPECT_NEAR(a_exact, 134.09, 0.01);
   EXPECT_NEAR(v_exact, 94.09, 0.01);
-  EXPECT_NEAR(s.area_um2, a_exact, 0.003 * a_exact);
-  EXPECT_NEAR(s.volume_um3, v_exact, 0.003 * v_exact);
+  EXPECT_NEAR(s.area_um2, a_exact, 0.002 * a_exact);
+  EXPECT_NEAR(s.volume_um3, v_exact, 0.002 * v_exact);
   EXPECT_LT(s.area_um2, a_exact);  // inscribed
   EXPECT_NEAR(s.reduced_volume, 6 * std::sqrt(kPi) * v_exact / std::pow(a_exact, 1.5), 0.005);
   EXPECT_EQ(s.branch, "oblate-axisymmetric");
@@ -150,8 +151,8 @@ TEST(ShapeMetrics, EvansFungSurfaceMatchesPublishedAndFormula) {
   EXPECT_LT(s.gyration_eigenvalues[2], 0.5 * s.gyration_eigenvalues[1]);
 
   const ProfileDeviation own = compare_to_reference(s.section, ef);
-  EXPECT_LT(own.rms_um, 0.01);
-  EXPECT_LT(own.max_um, 0.02);
+  EXPECT_LT(own.rms_um, tol);  // tol < 0.01 um here
+  EXPECT_LT(own.max_um, tol);
   EXPECT_LE(own.rms_um, own.max_um);
   const ProfileDeviation other = compare_to_reference(s.section, ponder_fit());
   EXPECT_GT(other.rms_um, 0.1);
@@ -310,6 +311,17 @@ TEST(ShapeMetrics, SectionThroughVerticesOnThePlane) {
   ASSERT_EQ(loops[0].size(), 4u);
   EXPECT_NEAR(loops[0][0].x(), 1.0, 1e-9);  // starts at the largest x
   EXPECT_NEAR(signed_area(loops[0]), 2.0, 1e-9);
+  // Two disjoint octahedra (the second twice as large, shifted along x): two loops, the
+  // longest first, each counter-clockwise.
+  std::vector<Vector3d> v2 = v;
+  for (const auto& p : v) v2.push_back(2.0 * p + Vector3d(10, 0, 0));
+  auto tris2 = tris;
+  for (const auto& t : tris) tris2.push_back({t[0] + 6, t[1] + 6, t[2] + 6});
+  const auto two = section_at_y0(v2, tris2, 1e-10);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_NEAR(signed_area(two[0]), 8.0, 1e-9);
+  EXPECT_NEAR(signed_area(two[1]), 2.0, 1e-9);
+  EXPECT_NEAR(two[0][0].x(), 12.0, 1e-9);
   // And a vertical chord through a vertex and along a vertical segment.
   const std::vector<Vector2d> square = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
   const auto chords = vertical_chords(square, {0.0, 0.5, 1.0, 2.0});
@@ -358,6 +370,16 @@ TEST(ShapeMetrics, CompareToReferenceClosedForms) {
     ms += d * d / q;
   }
   EXPECT_NEAR(shifted.rms_um, std::sqrt(ms), 1e-4);
+  // The same curve sampled very unevenly (phi = 2 pi (u + 0.15 sin 2 pi u)): the arc-length
+  // weighting makes the result independent of the sampling.
+  std::vector<Vector2d> uneven;
+  for (int k = 0; k < 300; ++k) {
+    const double u = k / 300.0, phi = 2 * kPi * (u + 0.15 * std::sin(2 * kPi * u));
+    uneven.push_back(Vector2d(0.3, 0) + 2.0 * Vector2d(std::cos(phi), std::sin(phi)));
+  }
+  const ProfileDeviation uneven_dev = compare_to_reference(uneven, circle);
+  EXPECT_NEAR(uneven_dev.rms_um, std::sqrt(ms), 2e-4);
+  EXPECT_NEAR(uneven_dev.max_um, 0.3, 2e-4);
   EXPECT_THROW(compare_to_reference({{0, 0}, {1, 0}}, circle), InputError);
 }
 

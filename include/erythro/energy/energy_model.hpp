@@ -27,7 +27,8 @@ class EnergyModel {
   double evaluate(std::span<const double> x, std::span<double> grad,
                   std::span<double> per_term = {}) const;
 
-  // Largest characteristic force of the terms (pN): the force scale of relative tolerances.
+  // Largest characteristic force of the terms (pN): the force scale of relative tolerances
+  // (1 pN if no term sets one).
   double force_scale() const;
 
   // Largest per-particle force magnitude |dE/dx_i| (pN) of a gradient.

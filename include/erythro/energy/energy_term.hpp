@@ -21,7 +21,8 @@ class EnergyTerm {
   virtual double evaluate(std::span<const double> x, std::span<double> grad) const = 0;
 
   // A force magnitude (pN) characteristic of this term at the reference state, used to make
-  // convergence tolerances relative: e.g. k_L * l0 for springs, k_B / l0 for bending.
+  // convergence tolerances relative: e.g. k_L * l0 for springs, k_B / l0 for bending. Global
+  // penalties (volume, section area) return 0: they are stiff by design and do not set the scale.
   virtual double characteristic_force() const = 0;
 };
 

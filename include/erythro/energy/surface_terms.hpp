@@ -58,6 +58,7 @@ class SurfaceBending final : public EnergyTerm {
  private:
   std::shared_ptr<const SurfaceTopology> topo_;
   std::vector<double> k_, alpha0_;
+  std::vector<double> cot_half_alpha0_;  // tan((pi - alpha0)/2), precomputed
   double l0_mean_;
 };
 

@@ -1,0 +1,181 @@
+#include "erythro/minimize/minimizer.hpp"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "erythro/core/error.hpp"
+#include "erythro/energy/build_energy_model.hpp"
+#include "erythro/mesh/generators.hpp"
+
+namespace erythro {
+namespace {
+
+ModelParameters sphere_params(double reduction) {
+  ModelParameters p;
+  p.dim = 3;
+  p.n = 122;
+  p.radius_um = 3.0;
+  p.reduction = reduction;
+  p.k_stretch = 100;   // pN/um
+  p.k_bend = 50;       // pN*um
+  p.k_area = 100;      // pN/um^3
+  p.k_volume = 1000;   // pN*um
+  return p;
+}
+
+class AllMinimizers : public ::testing::TestWithParam<MinimizerKind> {};
+
+// R_V = 1 and a jittered sphere: the minimum is the reference sphere itself (zero energy), up to
+// a rigid motion.
+TEST_P(AllMinimizers, RelaxJitteredSphereToReference) {
+  Membrane m = make_sphere_with_count(122, 3.0);
+  const EnergyModel model = build_energy_model(m, sphere_params(1.0));
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  for (Eigen::Index i = 0; i < m.positions.size(); ++i) m.positions[i] += u(rng);
+  MinimizerOptions o;
+  o.force_tolerance = 1e-8;
+  const MinimizerSummary s = minimize(GetParam(), model, m.positions, o);
+  EXPECT_TRUE(s.converged()) << to_string(s.termination) << ": " << s.message;
+  EXPECT_LT(s.max_force, s.force_tolerance_abs);
+  EXPECT_LT(s.energy, 1e-9);
+  EXPECT_EQ(s.term_energy.size(), 4u);
+  EXPECT_GT(s.evaluations, 0);
+  EXPECT_GE(s.evaluations, s.iterations > 0 ? 1 : 0);
+  // Edge lengths back at their reference values.
+  for (const auto& [a, b] : m.surface->edges()) {
+    const double l = (m.positions.segment<3>(3 * a) - m.positions.segment<3>(3 * b)).norm();
+    const double l0 = (m.reference.segment<3>(3 * a) - m.reference.segment<3>(3 * b)).norm();
+    ASSERT_NEAR(l, l0, 1e-5);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Kinds, AllMinimizers,
+                         ::testing::Values(MinimizerKind::Fire, MinimizerKind::Lbfgs, MinimizerKind::Damped),
+                         [](const auto& param_info) { return to_string(param_info.param); });
+
+// An energy term that becomes NaN once any particle leaves a ball: the minimiser must report
+// divergence, not converge or throw.
+class NanOutside final : public EnergyTerm {
+ public:
+  std::string_view name() const override { return "nan_outside"; }
+  std::string_view symbol() const override { return "E_nan"; }
+  double evaluate(std::span<const double> x, std::span<double> grad) const override {
+    double e = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      e -= 10.0 * x[i] * x[i];  // pushes everything outward
+      if (!grad.empty()) grad[i] -= 20.0 * x[i];
+    }
+    for (double v : x)
+      if (std::abs(v) > 5.0) return std::nan("");
+    return e;
+  }
+  double characteristic_force() const override { return 1.0; }
+};
+
+TEST(Minimizer, NaNIsReportedAsDivergence) {
+  for (MinimizerKind kind : {MinimizerKind::Fire, MinimizerKind::Damped, MinimizerKind::Lbfgs}) {
+    EnergyModel model(3, 2);
+    model.add(std::make_unique<NanOutside>());
+    Eigen::VectorXd x(6);
+    x << 1, 0.5, 0.2, -1, 0.3, 0.1;
+    MinimizerOptions o;
+    const MinimizerSummary s = minimize(kind, model, x, o);
+    EXPECT_FALSE(s.converged()) << to_string(kind);
+    EXPECT_TRUE(s.termination == Termination::Diverged || s.termination == Termination::LineSearchFailed)
+        << to_string(kind) << " gave " << to_string(s.termination);
+  }
+}
+
+// Unbounded energy growth: a term whose energy rises while its "gradient" points the wrong way.
+class Runaway final : public EnergyTerm {
+ public:
+  std::string_view name() const override { return "runaway"; }
+  std::string_view symbol() const override { return "E_r"; }
+  double evaluate(std::span<const double> x, std::span<double> grad) const override {
+    double e = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      e += x[i] * x[i];
+      if (!grad.empty()) grad[i] -= 2.0 * x[i];  // deliberately inconsistent: drives energy up
+    }
+    return e;
+  }
+  double characteristic_force() const override { return 1e-3; }
+};
+
+TEST(Minimizer, RunawayEnergyIsReportedAsDivergence) {
+  EnergyModel model(3, 1);
+  model.add(std::make_unique<Runaway>());
+  Eigen::VectorXd x(3);
+  x << 1, 1, 1;
+  MinimizerOptions o;
+  o.max_displacement_um = 10;
+  const MinimizerSummary s = minimize(MinimizerKind::Fire, model, x, o);
+  EXPECT_EQ(s.termination, Termination::Diverged) << to_string(s.termination);
+}
+
+TEST(Minimizer, IterationLimitIsNotConvergence) {
+  Membrane m = make_sphere_with_count(122, 3.0);
+  const EnergyModel model = build_energy_model(m, sphere_params(0.7));
+  MinimizerOptions o;
+  o.max_iterations = 10;
+  const MinimizerSummary s = minimize(MinimizerKind::Fire, model, m.positions, o);
+  EXPECT_EQ(s.termination, Termination::MaxIterations);
+  EXPECT_FALSE(s.converged());
+}
+
+TEST(Minimizer, CallbackCanCancel) {
+  Membrane m = make_sphere_with_count(122, 3.0);
+  const EnergyModel model = build_energy_model(m, sphere_params(0.7));
+  MinimizerOptions o;
+  o.callback_every = 5;
+  int calls = 0;
+  o.callback = [&](const MinimizerProgress& p) {
+    EXPECT_EQ(p.x.size(), m.positions.size());
+    return ++calls < 3;
+  };
+  const MinimizerSummary s = minimize(MinimizerKind::Fire, model, m.positions, o);
+  EXPECT_EQ(s.termination, Termination::Cancelled);
+  EXPECT_EQ(calls, 3);
+}
+
+TEST(MinimizerOptions, RefusesBadValues) {
+  auto expect_field = [](auto mutate, const std::string& field) {
+    MinimizerOptions o;
+    mutate(o);
+    try {
+      o.validate();
+      ADD_FAILURE() << field << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field);
+    }
+  };
+  expect_field([](MinimizerOptions& o) { o.force_tolerance = 0; }, "force_tolerance");
+  expect_field([](MinimizerOptions& o) { o.force_tolerance = std::nan(""); }, "force_tolerance");
+  expect_field([](MinimizerOptions& o) { o.max_iterations = 0; }, "max_iterations");
+  expect_field([](MinimizerOptions& o) { o.damped_c = 1.0; }, "damped_c");
+  expect_field([](MinimizerOptions& o) { o.fire_f_dec = 1.5; }, "fire_f_dec");
+  expect_field([](MinimizerOptions& o) { o.max_displacement_um = -1; }, "max_displacement");
+  EXPECT_NO_THROW(MinimizerOptions{}.validate());
+  EXPECT_THROW(parse_minimizer("newton"), InputError);
+  EXPECT_EQ(parse_minimizer("lbfgs"), MinimizerKind::Lbfgs);
+}
+
+TEST(Minimizer, MaxCurvatureOfAQuadraticSpring) {
+  // Two particles joined by a spring k = 50 pN/um at rest: Hessian eigenvalue 2k along the bond.
+  ModelParameters p = sphere_params(1.0);
+  Membrane m = make_ring(3, 1.0);
+  p.dim = 2;
+  p.n = 3;
+  p.k_stretch = 50;
+  p.k_bend = 0;
+  p.k_area = 0;
+  const EnergyModel model = build_energy_model(m, p);
+  // Equilateral triangle of springs: eigenvalues 3k (x2) and 0 (rigid) -> max 3k.
+  EXPECT_NEAR(estimate_max_curvature(model, m.positions, 60), 150.0, 1.0);
+}
+
+}  // namespace
+}  // namespace erythro

@@ -1,0 +1,120 @@
+#include "erythro/scenario/rest.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "erythro/config/presets.hpp"
+#include "erythro/core/error.hpp"
+#include "erythro/io/csv_table.hpp"
+
+namespace erythro {
+namespace {
+
+RestOptions small_3d() {
+  RestOptions o;
+  o.preset = "T3.3";
+  o.params = find_preset("T3.3").params;
+  o.params.n = 122;
+  return o;
+}
+
+// A symmetric start without perturbation stops on the uniformly shrunk sphere (a saddle). With
+// the check on but no escape allowed, this is reported, not passed off as a resting shape.
+TEST(Rest, UnperturbedSphereStopsOnSaddleAndIsReported) {
+  RestOptions o = small_3d();
+  o.perturbation_um = 0;
+  o.saddle_retries = 0;
+  const RestResult r = run_rest(o);
+  EXPECT_FALSE(r.converged);
+  EXPECT_NE(r.stages.back().summary.message.find("saddle"), std::string::npos) << r.stages.back().summary.message;
+  EXPECT_EQ(r.metrics.branch, "spherical");
+}
+
+TEST(Rest, SaddleIsEscapedByReperturbing) {
+  RestOptions o = small_3d();
+  o.perturbation_um = 0;
+  o.saddle_retries = 3;
+  const RestResult r = run_rest(o);
+  EXPECT_TRUE(r.converged) << r.termination;
+  EXPECT_GE(r.saddle_escapes, 1);
+  EXPECT_NE(r.metrics.branch, "spherical");
+}
+
+TEST(Rest, DefaultStartAvoidsSaddleAndReachesTargetVolume) {
+  const RestOptions o = small_3d();
+  const RestResult r = run_rest(o);
+  ASSERT_TRUE(r.converged) << r.termination;
+  EXPECT_EQ(r.saddle_escapes, 0);
+  EXPECT_NE(r.metrics.branch, "spherical");
+  // V close to R_V times the initial polyhedron's volume (the penalty is soft: within 1%).
+  const double v_sphere_poly = r.metrics.volume_um3 / 0.6;
+  EXPECT_NEAR(v_sphere_poly, 4.0 / 3.0 * M_PI * std::pow(3.3, 3), 0.06 * 4.0 / 3.0 * M_PI * std::pow(3.3, 3));
+  EXPECT_LT(r.metrics.reduced_volume, 0.7);
+}
+
+TEST(Rest, RefinementMultipliesParticlesAndKeepsConverging) {
+  RestOptions o = small_3d();
+  o.refine = 1;
+  const RestResult r = run_rest(o);
+  ASSERT_EQ(r.stages.size(), 2u);
+  EXPECT_EQ(r.stages[0].n, 122);
+  EXPECT_EQ(r.stages[1].n, 482);
+  EXPECT_EQ(r.membrane.num_particles(), 482);
+  EXPECT_TRUE(r.converged) << r.termination;
+}
+
+TEST(Rest, TwoDimensionalRingReachesTargetArea) {
+  RestOptions o;
+  o.preset = "T3.2";
+  o.params = find_preset("T3.2").params;
+  const RestResult r = run_rest(o);
+  ASSERT_TRUE(r.converged) << r.termination;
+  // Section area within 1% of R_A times the initial 50-gon's area.
+  const double poly = 0.5 * 50 * 9.0 * std::sin(2 * M_PI / 50);
+  EXPECT_NEAR(r.metrics.section_area_um2, 0.48 * poly, 0.01 * 0.48 * poly);
+}
+
+TEST(Rest, OutputsAreWrittenWithUnitsInColumnNames) {
+  const RestOptions o = small_3d();
+  const RestResult r = run_rest(o);
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "erythro_rest_outputs";
+  std::filesystem::remove_all(dir);
+  write_rest_outputs(r, o, dir);
+  for (const char* f : {"summary.json", "profile.csv", "energy.csv", "shape.vtp", "shapes.pvd", "evans_fung.csv", "ponder.csv"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  std::ifstream in(dir / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* key : {"dim", "n", "preset", "minimizer", "converged", "termination", "iterations", "evaluations", "wall_s",
+                          "energy_J", "diameter_um", "thickness_max_um", "thickness_min_um", "area_um2", "volume_um3",
+                          "reduced_volume", "evans_fung", "ponder"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_TRUE(j["energy_J"].contains("total"));
+  EXPECT_TRUE(j["evans_fung"].contains("rms_um"));
+  EXPECT_EQ(j["n"], 122);
+  const CsvTable energy = read_csv(dir / "energy.csv");
+  EXPECT_EQ(energy.columns()[0], "iteration");
+  for (const auto& c : energy.columns()) {
+    if (c == "iteration" || c == "stage") continue;
+    EXPECT_TRUE(c.ends_with("_J") || c.ends_with("_pN")) << c;
+  }
+  EXPECT_GT(energy.num_rows(), 2u);
+}
+
+TEST(Rest, RefusesBadOptions) {
+  RestOptions o = small_3d();
+  o.refine = -1;
+  EXPECT_THROW(run_rest(o), InputError);
+  o = small_3d();
+  o.params.n = 500;
+  EXPECT_THROW(run_rest(o), InputError);
+  o = small_3d();
+  o.params.reduction = 1.5;
+  EXPECT_THROW(run_rest(o), InputError);
+}
+
+}  // namespace
+}  // namespace erythro
