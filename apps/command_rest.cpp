@@ -38,7 +38,7 @@ int run_rest_command(const RestArgs& a) {
   o.preset = preset.name;
   o.params = apply_overrides(preset.params, ov);
   o.refine = a.refine.value_or(cf.run.refine.value_or(0));
-  o.minimizer = parse_minimizer(!a.minimizer.empty() ? a.minimizer : cf.run.minimizer.value_or("fire"), "--minimizer");
+  o.minimizer = parse_minimizer(!a.minimizer.empty() ? a.minimizer : cf.run.minimizer.value_or("lbfgs"), "--minimizer");
   if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) o.minimizer_options.force_tolerance = *t;
   if (auto m = a.max_iterations ? a.max_iterations : cf.run.max_iterations) o.minimizer_options.max_iterations = *m;
   if (auto s = a.seed ? a.seed : cf.run.seed) o.seed = *s;
@@ -82,7 +82,7 @@ Runner add_rest_command(CLI::App& app) {
   sub->add_option("--case", args->case_file, "TOML case file (flags override it)");
   sub->add_option("--n", args->n, "particles of the first stage (3D: a geodesic count, e.g. 122, 482, 1922)");
   sub->add_option("--refine", args->refine, "adaptive refinements after the first stage (0-4)");
-  sub->add_option("--minimizer", args->minimizer, "fire (default), lbfgs, or damped (the thesis's damped dynamics)");
+  sub->add_option("--minimizer", args->minimizer, "lbfgs (default), fire, or damped (the thesis's damped dynamics)");
   sub->add_option("--force-tolerance", args->force_tolerance, "convergence: max particle force / force scale (default 1e-6)");
   sub->add_option("--max-iterations", args->max_iterations, "iteration limit per stage");
   sub->add_option("--seed", args->seed, "seed of the symmetry-breaking perturbation");

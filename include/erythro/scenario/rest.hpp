@@ -26,7 +26,7 @@ struct RestOptions {
   std::string preset;               // name, for the record
   ModelParameters params;           // params.n = particles of the first stage
   int refine = 0;                   // adaptive refinements after the first stage (Sec. 3.2.4)
-  MinimizerKind minimizer = MinimizerKind::Fire;
+  MinimizerKind minimizer = MinimizerKind::Lbfgs;
   MinimizerOptions minimizer_options;
   // Symmetry breaking: the initial circle/sphere gets seeded radial noise of this amplitude (um),
   // so that the minimiser does not stop on the uniformly shrunk circle/sphere (a saddle).

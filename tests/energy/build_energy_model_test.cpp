@@ -1,0 +1,94 @@
+#include "erythro/energy/build_energy_model.hpp"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "energy/test_shapes.hpp"
+#include "erythro/config/presets.hpp"
+#include "erythro/core/error.hpp"
+#include "erythro/energy/surface_terms.hpp"
+#include "erythro/mesh/generators.hpp"
+#include "support/gradient_check.hpp"
+
+namespace erythro {
+namespace {
+
+std::span<const double> cs(const Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
+
+// At the reference state with R = 1 every term vanishes (to round-off), for every preset.
+TEST(BuildEnergyModel, ZeroEnergyAtReferenceWhenReductionIsOne) {
+  for (const Preset& preset : builtin_presets()) {
+    ModelParameters p = preset.params;
+    p.reduction = 1.0;
+    if (p.dim == 3) p.n = 482;
+    const Membrane m = p.dim == 2 ? make_ring(p.n, p.radius_um) : make_sphere_with_count(p.n, p.radius_um);
+    const EnergyModel model = build_energy_model(m, p);
+    std::vector<double> per(model.num_terms());
+    Eigen::VectorXd g(m.positions.size());
+    model.evaluate(cs(m.positions), {g.data(), static_cast<std::size_t>(g.size())}, per);
+    for (std::size_t i = 0; i < per.size(); ++i) {
+      if (model.term(i).name() == "bending") continue;  // a sphere/circle is curved: bending > 0 at alpha0 = 180
+      EXPECT_LT(std::abs(per[i]), 1e-20 * std::max(1.0, p.k_volume + p.k_area)) << preset.name << " " << model.term(i).name();
+    }
+  }
+}
+
+// With alpha0 set to the reference's own internal angles, the bending term vanishes too, so the
+// whole energy and every force are zero at the reference (per-interaction alpha0 at work).
+TEST(BuildEnergyModel, PerInteractionSpontaneousAngleMakesReferenceStressFree) {
+  ModelParameters p = find_preset("T4.1-3D").params;
+  p.reduction = 1.0;
+  p.n = 482;
+  const Membrane m = make_sphere_with_count(482, 3.3);
+  InteractionFields f;
+  for (const Hinge& h : m.surface->hinges()) f.alpha0_rad.push_back(SurfaceBending::internal_angle(cs(m.positions), h));
+  const EnergyModel model = build_energy_model(m, p, f);
+  Eigen::VectorXd g(m.positions.size());
+  const double e = model.evaluate(cs(m.positions), {g.data(), static_cast<std::size_t>(g.size())});
+  EXPECT_LT(std::abs(e), 1e-12);
+  EXPECT_LT(model.max_particle_force({g.data(), static_cast<std::size_t>(g.size())}), 1e-6);
+  // A wrong-size field is refused.
+  f.alpha0_rad.pop_back();
+  EXPECT_THROW(build_energy_model(m, p, f), InputError);
+}
+
+// Stiffness multipliers per interaction: doubling every stretch factor doubles E_L.
+TEST(BuildEnergyModel, PerInteractionStiffnessFactors) {
+  ModelParameters p = find_preset("T3.3").params;
+  const Membrane m = testing_support::dimpled_sphere(482, 3.3, 0.02, 4);
+  InteractionFields f;
+  f.stretch_factor.assign(static_cast<std::size_t>(m.surface->num_edges()), 2.0);
+  const EnergyModel a = build_energy_model(m, p), b = build_energy_model(m, p, f);
+  EXPECT_NEAR(b.term(0).evaluate(cs(m.positions), {}), 2 * a.term(0).evaluate(cs(m.positions), {}), 1e-9 * a.term(0).evaluate(cs(m.positions), {}));
+}
+
+// The k/N switch multiplies the local coefficients only.
+TEST(BuildEnergyModel, CoefficientScalingAffectsLocalTermsOnly) {
+  ModelParameters p = find_preset("T3.2").params;
+  const Membrane m = testing_support::lobed_ring(50, 3.0, 0.01, 2);
+  ModelParameters q = p;
+  q.scaling = CoefficientScaling::MultiplyByN;
+  const EnergyModel a = build_energy_model(m, p), b = build_energy_model(m, q);
+  for (std::size_t i = 0; i < a.num_terms(); ++i) {
+    const double ea = a.term(i).evaluate(cs(m.positions), {}), eb = b.term(i).evaluate(cs(m.positions), {});
+    const double factor = a.term(i).name() == "area" ? 1.0 : 50.0;
+    EXPECT_NEAR(eb, factor * ea, 1e-9 * std::abs(factor * ea)) << a.term(i).name();
+  }
+}
+
+// The whole model's gradient (all terms together, preset coefficients) on a concave shape.
+TEST(BuildEnergyModel, ModelGradientMatchesFiniteDifferences) {
+  for (const char* name : {"T3.3", "T3.2"}) {
+    ModelParameters p = find_preset(name).params;
+    if (p.dim == 3) p.n = 122;
+    const Membrane m = p.dim == 3 ? testing_support::dimpled_sphere(122, 3.3, 0.03, 5) : testing_support::lobed_ring(50, 3.0, 0.02, 5);
+    const EnergyModel model = build_energy_model(m, p);
+    const auto r = testing_support::check_gradient(
+        [&](std::span<const double> x, std::span<double> g) { return model.evaluate(x, g); }, m.positions, 1e-7);
+    EXPECT_LT(r.relative(), 1e-5) << name << " abs " << r.max_abs_error << " of " << r.max_abs_grad;
+  }
+}
+
+}  // namespace
+}  // namespace erythro
