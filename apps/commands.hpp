@@ -20,5 +20,6 @@ Runner add_mesh_command(CLI::App& app);
 Runner add_energy_command(CLI::App& app);
 Runner add_presets_command(CLI::App& app);
 Runner add_measure_command(CLI::App& app);
+Runner add_compare_profiles_command(CLI::App& app);
 
 }  // namespace erythro::cli

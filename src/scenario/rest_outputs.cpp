@@ -8,6 +8,7 @@
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
 #include "erythro/io/mesh_io.hpp"
+#include "erythro/io/svg_plot.hpp"
 #include "erythro/mesh/generators.hpp"
 #include "erythro/scenario/rest.hpp"
 
@@ -138,6 +139,52 @@ void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::fi
       t.add_row(row);
     }
     t.write(dir / "energy.csv");
+  }
+  {
+    // Plots: cross-section against the references, and energy per term against iteration.
+    PlotSeries ours{"erythro", {}, {}, "#1f77b4"};
+    for (const auto& q : r.metrics.section) {
+      ours.x.push_back(q.x());
+      ours.y.push_back(q.y());
+    }
+    if (!ours.x.empty()) {
+      ours.x.push_back(ours.x.front());
+      ours.y.push_back(ours.y.front());
+    }
+    std::vector<PlotSeries> curves = {ours};
+    const char* colors[] = {"#d62728", "#2ca02c"};
+    int c = 0;
+    for (const DiscocyteProfile* ref : {&evans_fung_1972(), &ponder_fit()}) {
+      PlotSeries s{ref->name == "evans_fung" ? "Evans-Fung 1972" : "Ponder fit", {}, {}, colors[c++], true};
+      for (const auto& q : ref->outline(400)) {
+        s.x.push_back(q.x());
+        s.y.push_back(q.y());
+      }
+      s.x.push_back(s.x.front());
+      s.y.push_back(s.y.front());
+      curves.push_back(std::move(s));
+    }
+    const std::string title = fmt::format("{} {}D N={}: cross-section (EF rms {:.3f} um)", o.preset, dim,
+                                          r.membrane.num_particles(), r.evans_fung.rms_um);
+    write_file_atomic(dir / "profile.svg", render_line_plot_svg({title, "x (um)", "z (um)", false, true}, curves));
+    std::vector<PlotSeries> energy;
+    const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"};
+    for (std::size_t k = 0; k < r.term_symbols.size(); ++k) {
+      PlotSeries s{r.term_symbols[k], {}, {}, palette[k % 5]};
+      for (const EnergyRecord& e : r.energy_history) {
+        s.x.push_back(static_cast<double>(e.iteration));
+        s.y.push_back(units::to_joule(e.terms[k]));
+      }
+      energy.push_back(std::move(s));
+    }
+    PlotSeries total{"total", {}, {}, "#000000", true};
+    for (const EnergyRecord& e : r.energy_history) {
+      total.x.push_back(static_cast<double>(e.iteration));
+      total.y.push_back(units::to_joule(e.total));
+    }
+    energy.push_back(std::move(total));
+    write_file_atomic(dir / "energy.svg",
+                      render_line_plot_svg({o.preset + ": energy per term", "iteration", "energy (J)", true}, energy));
   }
   auto displacement_field = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& ref) {
     VtkField f{"displacement_um", 3, {}};

@@ -7,6 +7,7 @@
 
 #include "erythro/core/error.hpp"
 #include "erythro/energy/build_energy_model.hpp"
+#include "erythro/energy/surface_terms.hpp"
 #include "erythro/mesh/generators.hpp"
 
 namespace erythro {
@@ -27,11 +28,14 @@ ModelParameters sphere_params(double reduction) {
 
 class AllMinimizers : public ::testing::TestWithParam<MinimizerKind> {};
 
-// R_V = 1 and a jittered sphere: the minimum is the reference sphere itself (zero energy), up to
-// a rigid motion.
+// R_V = 1, alpha0 = the sphere's own dihedral angles, and a jittered start: the minimum is the
+// reference sphere itself (zero energy), up to a rigid motion.
 TEST_P(AllMinimizers, RelaxJitteredSphereToReference) {
   Membrane m = make_sphere_with_count(122, 3.0);
-  const EnergyModel model = build_energy_model(m, sphere_params(1.0));
+  InteractionFields stress_free;
+  for (const Hinge& h : m.surface->hinges())
+    stress_free.alpha0_rad.push_back(SurfaceBending::internal_angle({m.positions.data(), static_cast<std::size_t>(m.positions.size())}, h));
+  const EnergyModel model = build_energy_model(m, sphere_params(1.0), stress_free);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-0.05, 0.05);
   for (Eigen::Index i = 0; i < m.positions.size(); ++i) m.positions[i] += u(rng);

@@ -1,0 +1,25 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace erythro {
+
+// A minimal, dependency-free line plot as standalone SVG (for run outputs one can open in any
+// browser). Richer interactive reports are a separate module.
+struct PlotSeries {
+  std::string label;
+  std::vector<double> x, y;  // same length; non-finite points are skipped
+  std::string color = "#1f77b4";
+  bool dashed = false;
+};
+
+struct PlotSpec {
+  std::string title, x_label, y_label;  // labels should name units, e.g. "x (um)"
+  bool log_y = false;                   // log10 axis (non-positive values skipped)
+  bool equal_aspect = false;            // same scale on both axes (cross-sections)
+  int width = 720, height = 480;        // px
+};
+
+std::string render_line_plot_svg(const PlotSpec& spec, const std::vector<PlotSeries>& series);
+
+}  // namespace erythro

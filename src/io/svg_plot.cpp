@@ -1,0 +1,112 @@
+#include "erythro/io/svg_plot.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+namespace erythro {
+namespace {
+
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// "Nice" tick positions covering [lo, hi].
+std::vector<double> ticks(double lo, double hi) {
+  const double span = hi - lo;
+  const double raw = span / 6;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  double step = mag;
+  for (double f : {1.0, 2.0, 2.5, 5.0, 10.0})
+    if (f * mag >= raw) {
+      step = f * mag;
+      break;
+    }
+  std::vector<double> t;
+  for (double v = std::ceil(lo / step) * step; v <= hi + 1e-9 * span; v += step) t.push_back(std::abs(v) < 1e-12 * span ? 0.0 : v);
+  return t;
+}
+
+}  // namespace
+
+std::string render_line_plot_svg(const PlotSpec& spec, const std::vector<PlotSeries>& series) {
+  const double ml = 80, mr = 170, mt = 40, mb = 55;
+  const double pw = spec.width - ml - mr, ph = spec.height - mt - mb;
+  auto ty = [&](double y) { return spec.log_y ? std::log10(y) : y; };
+  double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+  for (const auto& s : series)
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (spec.log_y && s.y[i] <= 0)) continue;
+      x0 = std::min(x0, s.x[i]);
+      x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, ty(s.y[i]));
+      y1 = std::max(y1, ty(s.y[i]));
+    }
+  if (!std::isfinite(x0)) { x0 = 0; x1 = 1; y0 = 0; y1 = 1; }
+  if (x1 <= x0) x1 = x0 + 1;
+  if (y1 <= y0) y1 = y0 + 1;
+  const double padx = 0.04 * (x1 - x0), pady = 0.06 * (y1 - y0);
+  x0 -= padx; x1 += padx; y0 -= pady; y1 += pady;
+  double sx = pw / (x1 - x0), sy = ph / (y1 - y0);
+  if (spec.equal_aspect) {
+    const double s = std::min(sx, sy);
+    const double cx = 0.5 * (x0 + x1), cy = 0.5 * (y0 + y1);
+    sx = sy = s;
+    x0 = cx - 0.5 * pw / s; x1 = cx + 0.5 * pw / s;
+    y0 = cy - 0.5 * ph / s; y1 = cy + 0.5 * ph / s;
+  }
+  auto px = [&](double x) { return ml + (x - x0) * sx; };
+  auto py = [&](double y) { return mt + ph - (ty(y) - y0) * sy; };
+  auto pyt = [&](double t) { return mt + ph - (t - y0) * sy; };
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+      spec.width, spec.height, spec.width, spec.height);
+  svg += fmt::format("<text x=\"{}\" y=\"22\" font-size=\"15\" text-anchor=\"middle\">{}</text>\n", ml + pw / 2, escape(spec.title));
+  svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", ml, mt, pw, ph);
+  for (double t : ticks(x0, x1)) {
+    svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1}\" x2=\"{0:.2f}\" y2=\"{2}\" stroke=\"#ddd\"/>"
+                       "<text x=\"{0:.2f}\" y=\"{3}\" text-anchor=\"middle\">{4:g}</text>\n",
+                       px(t), mt, mt + ph, mt + ph + 16, t);
+  }
+  for (double t : ticks(y0, y1)) {
+    const std::string label = spec.log_y ? fmt::format("1e{:g}", t) : fmt::format("{:g}", t);
+    svg += fmt::format("<line x1=\"{1}\" y1=\"{0:.2f}\" x2=\"{2}\" y2=\"{0:.2f}\" stroke=\"#ddd\"/>"
+                       "<text x=\"{3}\" y=\"{4:.2f}\" text-anchor=\"end\">{5}</text>\n",
+                       pyt(t), ml, ml + pw, ml - 6, pyt(t) + 4, label);
+  }
+  svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", ml + pw / 2, spec.height - 12, escape(spec.x_label));
+  svg += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n", mt + ph / 2,
+                     escape(spec.y_label));
+  svg += fmt::format("<clipPath id=\"plot\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", ml, mt, pw, ph);
+  int legend = 0;
+  for (const auto& s : series) {
+    std::string pts;
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (spec.log_y && s.y[i] <= 0)) continue;
+      pts += fmt::format("{:.2f},{:.2f} ", px(s.x[i]), py(s.y[i]));
+    }
+    svg += fmt::format("<polyline clip-path=\"url(#plot)\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\"{} points=\"{}\"/>\n", s.color,
+                       s.dashed ? " stroke-dasharray=\"6,4\"" : "", pts);
+    const double ly = mt + 14 + 18 * legend++;
+    svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\"{4}/>"
+                       "<text x=\"{5}\" y=\"{6}\">{7}</text>\n",
+                       ml + pw + 10, ly, ml + pw + 34, s.color, s.dashed ? " stroke-dasharray=\"6,4\"" : "", ml + pw + 40, ly + 4,
+                       escape(s.label));
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+}  // namespace erythro
