@@ -140,6 +140,8 @@ if has grid; then
   run grid3_kL_x12_r1_lbfgs T3.3 "k_L = \"$(kv 1.8e-3 12) N/m\"" "" --refine 1 --minimizer lbfgs
   run grid3_kL_x12_r1 T3.3 "k_L = \"$(kv 1.8e-3 12) N/m\"" "" --refine 1
   run grid3_kB_x0.1_r1 T3.3 "k_B = \"$(kv 1.8e-14 0.1) J/rad\"" "" --refine 1
+  # the other 3D presets at N=482, placed on the same k_L r^2/k_B axis
+  for p in T6.1 T7.1-3D; do run "grid3_${p}_482" "$p" "n = 482" ""; done
   # 2D T3.2: the shape is an elastica fixed by perimeter and area; only the path depends on k_b
   run grid2_n400_r3 T3.2 "" "" --refine 3
   run grid2_n400_lbfgs T3.2 "n = 400" "" --minimizer lbfgs

@@ -7,7 +7,9 @@
 #include "energy/test_shapes.hpp"
 #include "erythro/config/presets.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/energy/ring_terms.hpp"
 #include "erythro/energy/surface_terms.hpp"
+#include "erythro/minimize/minimizer.hpp"
 #include "erythro/mesh/generators.hpp"
 #include "support/gradient_check.hpp"
 
@@ -87,6 +89,31 @@ TEST(BuildEnergyModel, ModelGradientMatchesFiniteDifferences) {
     const auto r = testing_support::check_gradient(
         [&](std::span<const double> x, std::span<double> g) { return model.evaluate(x, g); }, m.positions, 1e-7);
     EXPECT_LT(r.relative(), 1e-5) << name << " abs " << r.max_abs_error << " of " << r.max_abs_grad;
+  }
+}
+
+// alpha0 != 180 deg bends the right way: particles whose spontaneous angle is reflex (> 180 deg)
+// end up concave (alpha > pi) after minimisation, the others convex.
+TEST(BuildEnergyModel, SpontaneousAngleAbove180BendsConcave) {
+  const int n = 60;
+  ModelParameters p = find_preset("T7.1-2D").params;
+  p.n = n;
+  p.k_area = 0;  // free area: with a fixed perimeter and the circle's area only the circle is possible
+  Membrane m = make_ring(n, 3.0);
+  InteractionFields f;
+  f.alpha0_rad.assign(n, M_PI - 2 * M_PI / n * 1.6);  // convex everywhere, more curved than the circle
+  for (int i = 10; i < 14; ++i) f.alpha0_rad[i] = M_PI + 0.3;  // a concave region
+  const EnergyModel model = build_energy_model(m, p, f);
+  MinimizerOptions o;
+  const MinimizerSummary s = minimize(MinimizerKind::Lbfgs, model, m.positions, o);
+  ASSERT_TRUE(s.converged()) << s.message;
+  for (int i = 0; i < n; ++i) {
+    const double a = RingBending::internal_angle(cs(m.positions), i);
+    if (i >= 10 && i < 14) {
+      EXPECT_GT(a, M_PI) << "particle " << i;
+    } else if (i < 8 || i > 16) {
+      EXPECT_LT(a, M_PI) << "particle " << i;
+    }
   }
 }
 
