@@ -16,7 +16,7 @@ namespace erythro::cli {
 
 Runner add_compare_profiles_command(CLI::App& app) {
   struct Args {
-    std::vector<std::string> runs;
+    std::vector<std::string> runs, labels;
     std::string out = "profiles.svg", title = "Cross-sections";
   };
   auto a = std::make_shared<Args>();
@@ -24,8 +24,11 @@ Runner add_compare_profiles_command(CLI::App& app) {
   sub->add_option("runs", a->runs, "output directories of erythro rest")->required();
   sub->add_option("--out", a->out, "SVG file")->capture_default_str();
   sub->add_option("--title", a->title, "plot title");
+  sub->add_option("--labels", a->labels, "legend labels, one per run (default: preset, dim, N)")->delimiter(',');
   return [a] {
     const char* palette[] = {"#1f77b4", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#e377c2"};
+    if (!a->labels.empty() && a->labels.size() != a->runs.size())
+      throw InputError("--labels", std::to_string(a->labels.size()) + " labels", "one label per run (" + std::to_string(a->runs.size()) + ")");
     std::vector<PlotSeries> series;
     for (std::size_t i = 0; i < a->runs.size(); ++i) {
       const std::filesystem::path dir(a->runs[i]);
@@ -38,6 +41,7 @@ Runner add_compare_profiles_command(CLI::App& app) {
         const auto j = nlohmann::json::parse(in);
         label = fmt::format("{} {}D N={}", j.value("preset", "?"), j.value("dim", 0), j.value("n", 0));
       }
+      if (!a->labels.empty()) label = a->labels[i];
       PlotSeries s{label, {}, {}, palette[i % 6]};
       for (std::size_t r = 0; r < t.num_rows(); ++r) {
         s.x.push_back(t.row(r)[0]);

@@ -52,20 +52,19 @@ void BM_EnergyTerm(benchmark::State& state) {
 }
 BENCHMARK(BM_EnergyTerm)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
 
-// Sphere -> discocyte at N = 1922 (T4.1-3D coefficients, which are per-interaction values for
-// N = 1922), directly and via 482 -> 1922 refinement.
+// Sphere -> resting shape at N = 1922: directly, and via 482 -> 1922 refinement (the thesis's
+// path). Preset 0 = T3.3 (the discocyte), 1 = T4.1-3D (reaches a triaxial disc).
 void BM_SphereToDiscocyte(benchmark::State& state) {
   const auto kind = static_cast<MinimizerKind>(state.range(0));
   const bool via_refinement = state.range(1) != 0;
+  const char* preset = state.range(2) == 0 ? "T3.3" : "T4.1-3D";
   RestOptions o;
-  o.preset = "T4.1-3D";
-  o.params = find_preset("T4.1-3D").params;
+  o.preset = preset;
+  o.params = find_preset(preset).params;
   o.minimizer = kind;
   o.snapshot_every = 0;
-  if (via_refinement) {
-    o.params.n = 482;
-    o.refine = 1;
-  }
+  o.params.n = via_refinement ? 482 : 1922;
+  o.refine = via_refinement ? 1 : 0;
   long iterations = 0, evaluations = 0;
   bool converged = true;
   for (auto _ : state) {
@@ -77,14 +76,14 @@ void BM_SphereToDiscocyte(benchmark::State& state) {
   state.counters["iterations"] = static_cast<double>(iterations);
   state.counters["evaluations"] = static_cast<double>(evaluations);
   state.counters["converged"] = converged ? 1 : 0;
-  state.SetLabel(to_string(kind) + (via_refinement ? " 482->1922" : " 1922"));
+  state.SetLabel(std::string(preset) + " " + to_string(kind) + (via_refinement ? " 482->1922" : " 1922"));
 }
+constexpr int kFire = static_cast<int>(MinimizerKind::Fire), kLbfgs = static_cast<int>(MinimizerKind::Lbfgs),
+              kDamped = static_cast<int>(MinimizerKind::Damped);
 BENCHMARK(BM_SphereToDiscocyte)
-    ->Args({static_cast<int>(MinimizerKind::Fire), 0})
-    ->Args({static_cast<int>(MinimizerKind::Lbfgs), 0})
-    ->Args({static_cast<int>(MinimizerKind::Fire), 1})
-    ->Args({static_cast<int>(MinimizerKind::Lbfgs), 1})
-    ->Args({static_cast<int>(MinimizerKind::Damped), 0})
+    ->Args({kLbfgs, 0, 0})->Args({kFire, 0, 0})->Args({kDamped, 0, 0})
+    ->Args({kLbfgs, 1, 0})->Args({kFire, 1, 0})->Args({kDamped, 1, 0})
+    ->Args({kLbfgs, 1, 1})->Args({kFire, 1, 1})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

@@ -14,3 +14,7 @@ mkdir -p "$OUT"
   --out docs/figures/rest-ch3-2d-vs-3d.svg
 "$ERYTHRO" compare-profiles "$OUT/T4.1-2D" "$OUT/T4.1-3D-482-1922" --title "Resting shape, Table 4.1 presets: 2D (N=400) and 3D (482->1922)" \
   --out docs/figures/rest-t41-2d-vs-3d.svg
+"$ERYTHRO" rest --case docs/studies/t33-kL-x10.toml --quiet --out "$OUT/T3.3-kL-x10" > /dev/null
+"$ERYTHRO" compare-profiles "$OUT/T3.3-482-1922" "$OUT/T3.3-kL-x10" --title "3D T3.3 as printed vs k_L x10 (482->1922)" \
+  --labels "T3.3 as printed,T3.3 with k_L x10" \
+  --out docs/figures/rest-t33-vs-kL-x10.svg
