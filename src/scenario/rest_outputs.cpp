@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "erythro/analysis/shape_metrics_json.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
@@ -38,8 +39,6 @@ ordered_json coefficients_json(const ModelParameters& p) {
   return c;
 }
 
-ordered_json deviation_json(const ProfileDeviation& d) { return {{"rms_um", d.rms_um}, {"max_um", d.max_um}}; }
-
 }  // namespace
 
 std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
@@ -70,26 +69,7 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   j["energy_terms"] = sym;
   j["max_force_pN"] = last.max_force;
   j["force_tolerance_pN"] = last.force_tolerance_abs;
-  j["diameter_um"] = mt.diameter_um;
-  if (o.params.dim == 3) j["diameter_minor_um"] = mt.diameter_minor_um;
-  j["thickness_max_um"] = mt.thickness_max_um;
-  j["thickness_min_um"] = mt.thickness_min_um;
-  if (o.params.dim == 3) {
-    j["area_um2"] = mt.area_um2;
-    j["volume_um3"] = mt.volume_um3;
-  } else {
-    j["perimeter_um"] = mt.perimeter_um;
-    j["section_area_um2"] = mt.section_area_um2;
-  }
-  j["reduced_volume"] = mt.reduced_volume;
-  j["branch"] = mt.branch;
-  j["concavity"] = mt.concavity;
-  j["gyration_eigenvalues_um2"] = {mt.gyration_eigenvalues[0], mt.gyration_eigenvalues[1], mt.gyration_eigenvalues[2]};
-  j["evans_fung"] = deviation_json(r.evans_fung);
-  j["ponder"] = deviation_json(r.ponder);
-  j["profile_alignment"] =
-      "centroid at the origin, axis of least gyration vertical, no scaling; rms over closest-point "
-      "distances both ways, max = Hausdorff distance";
+  add_shape_metrics_json(j, mt, r.evans_fung, r.ponder);
   j["saddle_escapes"] = r.saddle_escapes;
   ordered_json stages = ordered_json::array();
   for (const RestStage& s : r.stages) {

@@ -16,7 +16,7 @@
 namespace erythro {
 namespace {
 
-std::span<const double> cs(const Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
+using testing_support::cs;
 
 // At the reference state with R = 1 every term vanishes (to round-off), for every preset.
 TEST(BuildEnergyModel, ZeroEnergyAtReferenceWhenReductionIsOne) {

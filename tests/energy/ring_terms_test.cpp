@@ -15,23 +15,10 @@ using testing_support::check_gradient;
 using testing_support::lobed_ring;
 using testing_support::rigid_balance;
 
-std::span<const double> cs(const Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
-std::span<double> ms(Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
-
-auto as_fn(const EnergyTerm& t) {
-  return [&t](std::span<const double> x, std::span<double> g) {
-    std::fill(g.begin(), g.end(), 0.0);
-    return t.evaluate(x, g);
-  };
-}
-
-std::vector<double> random_values(int n, double lo, double hi, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(lo, hi);
-  std::vector<double> v(n);
-  for (double& x : v) x = u(rng);
-  return v;
-}
+using testing_support::as_fn;
+using testing_support::cs;
+using testing_support::ms;
+using testing_support::random_values;
 
 TEST(RingTerms, LobedRingHasConvexAndConcaveAngles) {
   const Membrane m = lobed_ring(64, 3.0, 0.01, 1);

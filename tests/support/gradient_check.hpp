@@ -6,9 +6,33 @@
 #include <span>
 #include <vector>
 
+#include <random>
+
 #include <Eigen/Dense>
 
+#include "erythro/energy/energy_term.hpp"
+
 namespace erythro::testing_support {
+
+inline std::span<const double> cs(const Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
+inline std::span<double> ms(Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
+
+// A term as the energy(x, grad) function check_gradient expects (grad overwritten, not added).
+inline auto as_fn(const EnergyTerm& t) {
+  return [&t](std::span<const double> x, std::span<double> g) {
+    std::fill(g.begin(), g.end(), 0.0);
+    return t.evaluate(x, g);
+  };
+}
+
+// n uniform values in [lo, hi) from a seeded generator (per-interaction coefficients in tests).
+inline std::vector<double> random_values(int n, double lo, double hi, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(lo, hi);
+  std::vector<double> v(static_cast<std::size_t>(n));
+  for (double& x : v) x = u(rng);
+  return v;
+}
 
 struct GradientCheckResult {
   double max_abs_error = 0;   // max_i |g_fd - g_analytic|

@@ -88,7 +88,7 @@ struct MinimizerSummary {
   MinimizerKind kind = MinimizerKind::Fire;
   Termination termination = Termination::MaxIterations;
   std::string message;
-  long iterations = 0;
+  long iterations = 0;  // steps; for L-BFGS every evaluation (line-search trials included) counts
   long evaluations = 0;
   double energy = 0;                   // pN*um
   std::vector<double> term_energy;     // pN*um, per EnergyModel term
