@@ -15,12 +15,10 @@ MinimizerSummary run_damped(const EnergyModel& model, Eigen::VectorXd& x, const 
   Eigen::VectorXd g(n), v = Eigen::VectorXd::Zero(n), step(n);
   const double lambda = estimate_max_curvature(model, x) / o.damped_mass;
   const double dt_stable = lambda > 0 ? 1.9 / std::sqrt(lambda) : 1e300;
-  double dt = o.damped_dt0 > 0 ? o.damped_dt0 : (lambda > 0 ? 0.1 / std::sqrt(lambda) : 1e-3);
+  double dt = o.damped_dt0 > 0 ? o.damped_dt0 : initial_time_step(lambda);
   const double dt_max = std::min(o.damped_dt_max_factor * dt, dt_stable);
-  double energy = mon.evaluate(cspan(x), mspan(g));
-  mon.set_start_energy(energy);
-  double fmax = mon.max_force(cspan(g));
-  if (auto t = mon.check(0, energy, fmax, cspan(x))) return mon.finish(*t, 0, x);
+  double energy = 0, fmax = 0;
+  if (auto t = mon.start(x, g, energy, fmax)) return mon.finish(*t, 0, x);
   for (long it = 1;; ++it) {
     v = o.damped_c * v - (dt / o.damped_mass) * g;
     step.noalias() = dt * v;

@@ -12,18 +12,12 @@ MinimizerSummary run_fire(const EnergyModel& model, Eigen::VectorXd& x, const Mi
   const Eigen::Index n = x.size();
   const int dim = model.dim();
   Eigen::VectorXd g(n), v = Eigen::VectorXd::Zero(n), step(n);
-  double dt0 = o.fire_dt0;
-  if (dt0 <= 0) {
-    const double lambda = estimate_max_curvature(model, x);
-    dt0 = lambda > 0 ? 0.1 / std::sqrt(lambda) : 1e-3;
-  }
+  const double dt0 = o.fire_dt0 > 0 ? o.fire_dt0 : initial_time_step(estimate_max_curvature(model, x));
   const double dt_max = o.fire_dt_max_factor * dt0, dt_min = o.fire_dt_min_factor * dt0;
   double dt = dt0, alpha = o.fire_alpha0;
   int n_positive = 0;
-  double energy = mon.evaluate(cspan(x), mspan(g));
-  mon.set_start_energy(energy);
-  double fmax = mon.max_force(cspan(g));
-  if (auto t = mon.check(0, energy, fmax, cspan(x))) return mon.finish(*t, 0, x);
+  double energy = 0, fmax = 0;
+  if (auto t = mon.start(x, g, energy, fmax)) return mon.finish(*t, 0, x);
   for (long it = 1;; ++it) {
     // Force F = -g.
     const double power = -g.dot(v);

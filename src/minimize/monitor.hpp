@@ -31,6 +31,15 @@ class Monitor {
 
   void set_start_energy(double e) { ceiling_ = options_.divergence_factor * std::max(std::abs(e), energy_ceiling_base_); }
 
+  // Evaluates the starting point (energy, gradient g, max force) and sets the divergence ceiling;
+  // returns a termination if the start is already final (converged, or not finite).
+  std::optional<Termination> start(const Eigen::VectorXd& x, Eigen::VectorXd& g, double& energy, double& fmax) {
+    energy = evaluate({x.data(), static_cast<std::size_t>(x.size())}, {g.data(), static_cast<std::size_t>(g.size())});
+    set_start_energy(energy);
+    fmax = max_force({g.data(), static_cast<std::size_t>(g.size())});
+    return check(0, energy, fmax, {x.data(), static_cast<std::size_t>(x.size())});
+  }
+
   // After each iteration. Returns a termination reason, or nullopt to go on.
   std::optional<Termination> check(long iteration, double energy, double fmax, std::span<const double> x) {
     summary_.iterations = iteration;
@@ -95,6 +104,9 @@ class Monitor {
 
 inline std::span<const double> cspan(const Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
 inline std::span<double> mspan(Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
+
+// Default initial time step (unit mass) from the largest Hessian eigenvalue: 0.1 / sqrt(lambda).
+inline double initial_time_step(double lambda_max) { return lambda_max > 0 ? 0.1 / std::sqrt(lambda_max) : 1e-3; }
 
 // Largest per-particle displacement of a step vector.
 inline double max_particle_norm(int dim, const Eigen::VectorXd& d) {
