@@ -21,5 +21,7 @@ Runner add_energy_command(CLI::App& app);
 Runner add_presets_command(CLI::App& app);
 Runner add_measure_command(CLI::App& app);
 Runner add_compare_profiles_command(CLI::App& app);
+Runner add_indent_command(CLI::App& app);
+Runner add_hertz_fit_command(CLI::App& app);
 
 }  // namespace erythro::cli

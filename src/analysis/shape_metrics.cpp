@@ -208,6 +208,10 @@ ShapeMetrics measure_3d(const Membrane& m) {
     size = std::max(size, q[i].cwiseAbs().maxCoeff());
   }
   out.diameter_minor_um = ymax - ymin;
+  out.frame_origin = o + centroid;
+  out.frame_rotation.row(0) = ex.transpose();
+  out.frame_rotation.row(1) = ey.transpose();
+  out.frame_rotation.row(2) = ez.transpose();
 
   auto loops = section_at_y0(q, tris, kPlaneEpsRel * size);
   if (loops.empty() || loops.front().size() < 3)
@@ -293,6 +297,10 @@ ShapeMetrics measure_2d(const Membrane& m) {
     zmax = std::max(zmax, out.section.back().y());
   }
   out.section_loops = 1;
+  out.frame_origin = Vector3d(o.x() + centroid.x(), o.y() + centroid.y(), 0.0);
+  out.frame_rotation.setIdentity();
+  out.frame_rotation.block<1, 2>(0, 0) = ex.transpose();
+  out.frame_rotation.block<1, 2>(1, 0) = ez.transpose();
   measure_section(out.section, out);
   out.branch = (zmax - zmin) < kOblate2DExtentRatio * out.diameter_um ? "oblate" : "circular";
   return out;
@@ -327,6 +335,19 @@ void sample_closed(const std::vector<Vector2d>& c, int pieces, std::vector<Vecto
 ShapeMetrics measure_shape(const Membrane& membrane) {
   validate(membrane);
   return membrane.dim == 3 ? measure_3d(membrane) : measure_2d(membrane);
+}
+
+Membrane to_principal_frame(const Membrane& membrane, const ShapeMetrics& metrics) {
+  Membrane out = membrane;
+  const int d = membrane.dim;
+  const Eigen::MatrixXd rot = metrics.frame_rotation.topLeftCorner(d, d);
+  const Eigen::VectorXd origin = metrics.frame_origin.head(d);
+  for (int i = 0; i < membrane.num_particles(); ++i) {
+    out.positions.segment(d * i, d) = rot * (membrane.positions.segment(d * i, d) - origin);
+    if (membrane.reference.size() == membrane.positions.size())
+      out.reference.segment(d * i, d) = rot * membrane.reference.segment(d * i, d);
+  }
+  return out;
 }
 
 ProfileDeviation compare_to_reference(const std::vector<Eigen::Vector2d>& section,

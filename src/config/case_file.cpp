@@ -1,5 +1,7 @@
 #include "erythro/config/case_file.hpp"
 
+#include <cstdlib>
+#include <utility>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -178,6 +180,68 @@ CaseFile load_case_file(const std::filesystem::path& path) {
   text << in.rdbuf();
   if (in.bad()) throw Error(fmt::format("cannot read case file {}", path.string()));
   return parse_case_toml(text.str(), path.string());
+}
+
+namespace {
+
+std::string trimmed(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string_view::npos) return {};
+  const auto e = s.find_last_not_of(" \t");
+  return std::string(s.substr(b, e - b + 1));
+}
+
+// Splits "KEY=VALUE"; throws InputError(field, text, allowed) without '='.
+std::pair<std::string, std::string> split_assignment(std::string_view text, const std::string& field,
+                                                     const std::string& allowed) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos) throw InputError(field, std::string(text), allowed);
+  return {trimmed(text.substr(0, eq)), trimmed(text.substr(eq + 1))};
+}
+
+}  // namespace
+
+void parse_model_setting(std::string_view assignment, int dim, ModelOverrides& out) {
+  const std::string keys = config_detail::join(config_detail::model_keys(dim));
+  const auto [key, value] =
+      split_assignment(assignment, "--set", "KEY=VALUE with a [model] key and its unit, e.g. k_B=5.3e-15J/rad; keys: " + keys);
+  TomlNode node;
+  node.key = key;
+  node.text = value;
+  char* end = nullptr;
+  const double number = std::strtod(value.c_str(), &end);
+  if (!value.empty() && end == value.c_str() + value.size()) {
+    node.number = number;
+    const bool integral = value.find_first_of(".eE") == std::string::npos;
+    node.type = integral ? TomlNode::Type::Integer : TomlNode::Type::Float;
+    if (integral) node.integer = std::strtoll(value.c_str(), nullptr, 10);
+  } else {
+    node.type = TomlNode::Type::String;
+  }
+  const std::string field = "--set " + key;
+  switch (config_detail::read_model_key(node, dim, field, out)) {
+    case ModelKeyStatus::Stored: return;
+    case ModelKeyStatus::OtherDimension:
+      throw InputError(field, value, fmt::format("a key of {}D models; this model is {}D, its keys: {}", dim == 2 ? 3 : 2, dim, keys));
+    case ModelKeyStatus::Unknown: throw InputError(field, value, "a [model] key; allowed: " + keys);
+  }
+}
+
+void scale_coefficient(ModelParameters& params, std::string_view assignment) {
+  const std::string keys = params.dim == 2 ? "k_l, k_b, k_a" : "k_L, k_B, k_A, k_V";
+  const auto [key, value] = split_assignment(assignment, "--scale", "KEY=FACTOR, e.g. k_B=0.1; keys: " + keys);
+  char* end = nullptr;
+  const double factor = std::strtod(value.c_str(), &end);
+  if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(factor) || !(factor > 0))
+    throw InputError("--scale " + key, value, "a finite factor > 0");
+  double* slot = nullptr;
+  if (key == (params.dim == 2 ? "k_l" : "k_L")) slot = &params.k_stretch;
+  else if (key == (params.dim == 2 ? "k_b" : "k_B")) slot = &params.k_bend;
+  else if (key == (params.dim == 2 ? "k_a" : "k_A")) slot = &params.k_area;
+  else if (params.dim == 3 && key == "k_V") slot = &params.k_volume;
+  if (slot == nullptr) throw InputError("--scale " + key, value, fmt::format("a {}D stiffness key: {}", params.dim, keys));
+  *slot *= factor;
+  params.validate();
 }
 
 ModelParameters apply_overrides(ModelParameters base, const ModelOverrides& overrides) {

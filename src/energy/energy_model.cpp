@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
+
+#include "erythro/core/error.hpp"
 
 namespace erythro {
 
@@ -14,7 +17,25 @@ double EnergyModel::evaluate(std::span<const double> x, std::span<double> grad,
     if (!per_term.empty()) per_term[i] = e;
     total += e;
   }
+  if (!grad.empty() && !fixed_.empty()) {
+    for (int i = 0; i < num_particles_; ++i)
+      if (fixed_[static_cast<std::size_t>(i)] != 0)
+        for (int d = 0; d < dim_; ++d) grad[static_cast<std::size_t>(dim_ * i + d)] = 0.0;
+  }
   return total;
+}
+
+void EnergyModel::set_fixed(std::vector<unsigned char> fixed) {
+  if (!fixed.empty() && fixed.size() != static_cast<std::size_t>(num_particles_))
+    throw Error("EnergyModel::set_fixed: mask has " + std::to_string(fixed.size()) + " entries for " +
+                std::to_string(num_particles_) + " particles");
+  fixed_ = std::move(fixed);
+}
+
+int EnergyModel::num_fixed() const {
+  int n = 0;
+  for (unsigned char f : fixed_) n += f != 0 ? 1 : 0;
+  return n;
 }
 
 double EnergyModel::force_scale() const {

@@ -9,6 +9,7 @@
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
 #include "erythro/io/mesh_io.hpp"
+#include "erythro/io/run_json.hpp"
 #include "erythro/io/svg_plot.hpp"
 #include "erythro/mesh/generators.hpp"
 #include "erythro/scenario/rest.hpp"
@@ -17,27 +18,6 @@ namespace erythro {
 namespace {
 
 using nlohmann::ordered_json;
-
-ordered_json coefficients_json(const ModelParameters& p) {
-  ordered_json c;
-  c["radius_um"] = p.radius_um;
-  if (p.dim == 2) {
-    c["R_A"] = p.reduction;
-    c["k_l_N_per_m"] = p.k_stretch / (units::N / units::m);
-    c["k_b_J_per_rad"] = p.k_bend / units::J;
-    c["k_a_J"] = p.k_area / units::J;
-  } else {
-    c["R_V"] = p.reduction;
-    c["k_L_N_per_m"] = p.k_stretch / (units::N / units::m);
-    c["k_B_J_per_rad"] = p.k_bend / units::J;
-    c["k_A_J_per_m4"] = p.k_area / (units::J / std::pow(units::m, 4));
-    c["k_V_J"] = p.k_volume / units::J;
-  }
-  c["alpha0_deg"] = p.alpha0_deg;
-  c["scaling"] = to_string(p.scaling);
-  c["local_factor"] = p.local_factor();
-  return c;
-}
 
 }  // namespace
 
@@ -75,19 +55,12 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   for (const RestStage& s : r.stages) {
     ordered_json sj;
     sj["n"] = s.n;
-    sj["termination"] = to_string(s.summary.termination);
-    sj["message"] = s.summary.message;
-    sj["iterations"] = s.summary.iterations;
-    sj["evaluations"] = s.summary.evaluations;
-    sj["energy_J"] = units::to_joule(s.summary.energy);
-    sj["max_force_pN"] = s.summary.max_force;
-    sj["force_tolerance_pN"] = s.summary.force_tolerance_abs;
-    sj["wall_s"] = s.summary.wall_s;
+    sj.update(minimizer_summary_json(s.summary));
     sj["saddle_escapes"] = s.saddle_escapes;
     stages.push_back(sj);
   }
   j["stages"] = stages;
-  j["model"] = coefficients_json(o.params);
+  j["model"] = model_parameters_json(o.params);
   j["perturbation_um"] = o.perturbation_um;
   j["seed"] = o.seed;
   j["force_tolerance_relative"] = o.minimizer_options.force_tolerance;

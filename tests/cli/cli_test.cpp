@@ -99,3 +99,70 @@ TEST(Cli, NonConvergenceGivesNonZeroExit) {
 }
 
 }  // namespace
+
+// ---- indent and hertz-fit ----
+
+TEST(Cli, IndentRefusesBadInput) {
+  const std::string out = " --quiet --out " + temp("indent-bad").string();
+  expect_refused("indent --preset T4.1-2D --n 100 --depth-max 5um" + out, "substrate");            // probe below the substrate
+  expect_refused("indent --preset T4.1-2D --n 100 --depths 0nm 50nm 20nm" + out, "strictly increasing");
+  expect_refused("indent --preset T4.1-3D --n 122 --contact-diameter 20um" + out, "contact diameter");
+  expect_refused("indent --preset T4.1-2D --probe needle" + out, "--probe");
+  expect_refused("indent --preset T4.1-2D --tip-radius 10nm" + out, "--tip-radius");
+  expect_refused("indent --preset T4.1-2D --half-angle 95deg --probe cone" + out, "half-angle");
+  expect_refused("indent --preset T4.1-2D --depth-step 0nm" + out, "--depth-step");
+  expect_refused("indent --preset T4.1-2D --set k_B=1e-15J/rad" + out, "--set k_B");  // a 3D key on a 2D preset
+}
+
+TEST(Cli, IndentWritesCurveAndSummary2D) {
+  const auto out = temp("indent-2d");
+  const RunResult r = run_cli("indent --preset T4.1-2D --n 100 --depth-max 100nm --depth-step 25nm --quiet --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(out / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* key : {"height_um", "contact_diameter_um", "upper_surface", "force_100nm_nN", "force_200nm_nN", "hertz", "slip"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_GT(j["force_100nm_nN"].get<double>(), 0.0);
+  EXPECT_TRUE(j["force_200nm_nN"].is_null());  // not in this depth list
+  EXPECT_GT(j["hertz"]["dimitriadis"]["E_kPa"].get<double>(), 0.0);
+  EXPECT_TRUE(std::filesystem::exists(out / "curve.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "shapes.pvd"));
+  EXPECT_TRUE(std::filesystem::exists(out / "force_depth.svg"));
+  // The curve it wrote fits back to the same E with hertz-fit.
+  const RunResult f = run_cli("hertz-fit " + (out / "curve.csv").string() + " --model dimitriadis --radius 2.5um --height " +
+                              std::to_string(j["height_um"].get<double>()) + "um");
+  ASSERT_EQ(f.exit_code, 0) << f.output;
+  const auto p = f.output.find("{");
+  const auto fj = nlohmann::json::parse(f.output.substr(p));
+  const double e = j["hertz"]["dimitriadis"]["E_kPa"].get<double>();  // same up to the height printed to 6 digits
+  EXPECT_NEAR(fj["hertz"]["dimitriadis"]["E_kPa"].get<double>(), e, 1e-5 * e);
+}
+
+void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p);
+  out << text;
+}
+
+// The reference curve of Eq. 4.1 (E 7.57 kPa, R 2.5 um, h 2.1 um) at 0, 100, 200 nm, values
+// computed by hand (see tests/analysis/hertz_test.cpp): 0, 0.910545, 2.964407 nN; the fit gives
+// back 7.57 kPa.
+TEST(Cli, HertzFitRecoversTheReferenceModulus) {
+  const auto f = temp("ref.csv");
+  write_text(f, "depth_nm,force_nN\n0,0\n100,0.910545\n200,2.964407\n");
+  const RunResult r = run_cli("hertz-fit " + f.string() + " --model dimitriadis --radius 2.5um --height 2.1um");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output.substr(r.output.find("{")));
+  EXPECT_NEAR(j["hertz"]["dimitriadis"]["E_kPa"].get<double>(), 7.57, 1e-4);
+}
+
+TEST(Cli, HertzFitRefusesBadCurves) {
+  const auto missing = temp("missing.csv"), nan = temp("nan.csv"), back = temp("back.csv");
+  write_text(missing, "depth_nm,energy_J\n0,0\n100,1\n");
+  write_text(nan, "depth_nm,force_nN\n0,0\nnan,1\n200,2\n");
+  write_text(back, "depth_nm,force_nN\n0,0\n200,1\n100,2\n");
+  expect_refused("hertz-fit " + missing.string() + " --radius 2.5um", "force column");
+  expect_refused("hertz-fit " + nan.string() + " --radius 2.5um", "depth");
+  expect_refused("hertz-fit " + back.string() + " --radius 2.5um", "strictly increasing");
+  expect_refused("hertz-fit " + back.string(), "--radius");
+  expect_refused("hertz-fit " + back.string() + " --model sneddon --radius 1um", "--model");
+}

@@ -57,9 +57,18 @@ struct ShapeMetrics {
   // 2D: the ring itself; 3D: the intersection with the x-z principal plane.
   std::vector<Eigen::Vector2d> section;
   int section_loops = 0;         // 3D: closed loops in the y = 0 cut (section = the longest); 2D: 1
+  // The principal frame in lab coordinates: a lab point p maps to frame_rotation * (p - frame_origin).
+  // Rows of frame_rotation are the frame's x, y, z axes (2D: x, z in the upper-left 2x2 block).
+  Eigen::Vector3d frame_origin{0, 0, 0};
+  Eigen::Matrix3d frame_rotation = Eigen::Matrix3d::Identity();
 };
 
 ShapeMetrics measure_shape(const Membrane& membrane);
+
+// The membrane's positions (and its reference, rotated the same way) expressed in the principal
+// frame of `metrics` (measured on that membrane): centroid at the origin, the symmetry axis along
+// the last coordinate. Rigid motion only: every energy term is unchanged.
+Membrane to_principal_frame(const Membrane& membrane, const ShapeMetrics& metrics);
 
 // Deviation of a cross-section (points in the principal frame) from a reference profile.
 // Alignment: both centred (ours at the centroid, theirs at r = z = 0), symmetry axes

@@ -51,6 +51,16 @@ struct CaseFile {
 CaseFile parse_case_toml(std::string_view text, std::string_view source_name);
 CaseFile load_case_file(const std::filesystem::path& path);
 
+// One command-line model setting "KEY=VALUE" with the case file's [model] keys and units, e.g.
+// "k_B=5.3e-15 J/rad", "n=1922", "R_V=0.6", stored into out. Throws InputError naming
+// "--set KEY" for an unknown key, a key of the other dimension, or a bad value.
+void parse_model_setting(std::string_view assignment, int dim, ModelOverrides& out);
+
+// Multiplies one coefficient of params by a factor: "KEY=FACTOR" with KEY one of the stiffness
+// keys of params' dimension (2D k_l, k_b, k_a; 3D k_L, k_B, k_A, k_V), FACTOR a finite number > 0.
+// Used by the parametric studies (thesis Fig. 4.9, 4.10: each coefficient 0.1x-10x).
+void scale_coefficient(ModelParameters& params, std::string_view assignment);
+
 // base with the overrides applied, then validate()d.
 ModelParameters apply_overrides(ModelParameters base, const ModelOverrides& overrides);
 

@@ -22,10 +22,18 @@ class EnergyModel {
   std::size_t num_terms() const { return terms_.size(); }
   const EnergyTerm& term(std::size_t i) const { return *terms_[i]; }
 
-  // Total energy. If grad is non-empty it is overwritten with dE/dx. If per_term is non-empty
+  // Total energy. If grad is non-empty it is overwritten with dE/dx (zero on fixed particles). If per_term is non-empty
   // (size num_terms()) it receives each term's energy.
   double evaluate(std::span<const double> x, std::span<double> grad,
                   std::span<double> per_term = {}) const;
+
+  // Boundary conditions: particles held fixed (fixed[i] != 0), e.g. adhered to a substrate. After
+  // all terms are evaluated their gradient entries are set to zero, so every minimiser leaves
+  // them where they are and the force test ignores the (reaction) forces on them. Size N, or
+  // empty for none (the default). Throws erythro::Error on a size mismatch.
+  void set_fixed(std::vector<unsigned char> fixed);
+  const std::vector<unsigned char>& fixed() const { return fixed_; }
+  int num_fixed() const;
 
   // Largest characteristic force of the terms (pN): the force scale of relative tolerances
   // (1 pN if no term sets one).
@@ -38,6 +46,7 @@ class EnergyModel {
   int dim_;
   int num_particles_;
   std::vector<std::unique_ptr<EnergyTerm>> terms_;
+  std::vector<unsigned char> fixed_;
 };
 
 }  // namespace erythro

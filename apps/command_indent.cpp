@@ -1,0 +1,189 @@
+// erythro indent: rest -> adhere -> AFM indentation (thesis Ch. 4, 5).
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <unistd.h>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "erythro/config/case_file.hpp"
+#include "erythro/config/presets.hpp"
+#include "erythro/config/quantity.hpp"
+#include "erythro/core/error.hpp"
+#include "erythro/core/units.hpp"
+#include "erythro/scenario/indent_outputs.hpp"
+
+namespace erythro::cli {
+namespace {
+
+struct IndentArgs {
+  std::string preset, case_file, out = "out/indent", minimizer, probe = "sphere";
+  std::string probe_diameter, tip_radius, half_angle, position = "0um", depth_max = "200nm", depth_step = "10nm";
+  std::vector<std::string> depths, sets, scales;
+  std::string contact_diameter, contact_length, contact_stiffness;
+  std::optional<double> adhered_fraction, contact_factor, force_tolerance;
+  std::optional<int> n, refine, lbfgs_memory;
+  bool quiet = false, no_shapes = false;
+};
+
+std::vector<double> depth_list(const IndentArgs& a) {
+  std::vector<double> d;
+  if (!a.depths.empty()) {
+    for (const std::string& s : a.depths) d.push_back(parse_quantity(s, QuantityKind::Length, "--depths"));
+    return d;  // checked (increasing, >= 0) by IndentOptions::validate
+  }
+  const double max = parse_quantity(a.depth_max, QuantityKind::Length, "--depth-max");
+  const double step = parse_quantity(a.depth_step, QuantityKind::Length, "--depth-step");
+  if (!(max > 0)) throw InputError("--depth-max", a.depth_max, "a depth > 0, e.g. 200nm");
+  if (!(step > 0) || step > max)
+    throw InputError("--depth-step", a.depth_step, fmt::format("a step in (0, depth-max = {}]", a.depth_max));
+  const long count = std::lround(max / step);
+  for (long k = 0; k <= count; ++k) d.push_back(std::min(max, static_cast<double>(k) * step));
+  if (d.empty() || d.back() < max - 1e-12) d.push_back(max);
+  return d;
+}
+
+int run_indent_command(const IndentArgs& a) {
+  CaseFile cf;
+  if (!a.case_file.empty()) cf = load_case_file(a.case_file);
+  const std::string preset_name = !a.preset.empty() ? a.preset : cf.preset;
+  if (preset_name.empty()) throw InputError("--preset", "(none)", "a preset name (erythro presets lists them) or --case FILE");
+  const Preset& preset = find_preset(preset_name);
+  ModelOverrides ov = cf.model;
+  if (a.n) ov.n = *a.n;
+  for (const std::string& s : a.sets) parse_model_setting(s, preset.params.dim, ov);
+
+  RestOptions rest;
+  rest.preset = preset.name;
+  rest.params = apply_overrides(preset.params, ov);
+  for (const std::string& s : a.scales) scale_coefficient(rest.params, s);
+  rest.refine = a.refine.value_or(cf.run.refine.value_or(0));
+  rest.snapshot_every = 0;
+  const int dim = rest.params.dim;
+  const MinimizerKind kind = parse_minimizer(!a.minimizer.empty() ? a.minimizer : cf.run.minimizer.value_or("lbfgs"), "--minimizer");
+  rest.minimizer = kind;
+  if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) rest.minimizer_options.force_tolerance = *t;
+
+  AdhesionOptions adhesion;
+  adhesion.minimizer = kind;
+  adhesion.minimizer_options = rest.minimizer_options;
+  const int modes = !a.contact_diameter.empty() + !a.contact_length.empty() + a.adhered_fraction.has_value();
+  if (modes > 1)
+    throw InputError("--contact-diameter / --contact-length / --adhered-fraction", "more than one",
+                     "at most one way of choosing the adhered particles");
+  if (!a.contact_diameter.empty()) {
+    adhesion.mode = AdhesionMode::ContactDiameter;
+    adhesion.value = parse_quantity(a.contact_diameter, QuantityKind::Length, "--contact-diameter");
+  } else if (!a.contact_length.empty()) {
+    adhesion.mode = AdhesionMode::ContactLength;
+    adhesion.value = parse_quantity(a.contact_length, QuantityKind::Length, "--contact-length");
+  } else if (a.adhered_fraction) {
+    adhesion.mode = AdhesionMode::Fraction;
+    adhesion.value = *a.adhered_fraction;
+  } else if (dim == 2) {
+    adhesion.mode = AdhesionMode::ContactLength;  // thesis Sec. 4.2.2: 8.5 um of membrane
+    adhesion.value = 8.5;
+  } else {
+    adhesion.mode = AdhesionMode::Fraction;       // thesis Sec. 4.2.2: 50% of the particles
+    adhesion.value = 0.5;
+  }
+
+  IndentOptions io;
+  io.probe.shape = parse_probe_shape(a.probe, "--probe");
+  if (io.probe.shape == ProbeShape::Sphere) {
+    if (!a.tip_radius.empty()) throw InputError("--tip-radius", a.tip_radius, "a cone setting; a sphere takes --probe-diameter");
+    io.probe.radius_um = 0.5 * parse_quantity(a.probe_diameter.empty() ? "5um" : a.probe_diameter, QuantityKind::Length, "--probe-diameter");
+  } else {
+    if (!a.probe_diameter.empty()) throw InputError("--probe-diameter", a.probe_diameter, "a sphere setting; a cone takes --tip-radius, cone and pyramid --half-angle");
+    if (io.probe.shape == ProbeShape::Cone)
+      io.probe.radius_um = parse_quantity(a.tip_radius.empty() ? "10nm" : a.tip_radius, QuantityKind::Length, "--tip-radius");
+    else if (!a.tip_radius.empty())
+      throw InputError("--tip-radius", a.tip_radius, "a cone setting; the pyramid is sharp");
+    io.probe.half_angle_deg = parse_quantity(a.half_angle.empty() ? "20deg" : a.half_angle, QuantityKind::Angle, "--half-angle");
+  }
+  io.position_um = parse_quantity(a.position, QuantityKind::Length, "--position");
+  io.depths_um = depth_list(a);
+  io.minimizer = kind;
+  if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) io.minimizer_options.force_tolerance = *t;
+  if (a.lbfgs_memory) io.minimizer_options.lbfgs_memory = *a.lbfgs_memory;
+  io.keep_shapes = !a.no_shapes;
+  if (!a.contact_stiffness.empty()) {
+    if (a.contact_factor) throw InputError("--contact-factor", "given with --contact-stiffness", "one of the two");
+    io.contact_stiffness = parse_quantity(a.contact_stiffness, QuantityKind::StretchStiffness, "--contact-stiffness");
+    if (!(io.contact_stiffness > 0)) throw InputError("--contact-stiffness", a.contact_stiffness, "a stiffness > 0");
+  }
+  if (a.contact_factor && !(*a.contact_factor > 0)) throw InputError("--contact-factor", fmt::format("{}", *a.contact_factor), "a factor > 0");
+  if (a.contact_factor) io.contact_factor = adhesion.contact_factor = *a.contact_factor;
+  if (io.contact_stiffness > 0) adhesion.substrate_stiffness = io.contact_stiffness;
+  io.validate();  // refuse bad settings before the (longer) rest and adhesion runs
+
+  const bool tty = !a.quiet && isatty(STDERR_FILENO);
+  std::fprintf(stderr, "erythro indent: preset %s, %dD, N=%d, %d refinement(s); %s probe at %.3f um, %zu depths to %.0f nm\n",
+               rest.preset.c_str(), dim, rest.params.n, rest.refine, a.probe.c_str(), io.position_um, io.depths_um.size(),
+               io.depths_um.back() * 1e3);
+  const RestResult r = run_rest(rest);
+  std::fprintf(stderr, "  rest: %s in %.2f s, N=%d, D %.3f um, %s %s\n", r.termination.c_str(), r.wall_s,
+               r.membrane.num_particles(), r.metrics.diameter_um, r.metrics.branch.c_str(), r.metrics.concavity.c_str());
+  const AdheredState cell = adhere(r.membrane, rest.params, adhesion);
+  std::fprintf(stderr, "  adhered: %s in %.2f s, %d particles held; height %.3f um, contact diameter %.3f um, %s\n",
+               to_string(cell.summary.termination).c_str(), cell.summary.wall_s, cell.num_adhered, cell.height_um,
+               cell.contact_diameter_um, cell.upper_surface.c_str());
+  if (tty) {
+    io.progress = [](const IndentProgress& p) {
+      std::fprintf(stderr, "\r  depth %6.1f nm (%d/%d): vertical force %8.4f nN, %s      ", p.depth_um * 1e3, p.step, p.steps,
+                   units::to_nanonewton(p.vertical_force_pN), to_string(p.summary->termination).c_str());
+      std::fflush(stderr);
+    };
+  }
+  const IndentResult res = run_indent(cell, rest.params, io);
+  if (tty) std::fprintf(stderr, "\r%100s\r", "");
+  const IndentRecord rec{rest.preset, rest.params, r, adhesion, cell, io, res};
+  write_indent_outputs(rec, a.out);
+  std::fputs(indent_summary_json(rec).c_str(), stdout);
+  const double f200 = res.steps.empty() ? 0 : res.steps.back().resultant_pN;
+  std::fprintf(stderr, "erythro indent: %zu depths in %.2f s (%ld evaluations); force at %.0f nm %.4f nN (reference Eq. 4.1: %.4f nN)%s%s\n",
+               res.steps.size(), res.wall_s, res.evaluations, io.depths_um.back() * 1e3, units::to_nanonewton(f200),
+               units::to_nanonewton(reference_indentation_force(io.depths_um.back())),
+               res.slip_detected ? "; SLIP detected" : "", res.tip_through_membrane ? "; TIP THROUGH MEMBRANE" : "");
+  std::fprintf(stderr, "erythro indent: files in %s (summary.json, curve.csv, force_depth.svg, adhered.vtp, shapes.pvd)\n", a.out.c_str());
+  if (res.diverged || cell.summary.termination == Termination::Diverged) return kExitDiverged;
+  if (!res.converged || !cell.summary.converged() || !r.converged) return kExitNotConverged;
+  return kExitOk;
+}
+
+}  // namespace
+
+Runner add_indent_command(CLI::App& app) {
+  auto a = std::make_shared<IndentArgs>();
+  CLI::App* sub = app.add_subcommand("indent", "AFM indentation of an adhered cell (thesis Ch. 4, 5)");
+  sub->add_option("--preset", a->preset, "parameter set (erythro presets lists them), e.g. T4.1-3D");
+  sub->add_option("--case", a->case_file, "TOML case file with [model] and [run] (flags override it)");
+  sub->add_option("--n", a->n, "particles of the first rest stage");
+  sub->add_option("--refine", a->refine, "adaptive refinements of the resting shape");
+  sub->add_option("--set", a->sets, "model value KEY=VALUE with its unit, e.g. k_B=5.3e-15J/rad (repeatable)");
+  sub->add_option("--scale", a->scales, "multiply a coefficient, KEY=FACTOR, e.g. k_B=0.1 (repeatable)");
+  sub->add_option("--probe", a->probe, "sphere (default), cone (spherical tip) or pyramid (four-sided)");
+  sub->add_option("--probe-diameter", a->probe_diameter, "sphere diameter (default 5um)");
+  sub->add_option("--tip-radius", a->tip_radius, "cone tip radius (default 10nm)");
+  sub->add_option("--half-angle", a->half_angle, "cone side / pyramid face angle from the axis (default 20deg)");
+  sub->add_option("--position", a->position, "probe offset from the adhered cell's centre along x (default 0um)");
+  sub->add_option("--depth-max", a->depth_max, "deepest indentation (default 200nm)");
+  sub->add_option("--depth-step", a->depth_step, "depth step (default 10nm)");
+  sub->add_option("--depths", a->depths, "explicit depth list instead, e.g. --depths 0nm 50nm 100nm")->expected(1, -1);
+  sub->add_option("--contact-diameter", a->contact_diameter, "adhesion: lower-sheet particles within this diameter");
+  sub->add_option("--adhered-fraction", a->adhered_fraction, "adhesion: this fraction of particles, lowest first (3D default 0.5)");
+  sub->add_option("--contact-length", a->contact_length, "adhesion, 2D: this arc of the ring (2D default 8.5um)");
+  sub->add_option("--contact-stiffness", a->contact_stiffness, "probe/substrate penalty k_con, e.g. 10N/m (default: factor x k_b / edge^2)");
+  sub->add_option("--contact-factor", a->contact_factor, "factor of the default contact stiffness rule, k_con = factor x k_b / edge^2 (default 100)");
+  sub->add_option("--minimizer", a->minimizer, "lbfgs (default), fire, or damped");
+  sub->add_option("--force-tolerance", a->force_tolerance, "convergence: max particle force / force scale (default 1e-6 rest and adhesion, 1e-7 of the bending force scale per depth)");
+  sub->add_option("--lbfgs-memory", a->lbfgs_memory, "L-BFGS history length for the loading steps (default 20)");
+  sub->add_option("--out", a->out, "output directory")->capture_default_str();
+  sub->add_flag("--no-shapes", a->no_shapes, "do not write a VTK shape per depth");
+  sub->add_flag("--quiet", a->quiet, "no progress line");
+  return [a] { return run_indent_command(*a); };
+}
+
+}  // namespace erythro::cli

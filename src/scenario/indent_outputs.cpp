@@ -1,0 +1,283 @@
+// Files of an indentation run (see write_indent_outputs in scenario/indent_outputs.hpp).
+#include "erythro/scenario/indent_outputs.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "erythro/core/units.hpp"
+#include "erythro/io/atomic_file.hpp"
+#include "erythro/io/csv_table.hpp"
+#include "erythro/io/mesh_io.hpp"
+#include "erythro/io/run_json.hpp"
+#include "erythro/io/svg_plot.hpp"
+
+namespace erythro {
+namespace {
+
+using nlohmann::ordered_json;
+
+// Experiment of thesis Sec. 4.2.1 / 4.2.4 (Barns et al. 2017): mean E of n = 26 cells from the
+// Dimitriadis fit, 5 um spherical bead, mean adhered height.
+constexpr double kReferenceE_kPa = 7.57;
+constexpr double kReferenceRadius_um = 2.5;
+constexpr double kReferenceHeight_um = 2.1;
+
+ordered_json number_or_null(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+
+// Resultant force at a depth, if the curve has it (before any slip) - else NaN.
+double force_at(const IndentResult& r, double depth_um) {
+  for (std::size_t k = 0; k < r.steps.size(); ++k)
+    if (std::abs(r.steps[k].depth_um - depth_um) < 1e-9) return r.steps[k].resultant_pN;
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+}  // namespace
+
+double reference_indentation_force(double depth_um) {
+  HertzGeometry g;
+  g.radius_um = kReferenceRadius_um;
+  g.height_um = kReferenceHeight_um;
+  return hertz_force(HertzModel::DimitriadisThesis, g, kReferenceE_kPa * units::kPa, depth_um);
+}
+
+std::string indent_summary_json(const IndentRecord& rec) {
+  const IndentResult& r = rec.result;
+  const AdheredState& c = rec.cell;
+  const int dim = rec.params.dim;
+  ordered_json j;
+  j["erythro_version"] = ERYTHRO_VERSION;
+  j["scenario"] = "indent";
+  j["dim"] = dim;
+  j["n"] = c.membrane.num_particles();
+  j["preset"] = rec.preset;
+  j["converged"] = r.converged && c.summary.converged() && rec.rest.converged;
+  // The adhered state (the keys the issue names, then the details).
+  j["height_um"] = c.height_um;
+  j["contact_diameter_um"] = c.contact_diameter_um;
+  if (dim == 3) j["contact_area_um2"] = c.contact_area_um2;
+  else j["contact_length_um"] = c.contact_length_um;
+  j["upper_surface"] = c.upper_surface;
+  j["force_100nm_nN"] = number_or_null(units::to_nanonewton(force_at(r, 0.1)));
+  j["force_200nm_nN"] = number_or_null(units::to_nanonewton(force_at(r, 0.2)));
+  ordered_json hz;
+  for (const IndentFit& f : r.fits) {
+    ordered_json e;
+    e["model"] = to_string(f.fit.model);
+    e["E_kPa"] = units::to_kilopascal(f.fit.youngs_modulus);
+    e["rms_nN"] = units::to_nanonewton(f.fit.rms_pN);
+    e["rms_relative"] = f.fit.rms_relative;
+    e["points"] = f.fit.points;
+    e["depth_min_nm"] = f.fit.depth_min_um * 1e3;
+    e["depth_max_nm"] = f.fit.depth_max_um * 1e3;
+    if (!f.radius_source.empty()) {
+      e["radius_um"] = f.fit.geometry.radius_um;
+      e["radius_source"] = f.radius_source;
+    }
+    if (!f.height_source.empty()) {
+      e["height_um"] = f.fit.geometry.height_um;
+      e["height_source"] = f.height_source;
+    }
+    if (!is_spherical(f.fit.model)) e["half_angle_deg"] = f.fit.geometry.half_angle_deg;
+    e["nu"] = f.fit.geometry.nu;
+    hz[f.key] = e;
+  }
+  j["hertz"] = hz;
+  ordered_json ref;
+  ref["equation"] = "thesis Eq. 4.1 (Dimitriadis bonded, printed +0.0975 chi^4)";
+  ref["E_kPa"] = kReferenceE_kPa;
+  ref["R_um"] = kReferenceRadius_um;
+  ref["h_um"] = kReferenceHeight_um;
+  ref["force_100nm_nN"] = units::to_nanonewton(reference_indentation_force(0.1));
+  ref["force_200nm_nN"] = units::to_nanonewton(reference_indentation_force(0.2));
+  j["reference"] = ref;
+  ordered_json slip;
+  slip["detected"] = r.slip_detected;
+  slip["depth_nm"] = r.slip_detected ? ordered_json(r.slip_depth_um * 1e3) : ordered_json(nullptr);
+  slip["reason"] = r.slip_reason;
+  j["slip"] = slip;
+  ordered_json through;
+  through["detected"] = r.tip_through_membrane;
+  through["depth_nm"] = r.tip_through_membrane ? ordered_json(r.tip_through_depth_um * 1e3) : ordered_json(nullptr);
+  through["test"] = fmt::format(
+      "the probe tip lies inside the membrane surface (winding number > 0.5) by more than {} x the mean edge length",
+      kTipThroughFraction);
+  j["tip_through_membrane"] = through;
+  j["fit_depth_points"] = r.fit_points_end;
+
+  ordered_json probe;
+  probe["shape"] = to_string(rec.options.probe.shape);
+  if (rec.options.probe.shape == ProbeShape::Sphere) {
+    probe["diameter_um"] = 2 * rec.options.probe.radius_um;
+  } else {
+    if (rec.options.probe.shape == ProbeShape::Cone) probe["tip_radius_um"] = rec.options.probe.radius_um;
+    probe["half_angle_deg"] = rec.options.probe.half_angle_deg;
+  }
+  probe["position_um"] = rec.options.position_um;
+  j["probe"] = probe;
+  j["contact_stiffness_N_per_m"] = r.contact_stiffness / (units::N / units::m);
+  j["first_contact_tip_height_um"] = r.first_contact_tip_height_um;
+  j["contact_height_um"] = r.contact_height_um;
+  j["surface_radius_um"] = number_or_null(r.surface_radius_um);
+  j["effective_radius_um"] = number_or_null(r.effective_radius_um);
+  double max_pen = 0, mean_pen = 0;
+  int with_contact = 0;
+  for (const IndentStep& s : r.steps) {
+    max_pen = std::max(max_pen, s.max_penetration_um);
+    if (s.contact_particles > 0) {
+      mean_pen += s.mean_penetration_um;
+      ++with_contact;
+    }
+  }
+  j["max_penetration_nm"] = max_pen * 1e3;
+  j["mean_penetration_nm"] = with_contact > 0 ? mean_pen / with_contact * 1e3 : 0.0;
+
+  ordered_json adh;
+  adh["mode"] = to_string(rec.adhesion.mode);
+  adh["value"] = rec.adhesion.value;
+  adh["value_unit"] = rec.adhesion.mode == AdhesionMode::Fraction ? "fraction of particles" : "um";
+  adh["adhered_particles"] = c.num_adhered;
+  adh["centre_height_um"] = c.centre_height_um;
+  adh["top_max_height_um"] = c.top_max_height_um;
+  adh["dimple_depth_um"] = c.dimple_depth_um;
+  adh["upper_surface_measure"] =
+      "dimple depth = highest point of the top surface in the x-z section minus its height on the axis; "
+      "dome when <= 1% of the height, else biconcave";
+  adh["substrate_stiffness_N_per_m"] = c.substrate_stiffness / (units::N / units::m);
+  adh["max_substrate_penetration_nm"] = c.max_substrate_penetration_um * 1e3;
+  adh["minimizer"] = minimizer_summary_json(c.summary);
+  j["adhesion"] = adh;
+  ordered_json rs;
+  rs["converged"] = rec.rest.converged;
+  rs["diameter_um"] = rec.rest.metrics.diameter_um;
+  rs["thickness_max_um"] = rec.rest.metrics.thickness_max_um;
+  rs["thickness_min_um"] = rec.rest.metrics.thickness_min_um;
+  rs["branch"] = rec.rest.metrics.branch;
+  rs["concavity"] = rec.rest.metrics.concavity;
+  rs["wall_s"] = rec.rest.wall_s;
+  j["rest"] = rs;
+  j["model"] = model_parameters_json(rec.params);
+  j["minimizer"] = to_string(rec.options.minimizer);
+  j["force_tolerance_relative"] = rec.options.minimizer_options.force_tolerance;
+  ordered_json steps = ordered_json::array();
+  for (const IndentStep& s : r.steps) {
+    ordered_json sj;
+    sj["depth_nm"] = s.depth_um * 1e3;
+    sj.update(minimizer_summary_json(s.summary));
+    steps.push_back(sj);
+  }
+  j["steps"] = steps;
+  j["evaluations"] = r.evaluations;
+  j["indent_wall_s"] = r.wall_s;
+  return j.dump(2) + "\n";
+}
+
+void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& dir) {
+  const IndentResult& r = rec.result;
+  const AdheredState& c = rec.cell;
+  const int dim = rec.params.dim;
+  std::filesystem::create_directories(dir / "shapes");
+  std::filesystem::remove(dir / "summary.json");  // a stale summary must not vouch for new files
+  {
+    std::vector<std::string> cols = {"depth_nm", "tip_height_um", "vertical_force_nN", "horizontal_force_nN"};
+    if (dim == 3) cols.push_back("force_y_nN");
+    cols.insert(cols.end(), {"resultant_force_nN", "reference_eq4_1_nN"});
+    for (const auto& name : r.term_names) cols.push_back("energy_" + name + "_J");
+    cols.insert(cols.end(), {"energy_total_J", "contact_particles", dim == 3 ? "contact_area_um2" : "contact_length_um",
+                             "max_penetration_nm", "mean_penetration_nm", "substrate_penetration_nm",
+                             "tip_inside_nm", "converged", "iterations", "max_force_pN"});
+    CsvTable t(cols);
+    for (const IndentStep& s : r.steps) {
+      std::vector<double> row = {s.depth_um * 1e3, s.tip_height_um, units::to_nanonewton(s.vertical_pN),
+                                 units::to_nanonewton(s.horizontal_pN)};
+      if (dim == 3) row.push_back(units::to_nanonewton(s.force_y_pN));
+      row.push_back(units::to_nanonewton(s.resultant_pN));
+      row.push_back(units::to_nanonewton(reference_indentation_force(s.depth_um)));
+      double total = 0;
+      for (double e : s.term_energy) {
+        row.push_back(units::to_joule(e));
+        total += e;
+      }
+      row.push_back(units::to_joule(total));
+      row.push_back(s.contact_particles);
+      row.push_back(dim == 3 ? s.contact_area_um2 : s.contact_length_um);
+      row.push_back(s.max_penetration_um * 1e3);
+      row.push_back(s.mean_penetration_um * 1e3);
+      row.push_back(s.substrate_penetration_um * 1e3);
+      row.push_back(s.tip_inside_um * 1e3);
+      row.push_back(s.summary.converged() ? 1 : 0);
+      row.push_back(static_cast<double>(s.summary.iterations));
+      row.push_back(s.summary.max_force);
+      t.add_row(row);
+    }
+    t.write(dir / "curve.csv");
+  }
+  {
+    CsvTable t({"x_um", "z_um"});
+    for (const auto& q : c.section) t.add_row({q.x(), q.y()});
+    t.write(dir / "adhered_section.csv");
+    PlotSeries s{"adhered", {}, {}, "#1f77b4"};
+    for (const auto& q : c.section) {
+      s.x.push_back(q.x());
+      s.y.push_back(q.y());
+    }
+    if (!s.x.empty()) {
+      s.x.push_back(s.x.front());
+      s.y.push_back(s.y.front());
+    }
+    PlotSeries sub{"substrate", {s.x.empty() ? -5.0 : -6.0, 6.0}, {0.0, 0.0}, "#7f7f7f", true};
+    const std::string title = fmt::format("{} adhered: height {:.2f} um, contact {:.2f} um, {}", rec.preset, c.height_um,
+                                          c.contact_diameter_um, c.upper_surface);
+    write_file_atomic(dir / "adhered_section.svg",
+                      render_line_plot_svg({title, "x (um)", "z (um)", false, true}, {s, sub}));
+  }
+  {
+    PlotSeries res{"erythro resultant", {}, {}, "#1f77b4"}, ver{"erythro vertical", {}, {}, "#ff7f0e", true};
+    PlotSeries ref{"reference (Eq. 4.1, E 7.57 kPa)", {}, {}, "#d62728", true};
+    for (const IndentStep& s : r.steps) {
+      res.x.push_back(s.depth_um * 1e3);
+      res.y.push_back(units::to_nanonewton(s.resultant_pN));
+      ver.x.push_back(s.depth_um * 1e3);
+      ver.y.push_back(units::to_nanonewton(s.vertical_pN));
+      ref.x.push_back(s.depth_um * 1e3);
+      ref.y.push_back(units::to_nanonewton(reference_indentation_force(s.depth_um)));
+    }
+    std::vector<PlotSeries> series = {res, ver, ref};
+    for (const IndentFit& f : r.fits) {
+      if (f.key != "dimitriadis" && f.key != "hertz" && f.key != "briscoe" && f.key != "rico") continue;
+      PlotSeries fs{fmt::format("{} fit, E {:.3g} kPa", f.key, units::to_kilopascal(f.fit.youngs_modulus)), {}, {},
+                    f.key == "hertz" ? "#2ca02c" : f.key == "dimitriadis" ? "#9467bd" : "#8c564b", true};
+      for (const IndentStep& s : r.steps) {
+        fs.x.push_back(s.depth_um * 1e3);
+        fs.y.push_back(units::to_nanonewton(hertz_force(f.fit.model, f.fit.geometry, f.fit.youngs_modulus, s.depth_um)));
+      }
+      series.push_back(std::move(fs));
+    }
+    const std::string title = fmt::format("{} {}D: {} probe at {:.2f} um", rec.preset, dim,
+                                          to_string(rec.options.probe.shape), rec.options.position_um);
+    write_file_atomic(dir / "force_depth.svg", render_line_plot_svg({title, "depth (nm)", "force (nN)"}, series));
+  }
+  auto displacement = [&](const Eigen::VectorXd& x) {
+    VtkField f{"displacement_um", 3, {}};
+    const int n = static_cast<int>(x.size()) / dim;
+    for (int i = 0; i < n; ++i)
+      for (int d = 0; d < 3; ++d) f.values.push_back(d < dim ? x[dim * i + d] - c.membrane.positions[dim * i + d] : 0.0);
+    return f;
+  };
+  VtkField adhered{"adhered", 1, {}};
+  for (unsigned char a : c.adhered) adhered.values.push_back(a);
+  write_vtp(dir / "adhered.vtp", dim, c.membrane.surface.get(), c.membrane.positions, {adhered});
+  std::vector<PvdEntry> entries;
+  for (const IndentStep& s : r.steps) {
+    if (s.positions.size() == 0) continue;
+    const std::string name = fmt::format("shapes/depth_{:06.1f}nm.vtp", s.depth_um * 1e3);
+    write_vtp(dir / name, dim, c.membrane.surface.get(), s.positions, {displacement(s.positions), adhered});
+    entries.push_back({s.depth_um * 1e3, name});
+  }
+  write_pvd(dir / "shapes.pvd", entries);
+  write_file_atomic(dir / "summary.json", indent_summary_json(rec));
+}
+
+}  // namespace erythro
