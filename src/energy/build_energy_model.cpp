@@ -33,6 +33,33 @@ double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.
 
 }  // namespace
 
+InteractionFields without_frozen_interactions(const Membrane& m, const std::vector<unsigned char>& fixed) {
+  const int n = m.num_particles();
+  if (fixed.size() != static_cast<std::size_t>(n))
+    throw Error("without_frozen_interactions: mask has " + std::to_string(fixed.size()) + " entries for " + std::to_string(n) + " particles");
+  auto f = [&](int i) { return fixed[static_cast<std::size_t>(i)] != 0; };
+  InteractionFields out;
+  if (m.dim == 2) {
+    out.stretch_factor.resize(static_cast<std::size_t>(n));
+    out.bend_factor.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      const int j = (i + 1) % n, p = (i + n - 1) % n;
+      out.stretch_factor[static_cast<std::size_t>(i)] = f(i) && f(j) ? 0.0 : 1.0;
+      out.bend_factor[static_cast<std::size_t>(i)] = f(p) && f(i) && f(j) ? 0.0 : 1.0;
+    }
+    return out;
+  }
+  const auto& topo = *m.surface;
+  for (int e = 0; e < topo.num_edges(); ++e) {
+    const auto [a, b] = topo.edges()[static_cast<std::size_t>(e)];
+    const Hinge& h = topo.hinges()[static_cast<std::size_t>(e)];
+    out.stretch_factor.push_back(f(a) && f(b) ? 0.0 : 1.0);
+    out.bend_factor.push_back(f(h.v0) && f(h.v1) && f(h.a) && f(h.b) ? 0.0 : 1.0);
+  }
+  for (const auto& t : topo.triangles()) out.area_factor.push_back(f(t[0]) && f(t[1]) && f(t[2]) ? 0.0 : 1.0);
+  return out;
+}
+
 EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& params, const InteractionFields& fields) {
   const int n = membrane.num_particles();
   const double f = params.local_factor();

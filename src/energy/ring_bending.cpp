@@ -24,6 +24,7 @@ double RingBending::evaluate(std::span<const double> x, std::span<double> grad) 
   const int n = static_cast<int>(k_.size());
   double e = 0.0;
   for (int i = 0; i < n; ++i) {
+    if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
     const int p = (i == 0) ? n - 1 : i - 1, q = (i + 1 == n) ? 0 : i + 1;
     const double ax = x[2 * i] - x[2 * p], ay = x[2 * i + 1] - x[2 * p + 1];
     const double bx = x[2 * q] - x[2 * i], by = x[2 * q + 1] - x[2 * i + 1];

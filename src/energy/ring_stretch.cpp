@@ -14,6 +14,7 @@ double RingStretch::evaluate(std::span<const double> x, std::span<double> grad) 
   const int n = static_cast<int>(k_.size());
   double e = 0.0;
   for (int i = 0; i < n; ++i) {
+    if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
     const int j = (i + 1 == n) ? 0 : i + 1;
     const double dx = x[2 * j] - x[2 * i], dy = x[2 * j + 1] - x[2 * i + 1];
     const double l = std::sqrt(dx * dx + dy * dy);

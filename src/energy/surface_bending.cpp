@@ -32,6 +32,7 @@ double SurfaceBending::evaluate(std::span<const double> x, std::span<double> gra
   const auto& hinges = topo_->hinges();
   double energy = 0.0;
   for (std::size_t i = 0; i < hinges.size(); ++i) {
+    if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
     const Hinge& h = hinges[i];
     const V3 p0 = detail::load3(x, h.v0), p1 = detail::load3(x, h.v1);
     const V3 pa = detail::load3(x, h.a), pb = detail::load3(x, h.b);

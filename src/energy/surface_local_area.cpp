@@ -19,6 +19,7 @@ double SurfaceLocalArea::evaluate(std::span<const double> x, std::span<double> g
   const auto& tris = topo_->triangles();
   double e = 0.0;
   for (std::size_t t = 0; t < tris.size(); ++t) {
+    if (k_[t] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
     const auto [i0, i1, i2] = tris[t];
     const V3 p0 = detail::load3(x, i0), p1 = detail::load3(x, i1), p2 = detail::load3(x, i2);
     const V3 n = (p1 - p0).cross(p2 - p0);

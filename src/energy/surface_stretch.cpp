@@ -18,6 +18,7 @@ double SurfaceStretch::evaluate(std::span<const double> x, std::span<double> gra
   const auto& edges = topo_->edges();
   double e = 0.0;
   for (std::size_t i = 0; i < edges.size(); ++i) {
+    if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
     const auto [a, b] = edges[i];
     const V3 d = detail::load3(x, b) - detail::load3(x, a);
     const double l = d.norm();

@@ -154,7 +154,9 @@ AdheredState adhere(const Membrane& rest, const ModelParameters& params, const A
   centre[v] = 0;
   for (int i = 0; i < n; ++i) m.positions.segment(d * i, d) -= centre;
 
-  EnergyModel model = build_energy_model(m, params);
+  // Interactions among held particles are constant: minimise without them (round-off, speed),
+  // report energies of the full model.
+  EnergyModel model = build_energy_model(m, params, without_frozen_interactions(m, adhered));
   AdheredState s;
   s.substrate_stiffness = o.substrate_stiffness > 0 ? o.substrate_stiffness : default_contact_stiffness(params, m, o.contact_factor > 0 ? o.contact_factor : kDefaultContactFactor);
   model.add(std::make_unique<SubstrateContact>(d, n, 0.0, s.substrate_stiffness));
@@ -163,6 +165,11 @@ AdheredState adhere(const Membrane& rest, const ModelParameters& params, const A
 
   Eigen::VectorXd x = m.positions;
   s.summary = minimize(o.minimizer, model, x, o.minimizer_options);
+  {
+    EnergyModel full = build_energy_model(m, params);
+    full.add(std::make_unique<SubstrateContact>(d, n, 0.0, s.substrate_stiffness));
+    s.summary.energy = full.evaluate({x.data(), static_cast<std::size_t>(x.size())}, {}, s.summary.term_energy);
+  }
   m.positions = x;
   s.membrane = m;
   s.adhered = adhered;

@@ -153,7 +153,18 @@ IndentResult run_indent(const AdheredState& cell, const ModelParameters& params,
                      fmt::format("a depth that keeps the probe tip above the substrate (first contact at {:.3f} um "
                                  "above it)", tip0));
 
-  EnergyModel model = build_energy_model(mem, params);
+  // Interactions among adhered (fixed) particles are constant: the minimised model leaves them
+  // out (round-off, speed) and the reported energies add their constant back per term.
+  EnergyModel model = build_energy_model(mem, params, without_frozen_interactions(mem, cell.adhered));
+  std::vector<double> frozen_offset(model.num_terms() + 2, 0.0);
+  {
+    const EnergyModel full = build_energy_model(mem, params);
+    std::vector<double> e_full(full.num_terms()), e_model(model.num_terms());
+    const std::span<const double> x0{mem.positions.data(), static_cast<std::size_t>(mem.positions.size())};
+    full.evaluate(x0, {}, e_full);
+    model.evaluate(x0, {}, e_model);
+    for (std::size_t t = 0; t < e_full.size(); ++t) frozen_offset[t] = e_full[t] - e_model[t];
+  }
   IndentResult r;
   r.contact_stiffness = o.contact_stiffness > 0 ? o.contact_stiffness : default_contact_stiffness(params, mem, o.contact_factor > 0 ? o.contact_factor : kDefaultContactFactor);
   model.add(std::make_unique<SubstrateContact>(d, n, 0.0, cell.substrate_stiffness));
@@ -246,6 +257,7 @@ IndentResult run_indent(const AdheredState& cell, const ModelParameters& params,
     if (!s.summary.converged()) all_converged = false;
     if (s.summary.termination == Termination::Diverged) r.diverged = true;
     s.term_energy = s.summary.term_energy;
+    for (std::size_t t = 0; t < s.term_energy.size(); ++t) s.term_energy[t] += frozen_offset[t];
     const Vec f = contact->force_on_membrane({x.data(), static_cast<std::size_t>(x.size())});
     s.force_x_pN = f[0];
     s.force_y_pN = d == 3 ? f[1] : 0.0;

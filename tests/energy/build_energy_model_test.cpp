@@ -119,3 +119,36 @@ TEST(BuildEnergyModel, SpontaneousAngleAbove180BendsConcave) {
 
 }  // namespace
 }  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// Dropping the interactions among fixed particles changes the energy by a constant only: the
+// same gradient on every free particle, at any position of the free ones, 2D and 3D.
+TEST(BuildEnergyModel, FrozenInteractionsDifferByAConstant) {
+  for (const char* name : {"T4.1-2D", "T4.1-3D"}) {
+    ModelParameters p = find_preset(name).params;
+    if (p.dim == 3) p.n = 122;
+    p.n = p.dim == 2 ? 80 : p.n;
+    Membrane m = p.dim == 2 ? testing_support::lobed_ring(p.n, p.radius_um, 0.05, 3)
+                            : testing_support::dimpled_sphere(p.n, p.radius_um, 0.05, 3);
+    m.reference = (p.dim == 2 ? make_ring(p.n, p.radius_um) : make_sphere_with_count(p.n, p.radius_um)).positions;
+    std::vector<unsigned char> fixed(static_cast<std::size_t>(p.n), 0);
+    for (int i = 0; i < p.n; ++i) fixed[static_cast<std::size_t>(i)] = m.positions[p.dim * i + p.dim - 1] < 0 ? 1 : 0;
+    EnergyModel full = build_energy_model(m, p);
+    EnergyModel frozen = build_energy_model(m, p, without_frozen_interactions(m, fixed));
+    full.set_fixed(fixed);
+    frozen.set_fixed(fixed);
+    Eigen::VectorXd x = m.positions, g1(x.size()), g2(x.size());
+    const double d0 = full.evaluate(cs(x), {}) - frozen.evaluate(cs(x), {});
+    EXPECT_GT(std::abs(d0), 0.0) << name;  // something was dropped
+    for (int i = 0; i < p.n; ++i)
+      if (!fixed[static_cast<std::size_t>(i)]) x[p.dim * i] += 0.03 * std::sin(i);
+    const double d1 = full.evaluate(cs(x), testing_support::ms(g1)) - frozen.evaluate(cs(x), testing_support::ms(g2));
+    EXPECT_NEAR(d1, d0, 1e-9 * std::abs(d0)) << name;
+    EXPECT_LT((g1 - g2).cwiseAbs().maxCoeff(), 1e-9 * g1.cwiseAbs().maxCoeff()) << name;
+  }
+}
+
+}  // namespace
+}  // namespace erythro

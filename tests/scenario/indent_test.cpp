@@ -33,7 +33,7 @@ Cell make_cell(const char* preset, int n, AdhesionMode mode, double value) {
 }
 
 const Cell& dome_2d() {
-  static const Cell c = make_cell("T4.1-2D", 200, AdhesionMode::ContactLength, 8.5);
+  static const Cell c = make_cell("T4.1-2D", 120, AdhesionMode::ContactLength, 8.5);
   return c;
 }
 

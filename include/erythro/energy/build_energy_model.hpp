@@ -26,4 +26,11 @@ struct InteractionFields {
 EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& params,
                                const InteractionFields& fields = {});
 
+// Interaction factors that switch off (factor 0) every interaction whose particles are all held
+// fixed, and keep the others (factor 1). A frozen interaction's energy is a constant; dropping it
+// keeps the total energy's round-off at the scale of what can still change, which the line
+// searches need: the adhered patch of T4.1-2D (links compressed by laying it on the substrate)
+// held 6.9e-13 J against changes of ~1e-18 J per indentation step. fixed: size N.
+InteractionFields without_frozen_interactions(const Membrane& membrane, const std::vector<unsigned char>& fixed);
+
 }  // namespace erythro
