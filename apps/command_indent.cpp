@@ -19,11 +19,11 @@ namespace erythro::cli {
 namespace {
 
 struct IndentArgs {
-  std::string preset, case_file, out = "out/indent", minimizer, probe = "sphere";
+  std::string preset, case_file, out = "out/indent", minimizer, loading_minimizer, probe = "sphere";
   std::string probe_diameter, tip_radius, half_angle, position = "0um", depth_max = "200nm", depth_step = "10nm";
   std::vector<std::string> depths, sets, scales;
   std::string contact_diameter, contact_length, contact_stiffness;
-  std::optional<double> adhered_fraction, contact_factor, force_tolerance;
+  std::optional<double> adhered_fraction, contact_factor, force_tolerance, loading_force_tolerance;
   std::optional<int> n, refine, lbfgs_memory;
   bool quiet = false, no_shapes = false;
 };
@@ -67,8 +67,6 @@ int run_indent_command(const IndentArgs& a) {
   if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) rest.minimizer_options.force_tolerance = *t;
 
   AdhesionOptions adhesion;
-  adhesion.minimizer = kind;
-  adhesion.minimizer_options = rest.minimizer_options;
   const int modes = !a.contact_diameter.empty() + !a.contact_length.empty() + a.adhered_fraction.has_value();
   if (modes > 1)
     throw InputError("--contact-diameter / --contact-length / --adhered-fraction", "more than one",
@@ -105,9 +103,13 @@ int run_indent_command(const IndentArgs& a) {
   }
   io.position_um = parse_quantity(a.position, QuantityKind::Length, "--position");
   io.depths_um = depth_list(a);
-  io.minimizer = kind;
-  if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) io.minimizer_options.force_tolerance = *t;
+  io.minimizer = !a.loading_minimizer.empty() ? parse_minimizer(a.loading_minimizer, "--loading-minimizer")
+                                              : loading_minimizer_default(dim);
+  io.minimizer_options = loading_minimizer_defaults(dim);
+  if (a.loading_force_tolerance) io.minimizer_options.force_tolerance = *a.loading_force_tolerance;
   if (a.lbfgs_memory) io.minimizer_options.lbfgs_memory = *a.lbfgs_memory;
+  adhesion.minimizer = io.minimizer;
+  adhesion.minimizer_options = io.minimizer_options;
   io.keep_shapes = !a.no_shapes;
   if (!a.contact_stiffness.empty()) {
     if (a.contact_factor) throw InputError("--contact-factor", "given with --contact-stiffness", "one of the two");
@@ -177,8 +179,11 @@ Runner add_indent_command(CLI::App& app) {
   sub->add_option("--contact-length", a->contact_length, "adhesion, 2D: this arc of the ring (2D default 8.5um)");
   sub->add_option("--contact-stiffness", a->contact_stiffness, "probe/substrate penalty k_con, e.g. 10N/m (default: factor x k_b / edge^2)");
   sub->add_option("--contact-factor", a->contact_factor, "factor of the default contact stiffness rule, k_con = factor x k_b / edge^2 (default 100)");
-  sub->add_option("--minimizer", a->minimizer, "lbfgs (default), fire, or damped");
-  sub->add_option("--force-tolerance", a->force_tolerance, "convergence: max particle force / force scale (default 1e-6 rest and adhesion, 1e-7 of the bending force scale per depth)");
+  sub->add_option("--minimizer", a->minimizer, "rest shape: lbfgs (default), fire, or damped");
+  sub->add_option("--loading-minimizer", a->loading_minimizer, "minimiser of the adhesion and loading steps (default: 3D lbfgs, 2D fire)");
+  sub->add_option("--loading-force-tolerance", a->loading_force_tolerance,
+                  "adhesion and loading steps: max particle force / bending force scale (default: 3D 1e-7, 2D 1e-8)");
+  sub->add_option("--force-tolerance", a->force_tolerance, "rest shape: max particle force / force scale (default 1e-6)");
   sub->add_option("--lbfgs-memory", a->lbfgs_memory, "L-BFGS history length for the loading steps (default 20)");
   sub->add_option("--out", a->out, "output directory")->capture_default_str();
   sub->add_flag("--no-shapes", a->no_shapes, "do not write a VTK shape per depth");

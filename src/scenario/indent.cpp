@@ -96,13 +96,6 @@ std::vector<IndentFit> fit_curve(const IndentResult& r, const AdheredState& cell
 
 }  // namespace
 
-MinimizerOptions loading_minimizer_defaults() {
-  MinimizerOptions o;
-  o.lbfgs_memory = 20;
-  o.force_tolerance = 1e-7;
-  return o;
-}
-
 std::vector<double> default_indent_depths() {
   std::vector<double> d;
   for (int k = 0; k <= 20; ++k) d.push_back(0.01 * k);
@@ -179,11 +172,7 @@ IndentResult run_indent(const AdheredState& cell, const ModelParameters& params,
   // Force test of the loading steps: relative to the bending term's characteristic force (k_b / l)
   // unless the caller set a scale. The largest characteristic force is the stiff 2D spring's
   // (k_l l ~ 5.6e6 pN for T4.1-2D), and 1e-6 of it left the contact force path-dependent by ~3%.
-  MinimizerOptions mo = o.minimizer_options;
-  if (mo.force_scale_pN <= 0)
-    for (std::size_t t = 0; t < model.num_terms(); ++t)
-      if (model.term(t).name() == "bending" && model.term(t).characteristic_force() > 0)
-        mo.force_scale_pN = model.term(t).characteristic_force();
+  const MinimizerOptions mo = with_bending_force_scale(model, o.minimizer_options);
   r.first_contact_tip_height_um = tip0;
   r.first_contact_particle = first;
 
@@ -252,7 +241,7 @@ IndentResult run_indent(const AdheredState& cell, const ModelParameters& params,
     IndentStep s;
     s.depth_um = depth;
     s.tip_height_um = tip[v];
-    s.summary = minimize(o.minimizer, model, x, mo);
+    s.summary = minimize_loading(o.minimizer, model, x, mo);
     r.evaluations += s.summary.evaluations;
     if (!s.summary.converged()) all_converged = false;
     if (s.summary.termination == Termination::Diverged) r.diverged = true;

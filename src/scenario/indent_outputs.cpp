@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "erythro/contact/contact_stiffness.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
@@ -118,6 +119,10 @@ std::string indent_summary_json(const IndentRecord& rec) {
   probe["position_um"] = rec.options.position_um;
   j["probe"] = probe;
   j["contact_stiffness_N_per_m"] = r.contact_stiffness / (units::N / units::m);
+  j["contact_factor"] = rec.options.contact_stiffness > 0
+                            ? ordered_json(nullptr)
+                            : ordered_json(rec.options.contact_factor > 0 ? rec.options.contact_factor : kDefaultContactFactor);
+  j["contact_rule"] = "k_con = contact_factor x k_b / (mean edge)^2 unless given";
   j["first_contact_tip_height_um"] = r.first_contact_tip_height_um;
   j["contact_height_um"] = r.contact_height_um;
   j["surface_radius_um"] = number_or_null(r.surface_radius_um);

@@ -26,6 +26,8 @@ Cell make_cell(const char* preset, int n, AdhesionMode mode, double value) {
   o.snapshot_every = 0;
   c.rest = run_rest(o);
   AdhesionOptions a;
+  a.minimizer = loading_minimizer_default(c.params.dim);
+  a.minimizer_options = loading_minimizer_defaults(c.params.dim);
   a.mode = mode;
   a.value = value;
   c.adhered = adhere(c.rest.membrane, c.params, a);
@@ -33,12 +35,14 @@ Cell make_cell(const char* preset, int n, AdhesionMode mode, double value) {
 }
 
 const Cell& dome_2d() {
-  static const Cell c = make_cell("T4.1-2D", 120, AdhesionMode::ContactLength, 8.5);
+  static const Cell c = make_cell("T4.1-2D", 400, AdhesionMode::ContactLength, 8.5);
   return c;
 }
 
 IndentOptions sphere(double position = 0) {
   IndentOptions o;
+  o.minimizer = loading_minimizer_default(2);
+  o.minimizer_options = loading_minimizer_defaults(2);
   o.probe = ProbeGeometry{ProbeShape::Sphere, 2.5, 0};
   o.position_um = position;
   o.depths_um = {0, 0.025, 0.05, 0.075, 0.1};

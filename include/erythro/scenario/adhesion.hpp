@@ -5,6 +5,7 @@
 #include "erythro/config/model_parameters.hpp"
 #include "erythro/mesh/membrane.hpp"
 #include "erythro/minimize/minimizer.hpp"
+#include "erythro/scenario/loading.hpp"
 
 namespace erythro {
 
@@ -27,8 +28,12 @@ struct AdhesionOptions {
   double value = 0.5;                 // um (diameter/length) or a fraction in (0, 1)
   double substrate_stiffness = 0;     // pN/um; 0 = default_contact_stiffness(..., contact_factor)
   double contact_factor = 0;          // factor of the default rule; 0 = kDefaultContactFactor
-  MinimizerKind minimizer = MinimizerKind::Lbfgs;
-  MinimizerOptions minimizer_options;
+  // The re-minimisation with the particles held: the loading defaults (loading.hpp), whose
+  // tolerance is relative to the bending force scale. The rest shape's default (1e-6 of the
+  // largest characteristic force, 5.6 pN for T4.1-2D) left the 2D adhered state 2% off in the
+  // indentation force that follows it.
+  MinimizerKind minimizer = loading_minimizer_default(3);             // set both for a 2D cell
+  MinimizerOptions minimizer_options = loading_minimizer_defaults(3);
 };
 
 // The adhered cell, in the lab frame: substrate plane at height 0 (vertical axis = last

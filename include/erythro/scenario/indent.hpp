@@ -10,6 +10,7 @@
 #include "erythro/contact/probe.hpp"
 #include "erythro/minimize/minimizer.hpp"
 #include "erythro/scenario/adhesion.hpp"
+#include "erythro/scenario/loading.hpp"
 
 namespace erythro {
 
@@ -20,20 +21,14 @@ struct IndentProgress {
   const MinimizerSummary* summary = nullptr;
 };
 
-// Minimiser defaults for loading steps: a longer L-BFGS history (20) than for the rest shape (it
-// halved the evaluations per depth at N = 1922, T4.1-3D), and a force tolerance of 1e-7 of the
-// bending term's characteristic force: at 1e-6 the T4.1-2D force at 200 nm was 2% low (1.281 vs
-// 1.308 nN at 1e-8/1e-9); at 1e-7 it is within 0.2%; T4.1-3D changes by 0.01% from 1e-6 to 1e-7.
-MinimizerOptions loading_minimizer_defaults();
-
 struct IndentOptions {
   ProbeGeometry probe;
   double position_um = 0;            // horizontal offset of the probe axis from the contact centre, along +x
   std::vector<double> depths_um;     // strictly increasing, >= 0; empty = 0, 10, ..., 200 nm
   double contact_stiffness = 0;      // k_con, pN/um; 0 = default_contact_stiffness(..., contact_factor)
   double contact_factor = 0;         // factor of the default rule; 0 = kDefaultContactFactor
-  MinimizerKind minimizer = MinimizerKind::Lbfgs;
-  MinimizerOptions minimizer_options = loading_minimizer_defaults();
+  MinimizerKind minimizer = loading_minimizer_default(3);             // set both for a 2D cell:
+  MinimizerOptions minimizer_options = loading_minimizer_defaults(3);  // see loading_minimizer_defaults
   bool secant_predictor = true;      // warm start x0 = x_n + (x_n - x_{n-1}) * step ratio when it is lower in energy
   bool keep_shapes = true;           // store positions per depth (for VTK)
   std::function<void(const IndentProgress&)> progress;
