@@ -180,11 +180,11 @@ Runner add_indent_command(CLI::App& app) {
   sub->add_option("--contact-stiffness", a->contact_stiffness, "probe/substrate penalty k_con, e.g. 10N/m (default: factor x k_b / edge^2)");
   sub->add_option("--contact-factor", a->contact_factor, "factor of the default contact stiffness rule, k_con = factor x k_b / edge^2 (default 100)");
   sub->add_option("--minimizer", a->minimizer, "rest shape: lbfgs (default), fire, or damped");
-  sub->add_option("--loading-minimizer", a->loading_minimizer, "minimiser of the adhesion and loading steps (default: 3D lbfgs, 2D fire)");
+  sub->add_option("--loading-minimizer", a->loading_minimizer, "minimiser of the adhesion and loading steps (default newton; adhesion starts with lbfgs)");
   sub->add_option("--loading-force-tolerance", a->loading_force_tolerance,
-                  "adhesion and loading steps: max particle force / bending force scale (default: 3D 1e-7, 2D 1e-8)");
+                  "adhesion and loading steps: max particle force / bending force scale (default 1e-8)");
   sub->add_option("--force-tolerance", a->force_tolerance, "rest shape: max particle force / force scale (default 1e-6)");
-  sub->add_option("--lbfgs-memory", a->lbfgs_memory, "L-BFGS history length for the loading steps (default 20)");
+  sub->add_option("--lbfgs-memory", a->lbfgs_memory, "L-BFGS history length for adhesion and loading (default 20)");
   sub->add_option("--out", a->out, "output directory")->capture_default_str();
   sub->add_flag("--no-shapes", a->no_shapes, "do not write a VTK shape per depth");
   sub->add_flag("--quiet", a->quiet, "no progress line");

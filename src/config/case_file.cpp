@@ -24,7 +24,7 @@ using config_detail::TomlNode;
 
 // The scenarios a case file may name. The one list: a new scenario adds its name here.
 constexpr std::string_view kScenarios[] = {"rest"};
-constexpr std::string_view kMinimizers[] = {"fire", "lbfgs", "damped"};
+constexpr std::string_view kMinimizers[] = {"fire", "lbfgs", "damped", "newton"};
 constexpr std::string_view kRunKeys[] = {"refine",  "minimizer", "force_tolerance", "max_iterations",
                                          "seed",    "perturbation", "snapshot_every"};
 

@@ -1,5 +1,6 @@
 #include "erythro/energy/build_energy_model.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -77,6 +78,16 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
                                             angles(n, params.alpha0_deg, fields.alpha0_rad), lm));
     const double a_ref = params.reduction * RingArea::signed_area({ref.data(), static_cast<std::size_t>(ref.size())});
     model.add(std::make_unique<RingArea>(params.k_area, a_ref, lm));
+    // Bending at i couples i-1, i, i+1: particles up to two links apart interact.
+    std::vector<std::vector<int>> graph(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+      auto& g = graph[static_cast<std::size_t>(i)];
+      for (int k : {-2, -1, 1, 2}) g.push_back(((i + k) % n + n) % n);
+      std::sort(g.begin(), g.end());
+      g.erase(std::unique(g.begin(), g.end()), g.end());
+      g.erase(std::remove(g.begin(), g.end(), i), g.end());
+    }
+    model.set_interaction_graph(std::move(graph));
     return model;
   }
   const auto& topo = membrane.surface;
@@ -99,6 +110,19 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
                                              angles(ne, params.alpha0_deg, fields.alpha0_rad), lm));
   const double v_ref = params.reduction * SurfaceVolume::enclosed_volume({ref.data(), static_cast<std::size_t>(ref.size())}, *topo);
   model.add(std::make_unique<SurfaceVolume>(topo, params.k_volume, v_ref, lm));
+  // Stretch couples an edge's ends, local area a triangle's corners, bending a hinge's four vertices.
+  std::vector<std::vector<int>> graph(static_cast<std::size_t>(n));
+  for (const Hinge& h : topo->hinges()) {
+    const int v[4] = {h.v0, h.v1, h.a, h.b};
+    for (int p : v)
+      for (int q : v)
+        if (p != q) graph[static_cast<std::size_t>(p)].push_back(q);
+  }
+  for (auto& g : graph) {
+    std::sort(g.begin(), g.end());
+    g.erase(std::unique(g.begin(), g.end()), g.end());
+  }
+  model.set_interaction_graph(std::move(graph));
   return model;
 }
 

@@ -25,6 +25,26 @@ double EnergyModel::evaluate(std::span<const double> x, std::span<double> grad,
   return total;
 }
 
+double EnergyModel::evaluate_local(std::span<const double> x, std::span<double> grad) const {
+  std::fill(grad.begin(), grad.end(), 0.0);
+  double total = 0.0;
+  for (const auto& t : terms_)
+    if (!t->is_global()) total += t->evaluate(x, grad);
+  if (!fixed_.empty()) {
+    for (int i = 0; i < num_particles_; ++i)
+      if (fixed_[static_cast<std::size_t>(i)] != 0)
+        for (int d = 0; d < dim_; ++d) grad[static_cast<std::size_t>(dim_ * i + d)] = 0.0;
+  }
+  return total;
+}
+
+void EnergyModel::set_interaction_graph(std::vector<std::vector<int>> graph) {
+  if (!graph.empty() && graph.size() != static_cast<std::size_t>(num_particles_))
+    throw Error("EnergyModel::set_interaction_graph: " + std::to_string(graph.size()) + " lists for " +
+                std::to_string(num_particles_) + " particles");
+  graph_ = std::move(graph);
+}
+
 void EnergyModel::set_fixed(std::vector<unsigned char> fixed) {
   if (!fixed.empty() && fixed.size() != static_cast<std::size_t>(num_particles_))
     throw Error("EnergyModel::set_fixed: mask has " + std::to_string(fixed.size()) + " entries for " +

@@ -13,8 +13,8 @@ SurfaceBending::SurfaceBending(std::shared_ptr<const SurfaceTopology> topo, std:
     : topo_(std::move(topo)), k_(std::move(k)), alpha0_(std::move(alpha0_rad)), l0_mean_(l0_mean_um) {
   if (static_cast<int>(k_.size()) != topo_->num_edges() || alpha0_.size() != k_.size())
     throw Error("SurfaceBending: k and alpha0 need one entry per edge");
-  cot_half_alpha0_.resize(alpha0_.size());
-  for (std::size_t i = 0; i < alpha0_.size(); ++i) cot_half_alpha0_[i] = std::tan(0.5 * (M_PI - alpha0_[i]));
+  cot_half_alpha0_.reserve(alpha0_.size());
+  for (double a0 : alpha0_) cot_half_alpha0_.push_back(std::tan(0.5 * (M_PI - a0)));
 }
 
 // With e = v1 - v0, n0 = e x (a - v0) (outward normal of t0 = (v0, v1, a)) and

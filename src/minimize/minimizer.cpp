@@ -15,6 +15,7 @@ std::string to_string(MinimizerKind kind) {
     case MinimizerKind::Fire: return "fire";
     case MinimizerKind::Lbfgs: return "lbfgs";
     case MinimizerKind::Damped: return "damped";
+    case MinimizerKind::Newton: return "newton";
   }
   return "?";
 }
@@ -23,7 +24,9 @@ MinimizerKind parse_minimizer(const std::string& text, const std::string& field)
   if (text == "fire") return MinimizerKind::Fire;
   if (text == "lbfgs") return MinimizerKind::Lbfgs;
   if (text == "damped") return MinimizerKind::Damped;
-  throw InputError(field, "\"" + text + "\"", "one of fire (FIRE 2.0), lbfgs (L-BFGS), damped (thesis damped dynamics)");
+  if (text == "newton") return MinimizerKind::Newton;
+  throw InputError(field, "\"" + text + "\"",
+                   "one of fire (FIRE 2.0), lbfgs (L-BFGS), damped (thesis damped dynamics), newton (truncated Newton)");
 }
 
 std::string to_string(Termination t) {
@@ -68,6 +71,10 @@ void MinimizerOptions::validate() const {
   positive(damped_mass, "damped_mass", "> 0");
   non_negative(damped_dt0, "damped_dt0", ">= 0 (0 = automatic)");
   if (!(damped_dt_max_factor >= 1)) throw InputError("damped_dt_max_factor", fmt::format("{}", damped_dt_max_factor), ">= 1");
+  if (newton_cg_max_iterations < 1)
+    throw InputError("newton_cg_max_iterations", std::to_string(newton_cg_max_iterations), ">= 1");
+  positive(newton_fd_step_um, "newton_fd_step_um", "> 0 (um)");
+  if (newton_rebuild_every < 0) throw InputError("newton_rebuild_every", std::to_string(newton_rebuild_every), ">= 0");
   if (!(damped_dt_growth >= 1)) throw InputError("damped_dt_growth", fmt::format("{}", damped_dt_growth), ">= 1");
   if (lbfgs_memory < 1) throw InputError("lbfgs_memory", std::to_string(lbfgs_memory), "an integer >= 1");
   if (lbfgs_max_restarts < 0) throw InputError("lbfgs_max_restarts", std::to_string(lbfgs_max_restarts), ">= 0");
@@ -82,6 +89,7 @@ MinimizerSummary minimize(MinimizerKind kind, const EnergyModel& model, Eigen::V
     case MinimizerKind::Fire: return detail::run_fire(model, x, options);
     case MinimizerKind::Lbfgs: return detail::run_lbfgs(model, x, options);
     case MinimizerKind::Damped: return detail::run_damped(model, x, options);
+    case MinimizerKind::Newton: return detail::run_newton(model, x, options);
   }
   throw Error("minimize: unknown minimiser");
 }

@@ -27,6 +27,8 @@ class Monitor {
     ++summary_.evaluations;
     return model_.evaluate(x, grad);
   }
+  // Evaluations made outside evaluate() (e.g. finite-difference Hessian products).
+  void count_evaluations(long k) { summary_.evaluations += k; }
   double max_force(std::span<const double> grad) const { return model_.max_particle_force(grad); }
 
   void set_start_energy(double e) { ceiling_ = options_.divergence_factor * std::max(std::abs(e), energy_ceiling_base_); }
@@ -119,5 +121,6 @@ inline double max_particle_norm(int dim, const Eigen::VectorXd& d) {
 MinimizerSummary run_fire(const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& o);
 MinimizerSummary run_lbfgs(const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& o);
 MinimizerSummary run_damped(const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& o);
+MinimizerSummary run_newton(const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& o);
 
 }  // namespace erythro::detail

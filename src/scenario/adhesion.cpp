@@ -164,7 +164,7 @@ AdheredState adhere(const Membrane& rest, const ModelParameters& params, const A
   for (std::size_t t = 0; t < model.num_terms(); ++t) s.term_names.emplace_back(model.term(t).name());
 
   Eigen::VectorXd x = m.positions;
-  s.summary = minimize_loading(o.minimizer, model, x, with_bending_force_scale(model, o.minimizer_options));
+  s.summary = minimize_loading(o.minimizer, model, x, with_bending_force_scale(model, o.minimizer_options), true);
   {
     EnergyModel full = build_energy_model(m, params);
     full.add(std::make_unique<SubstrateContact>(d, n, 0.0, s.substrate_stiffness));

@@ -2,26 +2,27 @@
 
 namespace erythro {
 
-MinimizerKind loading_minimizer_default(int dim) { return dim == 2 ? MinimizerKind::Fire : MinimizerKind::Lbfgs; }
+MinimizerKind loading_minimizer_default(int /*dim*/) { return MinimizerKind::Newton; }
 
-MinimizerOptions loading_minimizer_defaults(int dim) {
+MinimizerOptions loading_minimizer_defaults(int /*dim*/) {
   MinimizerOptions o;
   o.lbfgs_memory = 20;
-  o.force_tolerance = dim == 2 ? 1e-8 : 1e-7;
+  o.force_tolerance = 1e-8;
   return o;
 }
 
 MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x,
-                                  const MinimizerOptions& options) {
-  if (kind != MinimizerKind::Fire) return minimize(kind, model, x, options);
+                                  const MinimizerOptions& options, bool start_with_lbfgs) {
+  if (!start_with_lbfgs || kind == MinimizerKind::Lbfgs || kind == MinimizerKind::Damped)
+    return minimize(kind, model, x, options);
   const MinimizerSummary first = minimize(MinimizerKind::Lbfgs, model, x, options);
   if (first.converged() || first.termination == Termination::Diverged || first.termination == Termination::Cancelled)
     return first;
-  MinimizerSummary s = minimize(MinimizerKind::Fire, model, x, options);
+  MinimizerSummary s = minimize(kind, model, x, options);
   s.iterations += first.iterations;
   s.evaluations += first.evaluations;
   s.wall_s += first.wall_s;
-  s.message = "lbfgs+fire: " + s.message;
+  s.message = "lbfgs+" + to_string(kind) + ": " + s.message;
   return s;
 }
 

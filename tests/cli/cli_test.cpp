@@ -38,7 +38,7 @@ void expect_refused(const std::string& args, const std::string& fragment) {
 
 TEST(Cli, RefusesUnrealisableParticleCount) { expect_refused("rest --preset T3.3 --n 500 --out " + temp("x").string(), "invalid n = 500"); }
 TEST(Cli, RefusesUnknownPreset) { expect_refused("rest --preset T9.9 --out " + temp("x").string(), "T3.3"); }
-TEST(Cli, RefusesUnknownMinimizer) { expect_refused("rest --preset T3.3 --minimizer newton --out " + temp("x").string(), "--minimizer"); }
+TEST(Cli, RefusesUnknownMinimizer) { expect_refused("rest --preset T3.3 --minimizer simplex --out " + temp("x").string(), "--minimizer"); }
 TEST(Cli, RefusesLengthWithoutUnit) { expect_refused("mesh --n 482 --radius 3.3 --out " + temp("m.off").string(), "--radius"); }
 TEST(Cli, RefusesWrongUnitKind) { expect_refused("mesh --n 482 --radius 3.3N/m --out " + temp("m.off").string(), "--radius"); }
 

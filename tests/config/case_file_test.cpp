@@ -175,8 +175,8 @@ TEST(CaseFile, UnknownPresetScenarioAndMinimizerRefused) {
   EXPECT_THAT(preset_msg, HasSubstr("T7.1-3D"));
   EXPECT_THAT(case_error("[case]\nscenario = \"indent\"\npreset = \"T3.3\"\n"),
               HasSubstr("invalid case.toml: case.scenario = indent: one of: rest"));
-  EXPECT_THAT(case_error(make_case("T3.3", "", "minimizer = \"newton\"")),
-              HasSubstr("invalid case.toml: run.minimizer = newton: one of: fire, lbfgs, damped"));
+  EXPECT_THAT(case_error(make_case("T3.3", "", "minimizer = \"simplex\"")),
+              HasSubstr("invalid case.toml: run.minimizer = simplex: one of: fire, lbfgs, damped, newton"));
   EXPECT_THAT(case_error("[case]\npreset = \"T3.3\"\n"), HasSubstr("invalid case.toml: case.scenario = (missing)"));
   EXPECT_THAT(case_error("[case]\nscenario = \"rest\"\n"), HasSubstr("invalid case.toml: case.preset = (missing)"));
   EXPECT_THAT(case_error("[model]\nn = 482\n"), HasSubstr("invalid case.toml: case = (missing)"));

@@ -57,7 +57,7 @@ TEST_P(AllMinimizers, RelaxJitteredSphereToReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, AllMinimizers,
-                         ::testing::Values(MinimizerKind::Fire, MinimizerKind::Lbfgs, MinimizerKind::Damped),
+                         ::testing::Values(MinimizerKind::Fire, MinimizerKind::Lbfgs, MinimizerKind::Damped, MinimizerKind::Newton),
                          [](const auto& param_info) { return to_string(param_info.param); });
 
 // An energy term that becomes NaN once any particle leaves a ball: the minimiser must report
@@ -163,7 +163,7 @@ TEST(MinimizerOptions, RefusesBadValues) {
   expect_field([](MinimizerOptions& o) { o.fire_f_dec = 1.5; }, "fire_f_dec");
   expect_field([](MinimizerOptions& o) { o.max_displacement_um = -1; }, "max_displacement");
   EXPECT_NO_THROW(MinimizerOptions{}.validate());
-  EXPECT_THROW(parse_minimizer("newton"), InputError);
+  EXPECT_THROW(parse_minimizer("simplex"), InputError);
   EXPECT_EQ(parse_minimizer("lbfgs"), MinimizerKind::Lbfgs);
 }
 

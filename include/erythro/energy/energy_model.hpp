@@ -27,6 +27,15 @@ class EnergyModel {
   double evaluate(std::span<const double> x, std::span<double> grad,
                   std::span<double> per_term = {}) const;
 
+  // The same, summing only the local terms (EnergyTerm::is_global() false): what a sparse
+  // Hessian approximation differentiates. grad must be non-empty; fixed particles get zero.
+  double evaluate_local(std::span<const double> x, std::span<double> grad) const;
+
+  // Sparsity of the local terms' Hessian: for each particle, the other particles it shares an
+  // interaction with (sorted, no duplicates, no self). Set by build_energy_model; empty = unknown.
+  void set_interaction_graph(std::vector<std::vector<int>> graph);
+  const std::vector<std::vector<int>>& interaction_graph() const { return graph_; }
+
   // Boundary conditions: particles held fixed (fixed[i] != 0), e.g. adhered to a substrate. After
   // all terms are evaluated their gradient entries are set to zero, so every minimiser leaves
   // them where they are and the force test ignores the (reaction) forces on them. Size N, or
@@ -47,6 +56,7 @@ class EnergyModel {
   int num_particles_;
   std::vector<std::unique_ptr<EnergyTerm>> terms_;
   std::vector<unsigned char> fixed_;
+  std::vector<std::vector<int>> graph_;
 };
 
 }  // namespace erythro

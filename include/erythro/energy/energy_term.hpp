@@ -24,6 +24,11 @@ class EnergyTerm {
   // convergence tolerances relative: e.g. k_L * l0 for springs, k_B / l0 for bending. Global
   // penalties (volume, section area) return 0: they are stiff by design and do not set the scale.
   virtual double characteristic_force() const = 0;
+
+  // True for a term that couples every particle (a penalty on a global quantity: volume, section
+  // area); its Hessian is dense (low rank). Local terms couple only particles that share an
+  // interaction (EnergyModel::interaction_graph()) or, like contact penalties, none.
+  virtual bool is_global() const { return false; }
 };
 
 }  // namespace erythro

@@ -52,6 +52,7 @@ class RingArea final : public EnergyTerm {
   std::string_view symbol() const override { return "E_a"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
   double characteristic_force() const override;
+  bool is_global() const override { return true; }
 
   static double signed_area(std::span<const double> x);
 

@@ -71,6 +71,7 @@ class SurfaceVolume final : public EnergyTerm {
   std::string_view symbol() const override { return "E_V"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
   double characteristic_force() const override;
+  bool is_global() const override { return true; }
 
   static double enclosed_volume(std::span<const double> x, const SurfaceTopology& topo);
 

@@ -1,5 +1,6 @@
 #pragma once
 #include <functional>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -10,9 +11,9 @@
 
 namespace erythro {
 
-enum class MinimizerKind { Fire, Lbfgs, Damped };
+enum class MinimizerKind { Fire, Lbfgs, Damped, Newton };
 std::string to_string(MinimizerKind kind);
-// "fire", "lbfgs", "damped"; throws InputError(field, text, allowed).
+// "fire", "lbfgs", "damped", "newton"; throws InputError(field, text, allowed).
 MinimizerKind parse_minimizer(const std::string& text, const std::string& field = "minimizer");
 
 enum class Termination {
@@ -38,6 +39,11 @@ struct MinimizerProgress {
 };
 // Return false to cancel the minimisation.
 using MinimizerCallback = std::function<bool(const MinimizerProgress&)>;
+
+// Truncated Newton's preconditioner, kept between minimisations of the same model structure
+// (the steps of a loading sweep) so that it is rebuilt only when it stops paying. Opaque.
+struct NewtonCache;
+std::shared_ptr<NewtonCache> make_newton_cache();
 
 // Options shared by all minimisers, with defaults. validate() throws InputError naming the field.
 struct MinimizerOptions {
@@ -77,6 +83,14 @@ struct MinimizerOptions {
   // L-BFGS (LBFGS++).
   int lbfgs_memory = 10;
   int lbfgs_max_restarts = 50;
+
+  // Truncated Newton (newton.cpp): conjugate-gradient iterations per step, the finite-difference
+  // step of its Hessian products and preconditioner (um), and a forced preconditioner rebuild
+  // every so many steps (0 = only when CG needs many iterations or a line search fails).
+  int newton_cg_max_iterations = 200;
+  double newton_fd_step_um = 1e-6;
+  int newton_rebuild_every = 0;
+  std::shared_ptr<NewtonCache> newton_cache;  // null: a fresh preconditioner per call
 
   long callback_every = 200;
   MinimizerCallback callback;

@@ -5,23 +5,24 @@
 
 namespace erythro {
 
-// Minimiser defaults for the adhesion and loading steps of a dim-dimensional cell, chosen by measurement
-// (T4.1, 200 nm; docs/studies/indentation.md): the contact force needs the residual particle
-// forces below ~0.003 pN, far below what the rest shape needs. Force scale = the bending term's
-// characteristic force (k_b / l).
-// - 3D: L-BFGS with a 20-pair history (half the evaluations of 10 at N = 1922) and tolerance 1e-7
-//   (0.0035 pN): F(200 nm) within 0.001% of the 1e-8 and FIRE results.
-// - 2D: FIRE with tolerance 1e-8 (0.0034 pN). The ring's stiff links make L-BFGS's line searches
-//   fail at ~0.02-0.05 pN (round-off), where F(200 nm) is still 2% low (1.282 vs 1.308 nN).
+// Minimiser defaults for the adhesion and loading steps of a dim-dimensional cell, chosen by
+// measurement (T4.1, 200 nm; docs/studies/indentation.md). The contact force needs the residual
+// particle forces far below what a rest shape needs: ~0.003 pN or less. Force scale = the bending
+// term's characteristic force (k_b / l); tolerance 1e-8 of it (2D 0.0034 pN, 3D 0.00035 pN).
+// Truncated Newton reaches it in 5-40 steps per depth. With the first-order minimisers the 2D
+// ring's stiff links stop L-BFGS's line searches at ~0.02-0.05 pN (round-off), where the 2D
+// force at 200 nm is still 2% off, and a 20-depth 3D sweep took 14.6 s with L-BFGS against 1.7 s
+// with Newton at the same force (2.7612 nN).
 MinimizerKind loading_minimizer_default(int dim);
 MinimizerOptions loading_minimizer_defaults(int dim);
 
-// Minimises a loading step. With kind == Fire the step starts with L-BFGS (fast to its round-off
-// floor on the stiff 2D ring, ~0.02-0.05 pN) and FIRE, which needs no line search, finishes it;
-// other kinds run alone. The summary covers both (evaluations and time summed, the last
-// minimiser's termination and message, "lbfgs+fire" in the message when both ran).
+// Minimises an adhesion or loading step with `kind`. With start_with_lbfgs (a state far from
+// equilibrium, e.g. particles just moved onto the substrate) and kind Fire or Newton, L-BFGS runs
+// first (cheap far from the minimum; on the stiff 2D ring it stops at its round-off floor) and
+// `kind` finishes. The summary covers both (evaluations and time summed, the last minimiser's
+// termination, "lbfgs+<kind>: " before its message when both ran).
 MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x,
-                                  const MinimizerOptions& options);
+                                  const MinimizerOptions& options, bool start_with_lbfgs = false);
 
 // options with force_scale_pN set to the characteristic force of the model's bending term
 // (unless already set): the scale of the loading tolerances above.
