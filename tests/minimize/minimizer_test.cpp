@@ -183,3 +183,52 @@ TEST(Minimizer, MaxCurvatureOfAQuadraticSpring) {
 
 }  // namespace
 }  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// Truncated Newton: near a minimum it converges in a few steps (quadratic convergence), keeps
+// fixed particles where they are, reuses a cached preconditioner, and refuses a model without an
+// interaction graph (its Hessian sparsity).
+TEST(Newton, FewStepsFixedParticlesAndCache) {
+  Membrane m = make_sphere_with_count(482, 3.0);
+  InteractionFields stress_free;
+  for (const Hinge& h : m.surface->hinges())
+    stress_free.alpha0_rad.push_back(SurfaceBending::internal_angle({m.positions.data(), static_cast<std::size_t>(m.positions.size())}, h));
+  EnergyModel model = build_energy_model(m, sphere_params(1.0), stress_free);
+  std::vector<unsigned char> fixed(static_cast<std::size_t>(m.num_particles()), 0);
+  for (int i = 0; i < m.num_particles(); ++i) fixed[static_cast<std::size_t>(i)] = m.positions[3 * i + 2] < -2.0 ? 1 : 0;
+  model.set_fixed(fixed);
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-0.01, 0.01);
+  Eigen::VectorXd x = m.positions;
+  for (int i = 0; i < m.num_particles(); ++i)
+    if (!fixed[static_cast<std::size_t>(i)])
+      for (int d = 0; d < 3; ++d) x[3 * i + d] += u(rng);
+  MinimizerOptions o;
+  o.force_tolerance = 1e-10;
+  o.newton_cache = make_newton_cache();
+  Eigen::VectorXd y = x;
+  const MinimizerSummary s = minimize(MinimizerKind::Newton, model, y, o);
+  ASSERT_TRUE(s.converged()) << s.message;
+  EXPECT_LE(s.iterations, 15);
+  for (int i = 0; i < m.num_particles(); ++i) {
+    if (fixed[static_cast<std::size_t>(i)]) {
+      EXPECT_EQ((y.segment<3>(3 * i) - x.segment<3>(3 * i)).norm(), 0.0);
+    }
+  }
+  EXPECT_LT(s.energy, 1e-12);
+  // The same start again with the cached preconditioner: no rebuild, fewer evaluations.
+  Eigen::VectorXd z = x;
+  const MinimizerSummary again = minimize(MinimizerKind::Newton, model, z, o);
+  ASSERT_TRUE(again.converged()) << again.message;
+  EXPECT_LT(again.evaluations, s.evaluations);
+  EXPECT_LT((z - y).cwiseAbs().maxCoeff(), 1e-6);
+
+  EnergyModel bare(3, m.num_particles());
+  bare.add(std::make_unique<SurfaceVolume>(m.surface, 1.0, 100.0, 0.5));
+  EXPECT_THROW(minimize(MinimizerKind::Newton, bare, z, o), Error);
+}
+
+}  // namespace
+}  // namespace erythro
