@@ -177,8 +177,8 @@ Runner add_indent_command(CLI::App& app) {
   sub->add_option("--contact-diameter", a->contact_diameter, "adhesion: lower-sheet particles within this diameter");
   sub->add_option("--adhered-fraction", a->adhered_fraction, "adhesion: this fraction of particles, lowest first (3D default 0.5)");
   sub->add_option("--contact-length", a->contact_length, "adhesion, 2D: this arc of the ring (2D default 8.5um)");
-  sub->add_option("--contact-stiffness", a->contact_stiffness, "probe/substrate penalty k_con, e.g. 10N/m (default: factor x k_b / edge^2)");
-  sub->add_option("--contact-factor", a->contact_factor, "factor of the default contact stiffness rule, k_con = factor x k_b / edge^2 (default 100)");
+  sub->add_option("--contact-stiffness", a->contact_stiffness, "probe/substrate penalty k_con, e.g. 10N/m (default: factor x k_b / (edge x radius))");
+  sub->add_option("--contact-factor", a->contact_factor, "factor of the default contact stiffness rule, k_con = factor x k_b / (edge x radius) (default 1000)");
   sub->add_option("--minimizer", a->minimizer, "rest shape: lbfgs (default), fire, or damped");
   sub->add_option("--loading-minimizer", a->loading_minimizer, "minimiser of the adhesion and loading steps (default newton; adhesion starts with lbfgs)");
   sub->add_option("--loading-force-tolerance", a->loading_force_tolerance,

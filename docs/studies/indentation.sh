@@ -71,8 +71,8 @@ study_sensitivity-n() {   # Sec. 4.2.3, Fig. 4.2: particle number
     for a in "--n 482" "--n 482 --refine 1" "--n 482 --refine 2"; do
       printf '3d-%s\t--preset T4.1-3D %s --depths 0nm 100nm 200nm\n' "${a//[^0-9a-z]/}" "$a"; done; } | run_cases sensitivity-n
 }
-study_sensitivity-kcon() {   # Sec. 4.2.3, Fig. 4.3: contact stiffness (factor x k_b / edge^2)
-  for f in 1 3 10 30 100 300 1000; do
+study_sensitivity-kcon() {   # Sec. 4.2.3, Fig. 4.3: contact stiffness (factor x k_b / (edge x radius))
+  for f in 10 30 100 300 1000 3000 10000; do
     printf '2d-f%s\t%s --contact-factor %s --depths 0nm 100nm 200nm\n' "$f" "$T2D" "$f"
     printf '3d-f%s\t%s --contact-factor %s --depths 0nm 100nm 200nm\n' "$f" "$T3D" "$f"
   done | run_cases sensitivity-kcon

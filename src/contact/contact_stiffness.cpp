@@ -21,8 +21,7 @@ double mean_edge_length(const Membrane& m) {
 }
 
 double default_contact_stiffness(const ModelParameters& params, const Membrane& membrane, double factor) {
-  const double l = mean_edge_length(membrane);
-  return factor * params.k_bend * params.local_factor() / (l * l);
+  return factor * params.k_bend * params.local_factor() / (mean_edge_length(membrane) * params.radius_um);
 }
 
 }  // namespace erythro

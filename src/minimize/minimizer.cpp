@@ -74,6 +74,8 @@ void MinimizerOptions::validate() const {
   if (newton_cg_max_iterations < 1)
     throw InputError("newton_cg_max_iterations", std::to_string(newton_cg_max_iterations), ">= 1");
   positive(newton_fd_step_um, "newton_fd_step_um", "> 0 (um)");
+  if (newton_stagnation_window < 1)
+    throw InputError("newton_stagnation_window", std::to_string(newton_stagnation_window), ">= 1");
   if (newton_rebuild_every < 0) throw InputError("newton_rebuild_every", std::to_string(newton_rebuild_every), ">= 0");
   if (!(damped_dt_growth >= 1)) throw InputError("damped_dt_growth", fmt::format("{}", damped_dt_growth), ">= 1");
   if (lbfgs_memory < 1) throw InputError("lbfgs_memory", std::to_string(lbfgs_memory), "an integer >= 1");

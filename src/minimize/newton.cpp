@@ -218,7 +218,9 @@ class NewtonSolver {
 MinimizerSummary run_newton(const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& o) {
   if (model.interaction_graph().empty())
     throw Error("newton minimiser: the energy model has no interaction graph (build it with build_energy_model)");
-  Monitor mon(MinimizerKind::Newton, model, o);
+  MinimizerOptions monitored = o;
+  monitored.stagnation_window = o.newton_stagnation_window;
+  Monitor mon(MinimizerKind::Newton, model, monitored);
   NewtonSolver solver(model, o, mon);
   const int dim = model.dim();
   Eigen::VectorXd g(x.size()), g_new(x.size()), x_new(x.size()), p, step(x.size());

@@ -122,7 +122,7 @@ std::string indent_summary_json(const IndentRecord& rec) {
   j["contact_factor"] = rec.options.contact_stiffness > 0
                             ? ordered_json(nullptr)
                             : ordered_json(rec.options.contact_factor > 0 ? rec.options.contact_factor : kDefaultContactFactor);
-  j["contact_rule"] = "k_con = contact_factor x k_b / (mean edge)^2 unless given";
+  j["contact_rule"] = "k_con = contact_factor x k_b / (mean edge x reference radius) unless given";
   j["first_contact_tip_height_um"] = r.first_contact_tip_height_um;
   j["contact_height_um"] = r.contact_height_um;
   j["surface_radius_um"] = number_or_null(r.surface_radius_um);

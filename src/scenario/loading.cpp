@@ -11,18 +11,36 @@ MinimizerOptions loading_minimizer_defaults(int /*dim*/) {
   return o;
 }
 
+namespace {
+
+// a then b: evaluations, iterations and time summed, b's termination, both named in the message.
+MinimizerSummary chain(const MinimizerSummary& a, MinimizerSummary b) {
+  b.iterations += a.iterations;
+  b.evaluations += a.evaluations;
+  b.wall_s += a.wall_s;
+  b.message = to_string(a.kind) + "+" + to_string(b.kind) + ": " + b.message;
+  return b;
+}
+
+bool final_state(const MinimizerSummary& s) {
+  return s.converged() || s.termination == Termination::Diverged || s.termination == Termination::Cancelled;
+}
+
+}  // namespace
+
 MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x,
                                   const MinimizerOptions& options, bool start_with_lbfgs) {
-  if (!start_with_lbfgs || kind == MinimizerKind::Lbfgs || kind == MinimizerKind::Damped)
-    return minimize(kind, model, x, options);
-  const MinimizerSummary first = minimize(MinimizerKind::Lbfgs, model, x, options);
-  if (first.converged() || first.termination == Termination::Diverged || first.termination == Termination::Cancelled)
-    return first;
-  MinimizerSummary s = minimize(kind, model, x, options);
-  s.iterations += first.iterations;
-  s.evaluations += first.evaluations;
-  s.wall_s += first.wall_s;
-  s.message = "lbfgs+" + to_string(kind) + ": " + s.message;
+  MinimizerSummary s;
+  if (start_with_lbfgs && kind != MinimizerKind::Lbfgs && kind != MinimizerKind::Damped) {
+    const MinimizerSummary first = minimize(MinimizerKind::Lbfgs, model, x, options);
+    if (final_state(first)) return first;
+    s = chain(first, minimize(kind, model, x, options));
+  } else {
+    s = minimize(kind, model, x, options);
+  }
+  // Newton's preconditioner can fail to capture an indefinite, strongly non-quadratic state (seen
+  // on the 2D ring at N = 1600 after a 100 nm step): FIRE, which needs neither, finishes then.
+  if (kind == MinimizerKind::Newton && !final_state(s)) s = chain(s, minimize(MinimizerKind::Fire, model, x, options));
   return s;
 }
 

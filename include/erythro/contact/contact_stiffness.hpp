@@ -5,13 +5,15 @@
 namespace erythro {
 
 // The default penalty stiffness of probe and substrate contact (thesis Eq. 4.2), pN/um:
-// factor * k_b / l^2, with k_b the per-interaction bending coefficient (params.k_bend times
-// params.local_factor(), pN*um) and l the mean edge length of the membrane's current shape (um).
-// Like the thesis's k_con = 1e20 m^-2 * k_b (Sec. 4.2.3) it follows the bending stiffness, so it
-// stays dominant when the coefficients are varied; dividing by l^2 instead of a fixed 1 m^2 keeps
-// it the same multiple of the membrane's stiffest (bending) mode on any mesh. The factor was chosen
-// by the contact-stiffness sensitivity study (docs/studies/indentation-sensitivity.md).
-inline constexpr double kDefaultContactFactor = 100;
+// factor * k_b / (l * r), with k_b the per-interaction bending coefficient (params.k_bend times
+// params.local_factor(), pN*um), l the mean edge length of the membrane's current shape (um) and r
+// the reference radius (um). Like the thesis's k_con = 1e20 m^-2 * k_b (Sec. 4.2.3) it follows the
+// bending stiffness, so that it stays dominant when the coefficients are varied. It grows as 1/l
+// under refinement, like the load each contacting particle no longer carries (the contact force
+// spreads over ~1/l particles), so the penetration stays a similar fraction of the edge; a 1/l^2
+// rule made the 2D ring at N = 1600 ~12000 N/m stiff and stalled its minimisation. The factor
+// was chosen by the contact-stiffness sensitivity study (docs/studies/indentation.md).
+inline constexpr double kDefaultContactFactor = 1000;
 double default_contact_stiffness(const ModelParameters& params, const Membrane& membrane,
                                  double factor = kDefaultContactFactor);
 

@@ -90,6 +90,9 @@ struct MinimizerOptions {
   int newton_cg_max_iterations = 200;
   double newton_fd_step_um = 1e-6;
   int newton_rebuild_every = 0;
+  // Newton steps without a 1% drop of the max force before it stops as Stagnated (it replaces
+  // stagnation_window, which counts the much cheaper first-order iterations).
+  long newton_stagnation_window = 50;
   std::shared_ptr<NewtonCache> newton_cache;  // null: a fresh preconditioner per call
 
   long callback_every = 200;

@@ -19,8 +19,10 @@ MinimizerOptions loading_minimizer_defaults(int dim);
 // Minimises an adhesion or loading step with `kind`. With start_with_lbfgs (a state far from
 // equilibrium, e.g. particles just moved onto the substrate) and kind Fire or Newton, L-BFGS runs
 // first (cheap far from the minimum; on the stiff 2D ring it stops at its round-off floor) and
-// `kind` finishes. The summary covers both (evaluations and time summed, the last minimiser's
-// termination, "lbfgs+<kind>: " before its message when both ran).
+// `kind` finishes. A Newton run that does not converge (it stops as Stagnated after
+// newton_stagnation_window steps without progress) is finished by FIRE. The summary covers every
+// stage (evaluations and time summed, the last minimiser's termination, "a+b: " before its
+// message).
 MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x,
                                   const MinimizerOptions& options, bool start_with_lbfgs = false);
 
