@@ -2,9 +2,10 @@
 # The thesis's indentation studies (Barns 2018, Ch. 4 and 5), each one command:
 #   bash docs/studies/indentation.sh STUDY [STUDY...]
 # STUDY: base sensitivity-n sensitivity-kcon coefficients adhesion previous-sets probes-sphere
-#        probes-cone positions all
+#        probes-cone positions all; or `tabulate STUDY...` to rebuild tables from finished runs
 # Environment: ERYTHRO (default build/release/erythro), OUT (default out/studies/indentation),
-# JOBS (parallel cases, default: the machine's cores). Independent cases run in parallel; each
+# JOBS (parallel cases, default: the machine's cores), TIMEOUT (seconds per case, default 900; a
+# case cut off is tabulated as FAILED with its log). Independent cases run in parallel; each
 # case is one `erythro indent` run in $OUT/runs/<label>; each study's table is $OUT/<study>.tsv
 # (one row per case, from the runs' summary.json). Needs jq. A case that fails keeps its log.
 set -euo pipefail
@@ -12,7 +13,8 @@ ERYTHRO=${ERYTHRO:-build/release/erythro}
 OUT=${OUT:-out/studies/indentation}
 JOBS=${JOBS:-$(nproc)}
 mkdir -p "$OUT/runs"
-export ERYTHRO OUT
+TIMEOUT=${TIMEOUT:-900}
+export ERYTHRO OUT TIMEOUT
 
 D3="--depths 0nm 50nm 100nm 150nm 200nm"   # coarse depth list where only F(100), F(200) matter
 T2D="--preset T4.1-2D"                     # N = 400, 8.5 um adhered arc (the validated dome)
@@ -27,7 +29,8 @@ run_cases() {
     label=$(printf "%s" "$1" | cut -f1); args=$(printf "%s" "$1" | cut -f2)
     rm -rf "$OUT/runs/$label"
     # shellcheck disable=SC2086
-    "$ERYTHRO" indent $args --quiet --no-shapes --out "$OUT/runs/$label" > "$OUT/runs/$label.log" 2>&1 || true
+    timeout "$TIMEOUT" "$ERYTHRO" indent $args --quiet --no-shapes --out "$OUT/runs/$label" > "$OUT/runs/$label.log" 2>&1 ||
+      echo "exit $? (124: cut off after ${TIMEOUT} s)" >> "$OUT/runs/$label.log"
     echo "  $label: $(tail -n 2 "$OUT/runs/$label.log" | head -n 1)"' _ {}
   tabulate "$study"
 }
@@ -38,7 +41,7 @@ tabulate() {
   printf 'label\tn\tprobe\tposition_um\tcontact_factor\tk_con_N_per_m\theight_um\tcontact_diameter_um\tcontact_area_um2\tcontact_length_um\tupper_surface\tdimple_um\tF100_nN\tF200_nN\tF200_vertical_nN\tF200_horizontal_nN\tE_hertz_kPa\tE_hertz_eff_kPa\tE_dimitriadis_kPa\tE_dimitriadis_eff_kPa\tE_dimitriadis_contact_h_kPa\tE_dimitriadis_eff_contact_h_kPa\tE_briscoe_kPa\tR_surface_um\tR_eff_um\th_contact_um\tmax_pen_nm\tslip\tslip_nm\ttip_through\ttip_through_nm\tconverged\tevaluations\tindent_s\n' > "$tsv"
   while IFS=$'\t' read -r label _; do
     local s=$OUT/runs/$label/summary.json c=$OUT/runs/$label/curve.csv
-    if [[ ! -f $s ]]; then printf '%s\tFAILED: %s\n' "$label" "$(grep -m1 'invalid\|error' "$OUT/runs/$label.log" || true)" >> "$tsv"; continue; fi
+    if [[ ! -f $s ]]; then printf '%s\tFAILED: %s\n' "$label" "$(grep -m1 'invalid\|error\|exit' "$OUT/runs/$label.log" || true)" >> "$tsv"; continue; fi
     local last
     last=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
                     $col["depth_nm"] + 0 > 199.99 && $col["depth_nm"] + 0 < 200.01 { print $col["vertical_force_nN"] "\t" $col["horizontal_force_nN"] }' "$c")
@@ -110,6 +113,11 @@ study_positions() {   # Sec. 5.3.2, Fig. 5.7-5.11: 5 um sphere over the dome (8.
   done | run_cases positions
 }
 
+if [[ ${1:-} == tabulate ]]; then  # rebuild tables from finished runs: tabulate STUDY...
+  shift
+  for s in "$@"; do tabulate "$s"; done
+  exit 0
+fi
 studies=${*:-all}
 [[ $studies == all ]] && studies="base sensitivity-n sensitivity-kcon coefficients adhesion previous-sets probes-sphere positions probes-cone"
 for s in $studies; do

@@ -20,8 +20,11 @@ namespace {
 
 // Slip-out: the resultant force falls by more than this fraction below its running maximum.
 constexpr double kSlipForceDrop = 0.02;
-// Slip-out at a central indentation: |horizontal| above this fraction of the vertical force.
+// Slip-out at a central indentation: |horizontal| above this fraction of the vertical force,
+// with at least kSlipMinContact particles in contact (a sharp tip touching one or two particles
+// of a fine ring has a lateral force of 10-25% from where it sits between them, not a slip).
 constexpr double kSlipLateralRatio = 0.1;
+constexpr int kSlipMinContact = 6;
 
 using Vec = Eigen::VectorXd;
 
@@ -295,6 +298,7 @@ IndentResult run_indent(const AdheredState& cell, const ModelParameters& params,
                                   units::to_nanonewton(fmax), fmax_depth * 1e3, units::to_nanonewton(s.resultant_pN),
                                   s.depth_um * 1e3);
     } else if (!r.slip_detected && std::abs(o.position_um) < 1e-9 && s.vertical_pN > 0 &&
+               s.contact_particles >= kSlipMinContact &&
                std::hypot(s.force_x_pN, s.force_y_pN) > kSlipLateralRatio * s.vertical_pN) {
       r.slip_detected = true;
       r.slip_depth_um = s.depth_um;

@@ -63,7 +63,7 @@ std::string indent_summary_json(const IndentRecord& rec) {
   j["upper_surface"] = c.upper_surface;
   j["force_100nm_nN"] = number_or_null(units::to_nanonewton(force_at(r, 0.1)));
   j["force_200nm_nN"] = number_or_null(units::to_nanonewton(force_at(r, 0.2)));
-  ordered_json hz;
+  ordered_json hz = ordered_json::object();
   for (const IndentFit& f : r.fits) {
     ordered_json e;
     e["model"] = to_string(f.fit.model);

@@ -1,5 +1,7 @@
 #include "erythro/scenario/loading.hpp"
 
+#include <algorithm>
+
 namespace erythro {
 
 MinimizerKind loading_minimizer_default(int /*dim*/) { return MinimizerKind::Newton; }
@@ -12,6 +14,9 @@ MinimizerOptions loading_minimizer_defaults(int /*dim*/) {
 }
 
 namespace {
+
+// FIRE finishing a stalled Newton run gets at most this many iterations (a few minutes at N = 1922).
+constexpr long kFallbackIterations = 200'000;
 
 // a then b: evaluations, iterations and time summed, b's termination, both named in the message.
 MinimizerSummary chain(const MinimizerSummary& a, MinimizerSummary b) {
@@ -40,7 +45,11 @@ MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, 
   }
   // Newton's preconditioner can fail to capture an indefinite, strongly non-quadratic state (seen
   // on the 2D ring at N = 1600 after a 100 nm step): FIRE, which needs neither, finishes then.
-  if (kind == MinimizerKind::Newton && !final_state(s)) s = chain(s, minimize(MinimizerKind::Fire, model, x, options));
+  if (kind == MinimizerKind::Newton && !final_state(s)) {
+    MinimizerOptions fire = options;
+    fire.max_iterations = std::min(options.max_iterations, kFallbackIterations);
+    s = chain(s, minimize(MinimizerKind::Fire, model, x, fire));
+  }
   return s;
 }
 
