@@ -133,12 +133,12 @@ HertzFit fit_hertz(HertzModel model, const HertzGeometry& geometry, const std::v
     throw InputError("force", fmt::format("{} values", forces.size()), fmt::format("one per depth ({})", depths.size()));
   for (std::size_t i = 0; i < depths.size(); ++i) {
     if (!std::isfinite(depths[i]) || depths[i] < 0)
-      throw InputError(fmt::format("depth (point {})", i + 1), fmt::format("{}", depths[i]), "a finite depth >= 0");
+      throw InputError(fmt::format("depth (point {})", i + 1), fmt::format("{} um", depths[i]), "a finite depth >= 0");
     if (i > 0 && !(depths[i] > depths[i - 1]))
-      throw InputError(fmt::format("depth (point {})", i + 1), fmt::format("{} after {}", depths[i], depths[i - 1]),
+      throw InputError(fmt::format("depth (point {})", i + 1), fmt::format("{} um after {} um", depths[i], depths[i - 1]),
                        "strictly increasing depths");
     if (!std::isfinite(forces[i]))
-      throw InputError(fmt::format("force (point {})", i + 1), fmt::format("{}", forces[i]), "a finite force");
+      throw InputError(fmt::format("force (point {})", i + 1), fmt::format("{} pN", forces[i]), "a finite force");
   }
   double sgf = 0, sgg = 0, sff = 0;
   HertzFit fit;

@@ -174,7 +174,7 @@ IndentResult run_indent(const AdheredState& cell, const ModelParameters& params,
   }
   // Force test of the loading steps: relative to the bending term's characteristic force (k_b / l)
   // unless the caller set a scale. The largest characteristic force is the stiff 2D spring's
-  // (k_l l ~ 5.6e6 pN for T4.1-2D), and 1e-6 of it left the contact force path-dependent by ~3%.
+  // (k_l l ~ 5.6e6 pN for T4.1-2D); 1e-6 of it (5.6 pN) left the 2D contact force ~2% off.
   MinimizerOptions mo = with_bending_force_scale(model, o.minimizer_options);
   if (!mo.newton_cache) mo.newton_cache = make_newton_cache();  // one preconditioner for the sweep
   r.first_contact_tip_height_um = tip0;
