@@ -239,8 +239,8 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
                       render_line_plot_svg({title, "x (um)", "z (um)", false, true}, {s, sub}));
   }
   {
-    PlotSeries res{"erythro resultant", {}, {}, "#1f77b4"}, ver{"erythro vertical", {}, {}, "#ff7f0e", true};
-    PlotSeries ref{"reference (Eq. 4.1, E 7.57 kPa)", {}, {}, "#d62728", true};
+    PlotSeries res{"resultant", {}, {}, "#1f77b4"}, ver{"vertical", {}, {}, "#ff7f0e", true};
+    PlotSeries ref{"Eq. 4.1, 7.57 kPa", {}, {}, "#d62728", true};
     for (const IndentStep& s : r.steps) {
       res.x.push_back(s.depth_um * 1e3);
       res.y.push_back(units::to_nanonewton(s.resultant_pN));
@@ -252,7 +252,7 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
     std::vector<PlotSeries> series = {res, ver, ref};
     for (const IndentFit& f : r.fits) {
       if (f.key != "dimitriadis" && f.key != "hertz" && f.key != "briscoe" && f.key != "rico") continue;
-      PlotSeries fs{fmt::format("{} fit, E {:.3g} kPa", f.key, units::to_kilopascal(f.fit.youngs_modulus)), {}, {},
+      PlotSeries fs{fmt::format("{} {:.3g} kPa", f.key, units::to_kilopascal(f.fit.youngs_modulus)), {}, {},
                     f.key == "hertz" ? "#2ca02c" : f.key == "dimitriadis" ? "#9467bd" : "#8c564b", true};
       for (const IndentStep& s : r.steps) {
         fs.x.push_back(s.depth_um * 1e3);
@@ -260,7 +260,7 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
       }
       series.push_back(std::move(fs));
     }
-    const std::string title = fmt::format("{} {}D: {} probe at {:.2f} um", rec.preset, dim,
+    const std::string title = fmt::format("{} (N={}): {} probe at x = {:.2f} um", rec.preset, c.membrane.num_particles(),
                                           to_string(rec.options.probe.shape), rec.options.position_um);
     write_file_atomic(dir / "force_depth.svg", render_line_plot_svg({title, "depth (nm)", "force (nN)"}, series));
   }

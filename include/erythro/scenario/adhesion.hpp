@@ -29,10 +29,8 @@ struct AdhesionOptions {
   double substrate_stiffness = 0;     // pN/um; 0 = default_contact_stiffness(..., contact_factor)
   double contact_factor = 0;          // factor of the default rule; 0 = kDefaultContactFactor
   // The re-minimisation with the particles held: the loading defaults (loading.hpp), whose
-  // tolerance is relative to the bending force scale. The rest shape's default (1e-6 of the
-  // largest characteristic force, 5.6 pN for T4.1-2D) left the 2D adhered state 2% off in the
-  // indentation force that follows it.
-  MinimizerKind minimizer = loading_minimizer_default(3);             // set both for a 2D cell
+  // tolerance is relative to the bending force scale; started with L-BFGS (minimize_loading).
+  MinimizerKind minimizer = loading_minimizer_default(3);             // see loading.hpp
   MinimizerOptions minimizer_options = loading_minimizer_defaults(3);
 };
 

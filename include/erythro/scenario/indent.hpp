@@ -27,8 +27,8 @@ struct IndentOptions {
   std::vector<double> depths_um;     // strictly increasing, >= 0; empty = 0, 10, ..., 200 nm
   double contact_stiffness = 0;      // k_con, pN/um; 0 = default_contact_stiffness(..., contact_factor)
   double contact_factor = 0;         // factor of the default rule; 0 = kDefaultContactFactor
-  MinimizerKind minimizer = loading_minimizer_default(3);             // set both for a 2D cell:
-  MinimizerOptions minimizer_options = loading_minimizer_defaults(3);  // see loading_minimizer_defaults
+  MinimizerKind minimizer = loading_minimizer_default(3);             // see loading.hpp
+  MinimizerOptions minimizer_options = loading_minimizer_defaults(3);
   bool secant_predictor = true;      // warm start x0 = x_n + (x_n - x_{n-1}) * step ratio when it is lower in energy
   bool keep_shapes = true;           // store positions per depth (for VTK)
   std::function<void(const IndentProgress&)> progress;

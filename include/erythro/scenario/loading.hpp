@@ -5,14 +5,14 @@
 
 namespace erythro {
 
-// Minimiser defaults for the adhesion and loading steps of a dim-dimensional cell, chosen by
-// measurement (T4.1, 200 nm; docs/studies/indentation.md). The contact force needs the residual
-// particle forces far below what a rest shape needs: ~0.003 pN or less. Force scale = the bending
-// term's characteristic force (k_b / l); tolerance 1e-8 of it (2D 0.0034 pN, 3D 0.00035 pN).
-// Truncated Newton reaches it in 5-40 steps per depth. With the first-order minimisers the 2D
-// ring's stiff links stop L-BFGS's line searches at ~0.02-0.05 pN (round-off), where the 2D
-// force at 200 nm is still 2% off, and a 20-depth 3D sweep took 14.6 s with L-BFGS against 1.7 s
-// with Newton at the same force (2.7612 nN).
+// Minimiser defaults for the adhesion and loading steps (the same for 2D and 3D cells), chosen by
+// measurement (T4.1, 200 nm; docs/studies/indentation.md): truncated Newton, tolerance 1e-8 of
+// the bending term's characteristic force k_b / l (2D 0.0034 pN, 3D 0.00035 pN). The contact
+// force needs residual forces this small: adhering with the rest shape's tolerance (1e-6 of the
+// largest characteristic force, 5.6 pN for the stiff 2D ring) left the 2D force at 200 nm 2% off
+// (1.282 against 1.309 nN, which 1e-9 and 1e-10 confirm to 0.01%). L-BFGS's line searches stop at
+// ~0.02-0.05 pN on that ring (round-off); Newton reaches 1e-8 in 5-40 steps per depth, and a
+// 20-depth 3D sweep took 1.7 s against 14.6 s with L-BFGS at 1e-7 (same force, 2.761 nN).
 MinimizerKind loading_minimizer_default(int dim);
 MinimizerOptions loading_minimizer_defaults(int dim);
 
