@@ -44,7 +44,8 @@ MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, 
     s = minimize(kind, model, x, options);
   }
   // Newton's preconditioner can fail to capture an indefinite, strongly non-quadratic state (seen
-  // on the 2D ring at N = 1600 after a 100 nm step): FIRE, which needs neither, finishes then.
+  // where the biconcave cell slips from under the probe, and with a contact 12 000 N/m stiff on the
+  // 2D ring at N = 1600): FIRE, which needs neither a Hessian nor a line search, finishes then.
   if (kind == MinimizerKind::Newton && !final_state(s)) {
     MinimizerOptions fire = options;
     fire.max_iterations = std::min(options.max_iterations, kFallbackIterations);
