@@ -82,7 +82,7 @@ Runner add_rest_command(CLI::App& app) {
   sub->add_option("--case", args->case_file, "TOML case file (flags override it)");
   sub->add_option("--n", args->n, "particles of the first stage (3D: a geodesic count, e.g. 122, 482, 1922)");
   sub->add_option("--refine", args->refine, "adaptive refinements after the first stage (0-4)");
-  sub->add_option("--minimizer", args->minimizer, "lbfgs (default), fire, or damped (the thesis's damped dynamics)");
+  sub->add_option("--minimizer", args->minimizer, "lbfgs (default), fire, damped (the thesis's damped dynamics) or newton (truncated Newton)");
   sub->add_option("--force-tolerance", args->force_tolerance, "convergence: max particle force / force scale (default 1e-6)");
   sub->add_option("--max-iterations", args->max_iterations, "iteration limit per stage");
   sub->add_option("--seed", args->seed, "seed of the symmetry-breaking perturbation");
