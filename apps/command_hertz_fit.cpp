@@ -26,12 +26,16 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
+std::string column_list(const CsvTable& t) {
+  std::string have;
+  for (const auto& c : t.columns()) have += (have.empty() ? "" : ", ") + c;
+  return have;
+}
+
 std::size_t find_column(const CsvTable& t, const std::string& name, const std::string& file) {
   for (std::size_t i = 0; i < t.columns().size(); ++i)
     if (t.columns()[i] == name) return i;
-  std::string have;
-  for (const auto& c : t.columns()) have += (have.empty() ? "" : ", ") + c;
-  throw InputError(file + ": column", name, "a column of the file; it has: " + have);
+  throw InputError(file + ": column", name, "a column of the file; it has: " + column_list(t));
 }
 
 std::string pick(const CsvTable& t, const std::string& given, std::initializer_list<const char*> defaults,
@@ -42,10 +46,8 @@ std::string pick(const CsvTable& t, const std::string& given, std::initializer_l
       if (c == d) return c;
   std::string names;
   for (const char* d : defaults) names += (names.empty() ? "" : ", ") + std::string(d);
-  std::string have;
-  for (const auto& c : t.columns()) have += (have.empty() ? "" : ", ") + c;
   throw InputError(file + ": " + what + " column", "(none found)",
-                   fmt::format("one of {} (or name it with --{}-column); the file has: {}", names, what, have));
+                   fmt::format("one of {} (or name it with --{}-column); the file has: {}", names, what, column_list(t)));
 }
 
 double unit_of(const std::string& column, bool depth) {

@@ -8,8 +8,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
-#include "erythro/config/case_file.hpp"
-#include "erythro/config/presets.hpp"
+#include "rest_flags.hpp"
 #include "erythro/config/quantity.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/core/units.hpp"
@@ -19,12 +18,13 @@ namespace erythro::cli {
 namespace {
 
 struct IndentArgs {
-  std::string preset, case_file, out = "out/indent", minimizer, loading_minimizer, probe = "sphere";
+  RestFlags rest;
+  std::string out = "out/indent", loading_minimizer, probe = "sphere";
   std::string probe_diameter, tip_radius, half_angle, position = "0um", depth_max = "200nm", depth_step = "10nm";
-  std::vector<std::string> depths, sets, scales;
+  std::vector<std::string> depths;
   std::string contact_diameter, contact_length, contact_stiffness;
-  std::optional<double> adhered_fraction, contact_factor, force_tolerance, loading_force_tolerance;
-  std::optional<int> n, refine, lbfgs_memory;
+  std::optional<double> adhered_fraction, contact_factor, loading_force_tolerance;
+  std::optional<int> lbfgs_memory;
   bool quiet = false, no_shapes = false;
 };
 
@@ -46,25 +46,9 @@ std::vector<double> depth_list(const IndentArgs& a) {
 }
 
 int run_indent_command(const IndentArgs& a) {
-  CaseFile cf;
-  if (!a.case_file.empty()) cf = load_case_file(a.case_file);
-  const std::string preset_name = !a.preset.empty() ? a.preset : cf.preset;
-  if (preset_name.empty()) throw InputError("--preset", "(none)", "a preset name (erythro presets lists them) or --case FILE");
-  const Preset& preset = find_preset(preset_name);
-  ModelOverrides ov = cf.model;
-  if (a.n) ov.n = *a.n;
-  for (const std::string& s : a.sets) parse_model_setting(s, preset.params.dim, ov);
-
-  RestOptions rest;
-  rest.preset = preset.name;
-  rest.params = apply_overrides(preset.params, ov);
-  for (const std::string& s : a.scales) scale_coefficient(rest.params, s);
-  rest.refine = a.refine.value_or(cf.run.refine.value_or(0));
+  RestOptions rest = rest_options_from(a.rest);
   rest.snapshot_every = 0;
   const int dim = rest.params.dim;
-  const MinimizerKind kind = parse_minimizer(!a.minimizer.empty() ? a.minimizer : cf.run.minimizer.value_or("lbfgs"), "--minimizer");
-  rest.minimizer = kind;
-  if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) rest.minimizer_options.force_tolerance = *t;
 
   AdhesionOptions adhesion;
   const int modes = !a.contact_diameter.empty() + !a.contact_length.empty() + a.adhered_fraction.has_value();
@@ -160,12 +144,7 @@ int run_indent_command(const IndentArgs& a) {
 Runner add_indent_command(CLI::App& app) {
   auto a = std::make_shared<IndentArgs>();
   CLI::App* sub = app.add_subcommand("indent", "AFM indentation of an adhered cell (thesis Ch. 4, 5)");
-  sub->add_option("--preset", a->preset, "parameter set (erythro presets lists them), e.g. T4.1-3D");
-  sub->add_option("--case", a->case_file, "TOML case file with [model] and [run] (flags override it)");
-  sub->add_option("--n", a->n, "particles of the first rest stage");
-  sub->add_option("--refine", a->refine, "adaptive refinements of the resting shape");
-  sub->add_option("--set", a->sets, "model value KEY=VALUE with its unit, e.g. k_B=5.3e-15J/rad (repeatable)");
-  sub->add_option("--scale", a->scales, "multiply a coefficient, KEY=FACTOR, e.g. k_B=0.1 (repeatable)");
+  add_rest_flags(sub, a->rest, "rest shape: ");
   sub->add_option("--probe", a->probe, "sphere (default), cone (spherical tip) or pyramid (four-sided)");
   sub->add_option("--probe-diameter", a->probe_diameter, "sphere diameter (default 5um)");
   sub->add_option("--tip-radius", a->tip_radius, "cone tip radius (default 10nm)");
@@ -179,11 +158,9 @@ Runner add_indent_command(CLI::App& app) {
   sub->add_option("--contact-length", a->contact_length, "adhesion, 2D: this arc of the ring (2D default 8.5um)");
   sub->add_option("--contact-stiffness", a->contact_stiffness, "probe/substrate penalty k_con, e.g. 10N/m (default: factor x k_b / (edge x radius))");
   sub->add_option("--contact-factor", a->contact_factor, "factor of the default contact stiffness rule, k_con = factor x k_b / (edge x radius) (default 1000)");
-  sub->add_option("--minimizer", a->minimizer, "rest shape: lbfgs (default), fire, or damped");
   sub->add_option("--loading-minimizer", a->loading_minimizer, "minimiser of the adhesion and loading steps (default newton; adhesion starts with lbfgs)");
   sub->add_option("--loading-force-tolerance", a->loading_force_tolerance,
                   "adhesion and loading steps: max particle force / bending force scale (default 1e-8)");
-  sub->add_option("--force-tolerance", a->force_tolerance, "rest shape: max particle force / force scale (default 1e-6)");
   sub->add_option("--lbfgs-memory", a->lbfgs_memory, "L-BFGS history length for adhesion and loading (default 20)");
   sub->add_option("--out", a->out, "output directory")->capture_default_str();
   sub->add_flag("--no-shapes", a->no_shapes, "do not write a VTK shape per depth");

@@ -7,8 +7,6 @@
 // Powell & Reid 1974): one gradient per colour and coordinate. Fixed particles are not unknowns.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <vector>
 
 #include <Eigen/SparseCholesky>
@@ -77,7 +75,6 @@ class NewtonSolver {
     m_ = dim_ * k;
     groups_ = distance2_colouring(model.interaction_graph(), free_);
     if (cache_->valid && (cache_->unknowns != m_ || cache_->fixed != model.fixed())) cache_->valid = false;
-    if (std::getenv("ERYTHRO_NEWTON_DEBUG")) std::fprintf(stderr, "newton: %d unknowns, %zu colours\n", m_, groups_.size());
   }
 
   int unknowns() const { return m_; }
@@ -286,9 +283,6 @@ MinimizerSummary run_newton(const EnergyModel& model, Eigen::VectorXd& x, const 
       since_build = 0;
       continue;
     }
-    if (std::getenv("ERYTHRO_NEWTON_DEBUG"))
-      std::fprintf(stderr, "newton it %ld: cg %d, energy %.12e, max force %.3e, evaluations %ld\n", it, cg, e_new, f_new,
-                   mon.evaluations());
     x.swap(x_new);
     g.swap(g_new);
     energy = e_new;

@@ -1,0 +1,30 @@
+#pragma once
+// Flags of every command that starts by computing a resting shape (rest, indent): the preset or
+// case file, model overrides and the rest minimisation, resolved into RestOptions in one place.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "erythro/scenario/rest.hpp"
+
+namespace erythro::cli {
+
+struct RestFlags {
+  std::string preset, case_file, minimizer, scaling, perturbation;
+  std::optional<int> n, refine;
+  std::optional<double> force_tolerance;
+  std::optional<long> max_iterations;
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets, scales;  // "KEY=VALUE" model settings, "KEY=FACTOR" multipliers
+};
+
+// Registers the flags on sub; `scope` prefixes the help of the minimiser flags (e.g. "rest shape: ").
+void add_rest_flags(CLI::App* sub, RestFlags& flags, const std::string& scope);
+
+// Preset (or the case file's), then the case file's [model] and [run], then the flags.
+RestOptions rest_options_from(const RestFlags& flags);
+
+}  // namespace erythro::cli
