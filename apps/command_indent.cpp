@@ -90,8 +90,16 @@ int run_indent_command(const IndentArgs& a) {
   io.minimizer = !a.loading_minimizer.empty() ? parse_minimizer(a.loading_minimizer, "--loading-minimizer")
                                               : loading_minimizer_default(dim);
   io.minimizer_options = loading_minimizer_defaults(dim);
-  if (a.loading_force_tolerance) io.minimizer_options.force_tolerance = *a.loading_force_tolerance;
-  if (a.lbfgs_memory) io.minimizer_options.lbfgs_memory = *a.lbfgs_memory;
+  if (a.loading_force_tolerance) {
+    if (!(*a.loading_force_tolerance > 0) || !std::isfinite(*a.loading_force_tolerance))
+      throw InputError("--loading-force-tolerance", fmt::format("{}", *a.loading_force_tolerance),
+                       "a finite number > 0 (relative to the bending force scale)");
+    io.minimizer_options.force_tolerance = *a.loading_force_tolerance;
+  }
+  if (a.lbfgs_memory) {
+    if (*a.lbfgs_memory < 1) throw InputError("--lbfgs-memory", std::to_string(*a.lbfgs_memory), "an integer >= 1");
+    io.minimizer_options.lbfgs_memory = *a.lbfgs_memory;
+  }
   adhesion.minimizer = io.minimizer;
   adhesion.minimizer_options = io.minimizer_options;
   io.keep_shapes = !a.no_shapes;

@@ -166,3 +166,35 @@ TEST(Cli, HertzFitRefusesBadCurves) {
   expect_refused("hertz-fit " + back.string(), "--radius");
   expect_refused("hertz-fit " + back.string() + " --model sneddon --radius 1um", "--model");
 }
+
+// Every indent and hertz-fit input is refused by name when bad.
+TEST(Cli, IndentRefusesEveryBadSetting) {
+  const std::string two = "indent --preset T4.1-2D --n 100 --quiet --out " + temp("indent-bad2").string();
+  const std::string three = "indent --preset T4.1-3D --n 122 --quiet --out " + temp("indent-bad3").string();
+  expect_refused(two + " --scale k_b=0", "--scale k_b");
+  expect_refused(two + " --scale k_x=2", "k_l, k_b, k_a");
+  expect_refused(two + " --set foo=1", "--set foo");
+  expect_refused(two + " --contact-stiffness -1N/m", "--contact-stiffness");
+  expect_refused(two + " --contact-factor 0", "--contact-factor");
+  expect_refused(two + " --loading-minimizer simplex", "--loading-minimizer");
+  expect_refused(two + " --loading-force-tolerance 0", "--loading-force-tolerance");
+  expect_refused(two + " --lbfgs-memory 0", "--lbfgs-memory");
+  expect_refused(two + " --probe-diameter 0um", "probe radius");
+  expect_refused(two + " --probe cone --tip-radius -5nm", "tip radius");
+  expect_refused(two + " --position 30um", "position");
+  expect_refused(two + " --contact-diameter 5um --adhered-fraction 0.5", "at most one way");
+  expect_refused(three + " --adhered-fraction 1.5", "adhered fraction");
+  expect_refused(three + " --contact-length 8um", "a 2D setting");
+}
+
+TEST(Cli, HertzFitRefusesEveryBadSetting) {
+  const auto f = temp("good.csv");
+  write_text(f, "depth_nm,force_nN\n0,0\n100,1\n200,3\n");
+  const std::string fit = "hertz-fit " + f.string();
+  expect_refused(fit + " --radius 2.5um --nu 0.7", "nu");
+  expect_refused(fit + " --model dimitriadis --radius 2.5um --height -1um", "height");
+  expect_refused(fit + " --radius 2.5um --depth-min 300nm", "depth range");
+  expect_refused(fit + " --model briscoe --half-angle 95deg", "half-angle");
+  expect_refused(fit + " --radius 2.5um --depth-column depth_s", "depth_s");
+  expect_refused(fit + " --radius 2.5um --depth-column force_nN", "--depth-column");
+}
