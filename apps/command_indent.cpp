@@ -8,10 +8,12 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "loading_flags.hpp"
 #include "rest_flags.hpp"
 #include "erythro/config/quantity.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/core/units.hpp"
+#include "erythro/contact/contact_stiffness.hpp"
 #include "erythro/scenario/indent_outputs.hpp"
 
 namespace erythro::cli {
@@ -19,12 +21,12 @@ namespace {
 
 struct IndentArgs {
   RestFlags rest;
-  std::string out = "out/indent", loading_minimizer, probe = "sphere";
+  LoadingFlags loading;
+  std::string out = "out/indent", probe = "sphere";
   std::string probe_diameter, tip_radius, half_angle, position = "0um", depth_max = "200nm", depth_step = "10nm";
   std::vector<std::string> depths;
-  std::string contact_diameter, contact_length, contact_stiffness;
-  std::optional<double> adhered_fraction, contact_factor, loading_force_tolerance;
-  std::optional<int> lbfgs_memory;
+  std::string contact_diameter, contact_length;
+  std::optional<double> adhered_fraction;
   bool quiet = false, no_shapes = false;
 };
 
@@ -87,29 +89,12 @@ int run_indent_command(const IndentArgs& a) {
   }
   io.position_um = parse_quantity(a.position, QuantityKind::Length, "--position");
   io.depths_um = depth_list(a);
-  io.minimizer = !a.loading_minimizer.empty() ? parse_minimizer(a.loading_minimizer, "--loading-minimizer")
-                                              : loading_minimizer_default(dim);
-  io.minimizer_options = loading_minimizer_defaults(dim);
-  if (a.loading_force_tolerance) {
-    if (!(*a.loading_force_tolerance > 0) || !std::isfinite(*a.loading_force_tolerance))
-      throw InputError("--loading-force-tolerance", fmt::format("{}", *a.loading_force_tolerance),
-                       "a finite number > 0 (relative to the bending force scale)");
-    io.minimizer_options.force_tolerance = *a.loading_force_tolerance;
-  }
-  if (a.lbfgs_memory) {
-    if (*a.lbfgs_memory < 1) throw InputError("--lbfgs-memory", std::to_string(*a.lbfgs_memory), "an integer >= 1");
-    io.minimizer_options.lbfgs_memory = *a.lbfgs_memory;
-  }
-  adhesion.minimizer = io.minimizer;
-  adhesion.minimizer_options = io.minimizer_options;
+  const LoadingSettings ls = loading_settings_from(a.loading, loading_minimizer_default(dim), loading_minimizer_defaults(dim));
+  io.minimizer = adhesion.minimizer = ls.minimizer;
+  io.minimizer_options = adhesion.minimizer_options = ls.options;
   io.keep_shapes = !a.no_shapes;
-  if (!a.contact_stiffness.empty()) {
-    if (a.contact_factor) throw InputError("--contact-factor", "given with --contact-stiffness", "one of the two");
-    io.contact_stiffness = parse_quantity(a.contact_stiffness, QuantityKind::StretchStiffness, "--contact-stiffness");
-    if (!(io.contact_stiffness > 0)) throw InputError("--contact-stiffness", a.contact_stiffness, "a stiffness > 0");
-  }
-  if (a.contact_factor && !(*a.contact_factor > 0)) throw InputError("--contact-factor", fmt::format("{}", *a.contact_factor), "a factor > 0");
-  if (a.contact_factor) io.contact_factor = adhesion.contact_factor = *a.contact_factor;
+  io.contact_stiffness = ls.contact_stiffness;
+  io.contact_factor = adhesion.contact_factor = ls.contact_factor;
   if (io.contact_stiffness > 0) adhesion.substrate_stiffness = io.contact_stiffness;
   io.validate();  // refuse bad settings before the (longer) rest and adhesion runs
 
@@ -164,12 +149,7 @@ Runner add_indent_command(CLI::App& app) {
   sub->add_option("--contact-diameter", a->contact_diameter, "adhesion: lower-sheet particles within this diameter");
   sub->add_option("--adhered-fraction", a->adhered_fraction, "adhesion: this fraction of particles, lowest first (3D default 0.5)");
   sub->add_option("--contact-length", a->contact_length, "adhesion, 2D: this arc of the ring (2D default 8.5um)");
-  sub->add_option("--contact-stiffness", a->contact_stiffness, "probe/substrate penalty k_con, e.g. 10N/m (default: factor x k_b / (edge x radius))");
-  sub->add_option("--contact-factor", a->contact_factor, "factor of the default contact stiffness rule, k_con = factor x k_b / (edge x radius) (default 1000)");
-  sub->add_option("--loading-minimizer", a->loading_minimizer, "minimiser of the adhesion and loading steps (default newton; adhesion starts with lbfgs)");
-  sub->add_option("--loading-force-tolerance", a->loading_force_tolerance,
-                  "adhesion and loading steps: max particle force / bending force scale (default 1e-8)");
-  sub->add_option("--lbfgs-memory", a->lbfgs_memory, "L-BFGS history length for adhesion and loading (default 20)");
+  add_loading_flags(sub, a->loading, "adhesion and loading steps", kDefaultContactFactor);
   sub->add_option("--out", a->out, "output directory")->capture_default_str();
   sub->add_flag("--no-shapes", a->no_shapes, "do not write a VTK shape per depth");
   sub->add_flag("--quiet", a->quiet, "no progress line");

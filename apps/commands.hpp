@@ -23,5 +23,6 @@ Runner add_measure_command(CLI::App& app);
 Runner add_compare_profiles_command(CLI::App& app);
 Runner add_indent_command(CLI::App& app);
 Runner add_hertz_fit_command(CLI::App& app);
+Runner add_stretch_command(CLI::App& app);
 
 }  // namespace erythro::cli

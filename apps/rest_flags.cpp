@@ -9,6 +9,9 @@ namespace erythro::cli {
 
 void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
   sub->add_option("--preset", f.preset, "parameter set (erythro presets lists them)");
+  sub->add_option("--start-preset", f.start_preset,
+                  "rest shape: minimise first with this preset's coefficients, then with the run's (continuation to "
+                  "another branch, e.g. --preset T6.1 --start-preset T3.3 for T6.1's biconcave discocyte)");
   sub->add_option("--case", f.case_file, "TOML case file with [case], [model], [run] (flags override it)");
   sub->add_option("--n", f.n, "particles of the first rest stage (3D: a geodesic count, e.g. 122, 482, 1922)");
   sub->add_option("--refine", f.refine, "adaptive refinements of the resting shape (0-4)");
@@ -38,6 +41,13 @@ RestOptions rest_options_from(const RestFlags& a) {
   o.params = apply_overrides(preset.params, ov);
   for (const std::string& s : a.scales) scale_coefficient(o.params, s);
   o.refine = a.refine.value_or(cf.run.refine.value_or(0));
+  if (!a.start_preset.empty()) {
+    const Preset& start = find_preset(a.start_preset);
+    o.start_preset = start.name;
+    o.start_params = start.params;
+    o.start_params->n = o.params.n;  // the same mesh
+    o.start_params->scaling = o.params.scaling;
+  }
   o.minimizer = parse_minimizer(!a.minimizer.empty() ? a.minimizer : cf.run.minimizer.value_or("lbfgs"), "--minimizer");
   if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) o.minimizer_options.force_tolerance = *t;
   if (auto m = a.max_iterations ? a.max_iterations : cf.run.max_iterations) o.minimizer_options.max_iterations = *m;

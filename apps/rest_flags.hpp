@@ -13,7 +13,7 @@
 namespace erythro::cli {
 
 struct RestFlags {
-  std::string preset, case_file, minimizer, scaling, perturbation;
+  std::string preset, start_preset, case_file, minimizer, scaling, perturbation;
   std::optional<int> n, refine;
   std::optional<double> force_tolerance;
   std::optional<long> max_iterations;

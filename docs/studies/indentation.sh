@@ -14,34 +14,25 @@ OUT=${OUT:-out/studies/indentation}
 JOBS=${JOBS:-$(nproc)}
 mkdir -p "$OUT/runs"
 TIMEOUT=${TIMEOUT:-900}
-export ERYTHRO OUT TIMEOUT
 
 D3="--depths 0nm 50nm 100nm 150nm 200nm"   # coarse depth list where only F(100), F(200) matter
 T2D="--preset T4.1-2D"                     # N = 400, 8.5 um adhered arc (the validated dome)
 T3D="--preset T4.1-3D --n 482 --refine 1"  # N = 1922, 50% of particles adhered
 
-# run_cases STUDY < lines "label<TAB>erythro indent arguments"
-run_cases() {
-  local study=$1
-  awk -F'\t' -v s="$study" 'NF == 2 { print s "-" $1 "\t" $2 }' > "$OUT/$study.cases"
-  # shellcheck disable=SC2016
-  tr '\n' '\0' < "$OUT/$study.cases" | xargs -0 -P "$JOBS" -I{} bash -c '
-    label=$(printf "%s" "$1" | cut -f1); args=$(printf "%s" "$1" | cut -f2)
-    rm -rf "$OUT/runs/$label"
-    # shellcheck disable=SC2086
-    timeout "$TIMEOUT" "$ERYTHRO" indent $args --quiet --no-shapes --out "$OUT/runs/$label" > "$OUT/runs/$label.log" 2>&1 ||
-      echo "exit $? (124: cut off after ${TIMEOUT} s)" >> "$OUT/runs/$label.log"
-    echo "  $label: $(tail -n 2 "$OUT/runs/$label.log" | head -n 1)"' _ {}
-  tabulate "$study"
-}
+# shellcheck source=docs/studies/lib.sh
+source "$(dirname "${BASH_SOURCE[0]}")/lib.sh"
+ALL_STUDIES="base sensitivity-n sensitivity-kcon coefficients adhesion previous-sets probes-sphere positions probes-cone"
 
 # One row per case: the inputs and the numbers the thesis's figures show.
 tabulate() {
   local study=$1 tsv=$OUT/$1.tsv
   printf 'label\tn\tprobe\tposition_um\tcontact_factor\tk_con_N_per_m\theight_um\tcontact_diameter_um\tcontact_area_um2\tcontact_length_um\tupper_surface\tdimple_um\tF100_nN\tF200_nN\tF200_vertical_nN\tF200_horizontal_nN\tE_hertz_kPa\tE_hertz_eff_kPa\tE_dimitriadis_kPa\tE_dimitriadis_eff_kPa\tE_dimitriadis_contact_h_kPa\tE_dimitriadis_eff_contact_h_kPa\tE_briscoe_kPa\tR_surface_um\tR_eff_um\th_contact_um\tmax_pen_nm\tslip\tslip_nm\ttip_through\ttip_through_nm\tconverged\tevaluations\tindent_s\n' > "$tsv"
-  while IFS=$'\t' read -r label _; do
-    local s=$OUT/runs/$label/summary.json c=$OUT/runs/$label/curve.csv
-    if [[ ! -f $s ]]; then printf '%s\tFAILED: %s\n' "$label" "$(grep -m1 'invalid\|error\|exit' "$OUT/runs/$label.log" || true)" >> "$tsv"; continue; fi
+  for_each_run "$study" "$tsv" indent_row
+}
+
+# One row: label summary.json curve.csv
+indent_row() {
+  local label=$1 s=$2 c=$3
     local last
     last=$(awk -F, 'NR == 1 { for (i = 1; i <= NF; ++i) col[$i] = i; next }
                     $col["depth_nm"] + 0 > 199.99 && $col["depth_nm"] + 0 < 200.01 { print $col["vertical_force_nN"] "\t" $col["horizontal_force_nN"] }' "$c")
@@ -60,68 +51,55 @@ tabulate() {
         e("dimitriadis_effective_contact_height"), e("briscoe"),
         (.surface_radius_um|r(1000)), (.effective_radius_um|r(1000)), (.contact_height_um|r(1000)), (.max_penetration_nm|r(10000)),
         .slip.detected, (.slip.depth_nm // "null"), .tip_through_membrane.detected, (.tip_through_membrane.depth_nm // "null"),
-        .converged, .evaluations, (.indent_wall_s|r(100)) ] | map(tostring) | @tsv' "$s" >> "$tsv"
-  done < "$OUT/$study.cases"
-  echo "$study: $tsv"
+        .converged, .evaluations, (.indent_wall_s|r(100)) ] | map(tostring) | @tsv' "$s"
 }
 
 study_base() {   # Fig. 4.6-4.8: the validated 2D and 3D cases, full curves (energy per term in curve.csv)
-  printf '%s\t%s\n' 2d "$T2D" 3d "$T3D" | run_cases base
+  printf '%s\t%s\n' 2d "$T2D" 3d "$T3D" | run_cases indent base
 }
 study_sensitivity-n() {   # Sec. 4.2.3, Fig. 4.2: particle number
   { for a in "--n 100" "--n 200" "--n 400" "--n 400 --refine 1" "--n 400 --refine 2"; do
       printf '2d-%s\t--preset T4.1-2D %s --depths 0nm 100nm 200nm\n' "${a//[^0-9a-z]/}" "$a"; done
     for a in "--n 482" "--n 482 --refine 1" "--n 482 --refine 2"; do
-      printf '3d-%s\t--preset T4.1-3D %s --depths 0nm 100nm 200nm\n' "${a//[^0-9a-z]/}" "$a"; done; } | run_cases sensitivity-n
+      printf '3d-%s\t--preset T4.1-3D %s --depths 0nm 100nm 200nm\n' "${a//[^0-9a-z]/}" "$a"; done; } | run_cases indent sensitivity-n
 }
 study_sensitivity-kcon() {   # Sec. 4.2.3, Fig. 4.3: contact stiffness (factor x k_b / (edge x radius))
   for f in 10 30 100 300 1000 3000 10000; do
     printf '2d-f%s\t%s --contact-factor %s --depths 0nm 100nm 200nm\n' "$f" "$T2D" "$f"
     printf '3d-f%s\t%s --contact-factor %s --depths 0nm 100nm 200nm\n' "$f" "$T3D" "$f"
-  done | run_cases sensitivity-kcon
+  done | run_cases indent sensitivity-kcon
 }
 study_coefficients() {   # Sec. 4.3.2, Fig. 4.9, 4.10: each coefficient 0.1x-10x, F at 100 and 200 nm
   { printf '2d-base\t%s %s\n3d-base\t%s %s\n' "$T2D" "$D3" "$T3D" "$D3"
     for k in k_l k_b k_a; do for f in 0.1 0.3 3 10; do printf '2d-%s-x%s\t%s --scale %s=%s %s\n' "$k" "$f" "$T2D" "$k" "$f" "$D3"; done; done
     for k in k_L k_B k_A k_V; do for f in 0.1 0.3 3 10; do printf '3d-%s-x%s\t%s --scale %s=%s %s\n' "$k" "$f" "$T3D" "$k" "$f" "$D3"; done; done
-  } | run_cases coefficients
+  } | run_cases indent coefficients
 }
 study_adhesion() {   # Sec. 4.3.3, Fig. 4.11, 4.12: adhesion level -> dome or biconcave (adhesion only)
   { for d in 4.0 4.5 5.0 5.5 6.0 6.5 7.0 7.5 8.0; do printf '2d-cd%s\t%s --contact-diameter %sum --depths 0nm\n' "$d" "$T2D" "$d"; done
     printf '2d-arc8.5\t%s --contact-length 8.5um --depths 0nm\n' "$T2D"
     for d in 4.0 4.5 5.0 5.5 6.0 6.5 7.0 7.5 8.0 8.5 9.0; do printf '3d-cd%s\t%s --contact-diameter %sum --depths 0nm\n' "$d" "$T3D" "$d"; done
-    printf '3d-half\t%s --adhered-fraction 0.5 --depths 0nm\n' "$T3D"; } | run_cases adhesion
+    printf '3d-half\t%s --adhered-fraction 0.5 --depths 0nm\n' "$T3D"; } | run_cases indent adhesion
 }
 study_previous-sets() {   # Sec. 4.3.4, Fig. 4.13: earlier studies' 2D coefficients (Table 3.1, k = k_base x N, N = 400)
   { printf 'tsubota104\t%s --set k_l=4.4e6N/m --set k_b=2.64e-9J/rad --set k_a=1.0e-5J\n' "$T2D"
     printf 'wang105-min\t%s --set k_l=10N/m --set k_b=5.2e-13J/rad --set k_a=1.0e-9J\n' "$T2D"
     printf 'wangxing107-min\t%s --set k_l=0.1N/m --set k_b=5.2e-15J/rad --set k_a=1.0e-11J\n' "$T2D"
-    printf 'wangxing107-max\t%s --set k_l=4.8N/m --set k_b=2.64e-13J/rad --set k_a=5.0e-10J\n' "$T2D"; } | run_cases previous-sets
+    printf 'wangxing107-max\t%s --set k_l=4.8N/m --set k_b=2.64e-13J/rad --set k_a=5.0e-10J\n' "$T2D"; } | run_cases indent previous-sets
 }
 study_probes-sphere() {   # Sec. 5.3.1.1, Fig. 5.3: spheres 1-9 um on the 2D dome
-  for d in 1 2 3 4 5 6 7 8 9; do printf 'd%s\t%s --probe sphere --probe-diameter %sum\n' "$d" "$T2D" "$d"; done | run_cases probes-sphere
+  for d in 1 2 3 4 5 6 7 8 9; do printf 'd%s\t%s --probe sphere --probe-diameter %sum\n' "$d" "$T2D" "$d"; done | run_cases indent probes-sphere
 }
 study_probes-cone() {   # Sec. 5.3.1.2, Fig. 5.4, 5.5: cones on the 2D dome at N = 3200 (as the thesis)
   { for r in 10 25 50 75 100; do printf 'r%snm-20deg\t%s --refine 3 --probe cone --tip-radius %snm --half-angle 20deg %s\n' "$r" "$T2D" "$r" "$D3"; done
     for a in 10 30 40 50 60; do printf 'r10nm-%sdeg\t%s --refine 3 --probe cone --tip-radius 10nm --half-angle %sdeg %s\n' "$a" "$T2D" "$a" "$D3"; done
-    printf 'r10nm-20deg-n400\t%s --probe cone --tip-radius 10nm --half-angle 20deg %s\n' "$T2D" "$D3"; } | run_cases probes-cone
+    printf 'r10nm-20deg-n400\t%s --probe cone --tip-radius 10nm --half-angle 20deg %s\n' "$T2D" "$D3"; } | run_cases indent probes-cone
 }
 study_positions() {   # Sec. 5.3.2, Fig. 5.7-5.11: 5 um sphere over the dome (8.5 um arc) and biconcave (5.5 um) cells
   for p in 0 0.5 1 1.5 2 2.5 3 3.5 4; do
     printf 'dome-x%s\t%s --position %sum\n' "$p" "$T2D" "$p"
     printf 'biconcave-x%s\t%s --contact-diameter 5.5um --position %sum\n' "$p" "$T2D" "$p"
-  done | run_cases positions
+  done | run_cases indent positions
 }
 
-if [[ ${1:-} == tabulate ]]; then  # rebuild tables from finished runs: tabulate STUDY...
-  shift
-  for s in "$@"; do tabulate "$s"; done
-  exit 0
-fi
-studies=${*:-all}
-[[ $studies == all ]] && studies="base sensitivity-n sensitivity-kcon coefficients adhesion previous-sets probes-sphere positions probes-cone"
-for s in $studies; do
-  declare -F "study_$s" > /dev/null || { echo "unknown study '$s'; one of: base sensitivity-n sensitivity-kcon coefficients adhesion previous-sets probes-sphere probes-cone positions all" >&2; exit 2; }
-  echo "== $s"
-  "study_$s"
-done
+main "$@"

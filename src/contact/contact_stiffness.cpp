@@ -21,7 +21,9 @@ double mean_edge_length(const Membrane& m) {
 }
 
 double default_contact_stiffness(const ModelParameters& params, const Membrane& membrane, double factor) {
-  return factor * params.k_bend * params.local_factor() / (mean_edge_length(membrane) * params.radius_um);
+  ModelParameters counted = params;  // the k/N switch counts this membrane's particles
+  counted.n = membrane.num_particles();
+  return factor * params.k_bend * counted.local_factor() / (mean_edge_length(membrane) * params.radius_um);
 }
 
 }  // namespace erythro

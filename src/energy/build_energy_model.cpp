@@ -63,7 +63,11 @@ InteractionFields without_frozen_interactions(const Membrane& m, const std::vect
 
 EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& params, const InteractionFields& fields) {
   const int n = membrane.num_particles();
-  const double f = params.local_factor();
+  // The k/N switch counts this membrane's particles (a refined shape may come with the
+  // parameters of the first, coarser stage).
+  ModelParameters counted = params;
+  counted.n = n;
+  const double f = counted.local_factor();
   EnergyModel model(membrane.dim, n);
   const auto& ref = membrane.reference;
   if (membrane.dim == 2) {

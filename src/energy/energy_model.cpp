@@ -22,7 +22,43 @@ double EnergyModel::evaluate(std::span<const double> x, std::span<double> grad,
       if (fixed_[static_cast<std::size_t>(i)] != 0)
         for (int d = 0; d < dim_; ++d) grad[static_cast<std::size_t>(dim_ * i + d)] = 0.0;
   }
+  if (!grad.empty() && rotation_) project_rotation(x, grad);
   return total;
+}
+
+void EnergyModel::set_projected_rotation(const std::array<double, 3>& point, const std::array<double, 3>& axis) {
+  if (dim_ != 3) throw Error("EnergyModel::set_projected_rotation: a 3D model only");
+  const double norm = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  if (!(norm > 0) || !std::isfinite(norm)) throw Error("EnergyModel::set_projected_rotation: the axis must be a non-zero vector");
+  rotation_ = Rotation{point, {axis[0] / norm, axis[1] / norm, axis[2] / norm}};
+}
+
+void EnergyModel::project_rotation(std::span<const double> x, std::span<double> grad) const {
+  const auto& c = rotation_->point;
+  const auto& a = rotation_->axis;
+  auto field = [&](int i, double* u) {
+    const double px = x[static_cast<std::size_t>(3 * i)] - c[0], py = x[static_cast<std::size_t>(3 * i + 1)] - c[1],
+                 pz = x[static_cast<std::size_t>(3 * i + 2)] - c[2];
+    u[0] = a[1] * pz - a[2] * py;
+    u[1] = a[2] * px - a[0] * pz;
+    u[2] = a[0] * py - a[1] * px;
+  };
+  double gu = 0, uu = 0, u[3];
+  for (int i = 0; i < num_particles_; ++i) {
+    if (!fixed_.empty() && fixed_[static_cast<std::size_t>(i)] != 0) continue;
+    field(i, u);
+    for (int d = 0; d < 3; ++d) {
+      gu += grad[static_cast<std::size_t>(3 * i + d)] * u[d];
+      uu += u[d] * u[d];
+    }
+  }
+  if (!(uu > 0)) return;
+  const double s = gu / uu;
+  for (int i = 0; i < num_particles_; ++i) {
+    if (!fixed_.empty() && fixed_[static_cast<std::size_t>(i)] != 0) continue;
+    field(i, u);
+    for (int d = 0; d < 3; ++d) grad[static_cast<std::size_t>(3 * i + d)] -= s * u[d];
+  }
 }
 
 double EnergyModel::evaluate_local(std::span<const double> x, std::span<double> grad) const {

@@ -31,6 +31,16 @@ double RingArea::evaluate(std::span<const double> x, std::span<double> grad) con
   return 0.5 * k_ * rel * rel;
 }
 
+double RingArea::rank_one_hessian(std::span<const double> x, std::span<double> v) const {
+  const int n = static_cast<int>(x.size()) / 2;
+  for (int i = 0; i < n; ++i) {
+    const int p = (i == 0) ? n - 1 : i - 1, q = (i + 1 == n) ? 0 : i + 1;
+    v[2 * i] = 0.5 * (x[2 * q + 1] - x[2 * p + 1]);
+    v[2 * i + 1] = 0.5 * (x[2 * p] - x[2 * q]);
+  }
+  return k_ / (a_ref_ * a_ref_);
+}
+
 // A global penalty does not set the force scale (see SurfaceVolume::characteristic_force).
 double RingArea::characteristic_force() const { return 0.0; }
 

@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include "erythro/energy/surface_terms.hpp"
 #include "vec3.hpp"
 
@@ -27,6 +29,17 @@ double SurfaceVolume::evaluate(std::span<const double> x, std::span<double> grad
     }
   }
   return 0.5 * k_ * rel * rel;
+}
+
+double SurfaceVolume::rank_one_hessian(std::span<const double> x, std::span<double> v) const {
+  std::fill(v.begin(), v.end(), 0.0);
+  for (const auto& [i0, i1, i2] : topo_->triangles()) {
+    const V3 p0 = detail::load3(x, i0), p1 = detail::load3(x, i1), p2 = detail::load3(x, i2);
+    detail::add3(v, i0, p1.cross(p2) / 6.0);
+    detail::add3(v, i1, p2.cross(p0) / 6.0);
+    detail::add3(v, i2, p0.cross(p1) / 6.0);
+  }
+  return k_ / (v_ref_ * v_ref_);
 }
 
 // A global penalty is meant to be stiff: its force at any sizeable deviation (k_V l0^2 / V_ref at

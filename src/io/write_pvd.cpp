@@ -23,8 +23,8 @@ void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& e
                               path.string(), i, e.file, e.time));
     if (e.file.empty())
       throw Error(fmt::format("cannot write {}: entry {} has an empty file name", path.string(), i));
-    fmt::format_to(std::back_inserter(out), "    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n",
-                   io_detail::format_double(e.time), io_detail::xml_escape(e.file));
+    fmt::format_to(std::back_inserter(out), "    <DataSet timestep=\"{}\" group=\"\" part=\"{}\" file=\"{}\"/>\n",
+                   io_detail::format_double(e.time), e.part, io_detail::xml_escape(e.file));
   }
   out.append(std::string_view("  </Collection>\n</VTKFile>\n"));
   write_file_atomic(path, std::string_view(out.data(), out.size()));

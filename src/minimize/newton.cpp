@@ -5,6 +5,14 @@
 // sparse LDL^T factorisation (Eigen SimplicialLDLT) of the local terms' Hessian, assembled by
 // finite differences over a distance-2 colouring of the model's interaction graph (Curtis,
 // Powell & Reid 1974): one gradient per colour and coordinate. Fixed particles are not unknowns.
+// A global penalty with a rank-one Hessian part c v v^T (EnergyTerm::rank_one_hessian: the volume
+// or section-area penalty) joins the preconditioner through Sherman-Morrison: M = P + c v v^T,
+// M^-1 g = P^-1 g - w (c w.g) / (1 + c v.w), w = P^-1 v. The local Hessian P alone is often
+// indefinite at a volume-constrained shape (without the penalty the cell would change volume),
+// and the diagonal shift that made it definite spoiled the preconditioner of soft cells (T6.1 with
+// beads: ~30 CG iterations per step). M is positive definite when P is, or when P has exactly one
+// negative pivot and 1 + c v.w < 0 (det M = det P (1 + c v.w), and a positive rank-one update
+// lifts at most one eigenvalue across zero).
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -24,6 +32,12 @@ struct NewtonCache {
   int unknowns = 0;
   std::vector<unsigned char> fixed;
   Eigen::SimplicialLDLT<SpMat> ldlt;
+  // Diagonal shift that made the last factorisation positive definite (relative to the largest
+  // diagonal entry; 0 = none was needed): where the next search starts.
+  double relative_shift = 0;
+  // Sherman-Morrison part (rank1_c = 0: none): w = P^-1 v on the unknowns, s = 1 + c v.w.
+  double rank1_c = 0, rank1_s = 1;
+  Eigen::VectorXd rank1_w;
 };
 
 std::shared_ptr<NewtonCache> make_newton_cache() { return std::make_shared<NewtonCache>(); }
@@ -125,15 +139,49 @@ class NewtonSolver {
     if (!(diag_max > 0)) diag_max = 1;
     SpMat eye(m_, m_);
     eye.setIdentity();
-    double shift = 0;
+    // The rank-one part of a single global penalty, if the model has one.
+    Eigen::VectorXd v_red;
+    double c = 0;
+    {
+      int globals = 0;
+      for (std::size_t t = 0; t < model_.num_terms(); ++t) globals += model_.term(t).is_global() ? 1 : 0;
+      if (globals == 1)
+        for (std::size_t t = 0; t < model_.num_terms(); ++t)
+          if (model_.term(t).is_global()) {
+            Eigen::VectorXd v_full(x.size());
+            c = model_.term(t).rank_one_hessian(cspan(x), mspan(v_full));
+            if (c > 0 && std::isfinite(c)) gather(v_full, v_red);
+            else c = 0;
+          }
+    }
+    // Shifts tried: from a tenth of the last one that worked (the Hessian changes little between
+    // the builds of a sweep, and each failed try costs a factorisation), growing tenfold.
+    double shift = cache_->relative_shift > 0 ? 0.1 * cache_->relative_shift * diag_max : 0.0;
     cache_->valid = false;
     for (int attempt = 0; attempt < 12; ++attempt) {
       ldlt_.compute(shift > 0 ? SpMat(sym + shift * eye) : sym);
-      if (ldlt_.info() == Eigen::Success && (ldlt_.vectorD().array() > 0).all()) {
-        cache_->valid = true;
-        cache_->unknowns = m_;
-        cache_->fixed = model_.fixed();
-        return true;
+      if (ldlt_.info() == Eigen::Success) {
+        const auto& dd = ldlt_.vectorD();
+        const long negative = (dd.array() < 0).count(), zero = (dd.array() == 0).count();
+        bool ok = negative == 0 && zero == 0;
+        cache_->rank1_c = 0;
+        if (c > 0 && zero == 0 && negative <= 1) {
+          Eigen::VectorXd w = ldlt_.solve(v_red);
+          const double sm = 1 + c * v_red.dot(w);
+          if (w.allFinite() && ((negative == 0 && sm > 0) || (negative == 1 && sm < 0))) {
+            ok = true;
+            cache_->rank1_c = c;
+            cache_->rank1_s = sm;
+            cache_->rank1_w = std::move(w);
+          }
+        }
+        if (ok) {
+          cache_->valid = true;
+          cache_->unknowns = m_;
+          cache_->fixed = model_.fixed();
+          cache_->relative_shift = shift / diag_max;
+          return true;
+        }
       }
       shift = shift > 0 ? shift * 10 : 1e-8 * diag_max;
     }
@@ -159,11 +207,18 @@ class NewtonSolver {
     out /= eps;
   }
 
+  // z = M^-1 r on the free unknowns (r a reduced vector).
+  Eigen::VectorXd apply(const Eigen::VectorXd& r) const {
+    Eigen::VectorXd z = ldlt_.solve(r);
+    if (cache_->rank1_c > 0) z -= cache_->rank1_w * (cache_->rank1_c * cache_->rank1_w.dot(r) / cache_->rank1_s);
+    return z;
+  }
+
   // out = M^-1 g on the free unknowns (g a full DOF vector).
   void precondition(const Eigen::VectorXd& g_full, Eigen::VectorXd& out) const {
     Eigen::VectorXd g;
     gather(g_full, g);
-    out = ldlt_.solve(g);
+    out = apply(g);
   }
 
   // Steihaug CG for H p = -g; returns the number of CG iterations.
@@ -171,7 +226,7 @@ class NewtonSolver {
     Eigen::VectorXd g;
     gather(g_full, g);
     p.setZero(m_);
-    Eigen::VectorXd r = -g, z = ldlt_.solve(r), d = z, hd;
+    Eigen::VectorXd r = -g, z = apply(r), d = z, hd;
     double rz = r.dot(z);
     const double stop = eta * g.norm();
     int it = 0;
@@ -189,7 +244,7 @@ class NewtonSolver {
         ++it;
         break;
       }
-      z = ldlt_.solve(r);
+      z = apply(r);
       const double rz_new = r.dot(z);
       d = z + (rz_new / rz) * d;
       rz = rz_new;

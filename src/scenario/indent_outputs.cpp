@@ -14,6 +14,7 @@
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/io/run_json.hpp"
 #include "erythro/io/svg_plot.hpp"
+#include "erythro/scenario/loading_records.hpp"
 
 namespace erythro {
 namespace {
@@ -154,18 +155,8 @@ std::string indent_summary_json(const IndentRecord& rec) {
   adh["max_substrate_penetration_nm"] = c.max_substrate_penetration_um * 1e3;
   adh["minimizer"] = minimizer_summary_json(c.summary);
   j["adhesion"] = adh;
-  ordered_json rs;
-  rs["converged"] = rec.rest.converged;
-  rs["diameter_um"] = rec.rest.metrics.diameter_um;
-  rs["thickness_max_um"] = rec.rest.metrics.thickness_max_um;
-  rs["thickness_min_um"] = rec.rest.metrics.thickness_min_um;
-  rs["branch"] = rec.rest.metrics.branch;
-  rs["concavity"] = rec.rest.metrics.concavity;
-  rs["wall_s"] = rec.rest.wall_s;
-  j["rest"] = rs;
-  j["model"] = model_parameters_json(rec.params);
-  j["minimizer"] = to_string(rec.options.minimizer);
-  j["force_tolerance_relative"] = rec.options.minimizer_options.force_tolerance;
+  j["rest"] = rest_record_json(rec.rest);
+  add_loading_model_json(j, rec.params, rec.options.minimizer, rec.options.minimizer_options);
   ordered_json steps = ordered_json::array();
   for (const IndentStep& s : r.steps) {
     ordered_json sj;

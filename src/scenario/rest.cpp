@@ -51,6 +51,17 @@ RestResult run_rest(const RestOptions& options) {
     throw InputError("perturbation", std::to_string(options.perturbation_um) + " um", "a length >= 0");
   const auto t0 = std::chrono::steady_clock::now();
   const ModelParameters& p = options.params;
+  if (options.start_params) {
+    const ModelParameters& q = *options.start_params;
+    q.validate();
+    const std::string field = "start preset" + (options.start_preset.empty() ? std::string() : " " + options.start_preset);
+    if (q.dim != p.dim) throw InputError(field, std::to_string(q.dim) + "D", std::to_string(p.dim) + "D, like the run");
+    if (q.radius_um != p.radius_um)
+      throw InputError(field, std::to_string(q.radius_um) + " um radius", "the run's radius, " + std::to_string(p.radius_um) + " um (the same reference sphere)");
+    if (q.reduction != p.reduction)
+      throw InputError(field, "reduction " + std::to_string(q.reduction), "the run's reduction, " + std::to_string(p.reduction));
+  }
+  const int last_stage = options.refine + (options.start_params ? 1 : 0);
   RestResult res;
   Membrane m = p.dim == 2 ? make_ring(p.n, p.radius_um) : make_sphere_with_count(p.n, p.radius_um);
   std::mt19937_64 rng(options.seed);
@@ -58,9 +69,10 @@ RestResult run_rest(const RestOptions& options) {
 
   long offset = 0;  // cumulative iterations
   res.converged = true;
-  for (int stage = 0; stage <= options.refine; ++stage) {
-    if (stage > 0) m = refine(m);
-    ModelParameters sp = p;
+  for (int stage = 0; stage <= last_stage; ++stage) {
+    if (stage > 0 && stage <= options.refine) m = refine(m);
+    // Continuation: the start coefficients up to the last refinement, then the run's.
+    ModelParameters sp = options.start_params && stage <= options.refine ? *options.start_params : p;
     sp.n = m.num_particles();  // the k/N switch follows the refined count
     const EnergyModel model = build_energy_model(m, sp);
     if (res.term_names.empty()) {

@@ -33,6 +33,7 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   j["mesh"] = o.params.dim == 2 ? fmt::format("ring of {} particles", r.membrane.num_particles())
                                 : describe_sphere_count(r.membrane.num_particles());
   j["preset"] = o.preset;
+  if (o.start_params) j["start_preset"] = o.start_preset;
   j["minimizer"] = to_string(o.minimizer);
   j["converged"] = r.converged;
   j["termination"] = r.termination;

@@ -198,3 +198,50 @@ TEST(Cli, HertzFitRefusesEveryBadSetting) {
   expect_refused(fit + " --radius 2.5um --depth-column depth_s", "depth_s");
   expect_refused(fit + " --radius 2.5um --depth-column force_nN", "--depth-column");
 }
+
+// ---- stretch ----
+
+// Every stretch input is refused by name when bad; the setups the scenario cannot take too.
+TEST(Cli, StretchRefusesBadInput) {
+  const std::string base = "stretch --preset T6.1 --n 122 --quiet --out " + temp("stretch-bad").string();
+  expect_refused(base + " --contact-diameter 2um:1um", "--contact-diameter");
+  expect_refused(base + " --contact-diameter 1.5", "--contact-diameter");          // no unit
+  expect_refused(base + " --contact-diameter 0.2um", "at least one edge");         // below one edge (N = 122: ~1.1 um)
+  expect_refused(base + " --contact-diameter 20um", "far half");                  // larger than the cell
+  expect_refused(base + " --bead-diameter -1um", "--bead-diameter");
+  expect_refused(base + " --stretches 0um 1um 1um", "strictly increasing");
+  expect_refused(base + " --stretches 2um 1um", "strictly increasing");
+  expect_refused(base + " --contact-diameter 2.5um --stretches -9um 0um", "far side");  // beads through the cell
+  expect_refused(base + " --stretch-step 0um", "--stretch-step");
+  expect_refused(base + " --stretch-max -1um", "--stretch-max");
+  expect_refused(base + " --stretches 1um --stretch-max 3um", "--stretches");
+  expect_refused(base + " --rest-scan-step 0um", "--rest-scan-step");
+  expect_refused(base + " --contact-factor -3", "--contact-factor");
+  expect_refused(base + " --contact-stiffness 0N/m", "--contact-stiffness");
+  expect_refused(base + " --loading-minimizer simplex", "--loading-minimizer");
+  expect_refused(base + " --start-preset T3.2", "start preset");                  // a 2D start for a 3D run
+  expect_refused("stretch --preset T4.1-2D --quiet --out " + temp("stretch-2d").string(), "3D only");
+}
+
+TEST(Cli, StretchWritesCurveSummaryAndShapes) {
+  const auto out = temp("stretch-122");
+  const RunResult r = run_cli("stretch --preset T6.1 --start-preset T3.3 --n 122 --contact-diameter 2.5um --stretch-max 1um "
+                              "--stretch-step 0.5um --quiet --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream sj(out / "summary.json");
+  const auto j = nlohmann::json::parse(sj);
+  for (const char* key : {"rest_axial_um", "rest_transverse_um", "contact_diameter_um", "rest_method", "dao_2003", "steps"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["steps"].size(), 3u);
+  EXPECT_EQ(j["free_rest"]["start_preset"], "T3.3");
+  EXPECT_NEAR(j["dao_2003"]["rest_axial_um"].get<double>(), 7.6165, 1e-12);
+  std::ifstream curve(out / "curve.csv");
+  std::string header;
+  std::getline(curve, header);
+  for (const char* col : {"stretch_um", "force_pN", "axial_um", "transverse_um", "energy_stretch_J", "energy_bead_contact_J",
+                          "max_attachment_offset_nm", "dao_axial_um"})
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  for (const char* f : {"rest_with_beads.csv", "force_diameter.svg", "energy_terms.svg", "rest_with_beads.svg", "shapes.pvd",
+                        "free.vtp", "rest_with_beads.vtp", "shapes/stretch_001.000um.vtp", "beads/plus_stretch_001.000um.vtp"})
+    EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+}

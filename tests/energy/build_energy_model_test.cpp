@@ -77,6 +77,12 @@ TEST(BuildEnergyModel, CoefficientScalingAffectsLocalTermsOnly) {
     const double factor = a.term(i).name() == "area" ? 1.0 : 50.0;
     EXPECT_NEAR(eb, factor * ea, 1e-9 * std::abs(factor * ea)) << a.term(i).name();
   }
+  // N is the membrane's particle count, whatever params.n says (a refined shape with the first
+  // stage's parameters).
+  q.n = 25;
+  const EnergyModel c = build_energy_model(m, q);
+  for (std::size_t i = 0; i < b.num_terms(); ++i)
+    EXPECT_DOUBLE_EQ(c.term(i).evaluate(cs(m.positions), {}), b.term(i).evaluate(cs(m.positions), {})) << b.term(i).name();
 }
 
 // The whole model's gradient (all terms together, preset coefficients) on a concave shape.

@@ -92,5 +92,17 @@ TEST(RingTerms, RigidMotionsGiveZeroNetForceAndTorque) {
   }
 }
 
+// The section-area penalty's rank-one Hessian part (the Newton preconditioner's Sherman-Morrison term).
+TEST(RingArea, RankOneHessianIsTheAreaGradientWithKOverArefSquared) {
+  const Membrane m = lobed_ring(40, 3.0, 0.05, 9);
+  const double a = RingArea::signed_area(cs(m.positions));
+  const RingArea term(3.0, a, 0.3);
+  Eigen::VectorXd da(m.positions.size());
+  EXPECT_DOUBLE_EQ(term.rank_one_hessian(cs(m.positions), ms(da)), 3.0 / (a * a));
+  EXPECT_LT(testing_support::check_rank_one_hessian(term, [](std::span<const double> x) { return RingArea::signed_area(x); },
+                                                    m.positions, 1e-6, 4),
+            1e-5);
+}
+
 }  // namespace
 }  // namespace erythro

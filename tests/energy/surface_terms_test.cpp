@@ -103,5 +103,17 @@ TEST(SurfaceTerms, RigidMotionsGiveZeroNetForceAndTorque) {
   }
 }
 
+// The volume penalty's rank-one Hessian part (the Newton preconditioner's Sherman-Morrison term).
+TEST(SurfaceVolume, RankOneHessianIsTheVolumeGradientWithKOverVrefSquared) {
+  const Membrane m = dimpled_sphere(122, 3.0, 0.05, 9);
+  const double v = SurfaceVolume::enclosed_volume(cs(m.positions), *m.surface);
+  const SurfaceVolume term(m.surface, 50.0, v, 0.4);
+  Eigen::VectorXd dv(m.positions.size());
+  EXPECT_DOUBLE_EQ(term.rank_one_hessian(cs(m.positions), ms(dv)), 50.0 / (v * v));
+  EXPECT_LT(testing_support::check_rank_one_hessian(
+                term, [&](std::span<const double> x) { return SurfaceVolume::enclosed_volume(x, *m.surface); }, m.positions, 1e-6, 4),
+            1e-5);
+}
+
 }  // namespace
 }  // namespace erythro

@@ -5,6 +5,8 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+
+#include "erythro/energy/build_energy_model.hpp"
 #include <nlohmann/json.hpp>
 
 #include "erythro/config/presets.hpp"
@@ -114,6 +116,39 @@ TEST(Rest, RefusesBadOptions) {
   o = small_3d();
   o.params.reduction = 1.5;
   EXPECT_THROW(run_rest(o), InputError);
+}
+
+
+// Continuation: the stages run with the start coefficients, then one more stage re-minimises with
+// the run's; the result is a minimum of the run's energy (its forces below the tolerance).
+TEST(Rest, ContinuationFromAnotherPresetEndsOnAMinimumOfTheRunsEnergy) {
+  RestOptions o;
+  o.params = find_preset("T6.1").params;
+  o.params.n = 122;
+  o.start_params = find_preset("T3.3").params;
+  o.start_params->n = 122;
+  o.start_preset = "T3.3";
+  o.snapshot_every = 0;
+  const RestResult r = run_rest(o);
+  ASSERT_TRUE(r.converged) << r.termination;
+  ASSERT_EQ(r.stages.size(), 2u);
+  EXPECT_EQ(r.stages[1].n, 122);
+  const EnergyModel t61 = build_energy_model(r.membrane, o.params);
+  Eigen::VectorXd g(r.membrane.positions.size());
+  t61.evaluate({r.membrane.positions.data(), static_cast<std::size_t>(g.size())}, {g.data(), static_cast<std::size_t>(g.size())});
+  EXPECT_LE(t61.max_particle_force({g.data(), static_cast<std::size_t>(g.size())}), r.stages[1].summary.force_tolerance_abs);
+  // ... and not of the start preset's, whose forces there are far larger.
+  const EnergyModel t33 = build_energy_model(r.membrane, *o.start_params);
+  t33.evaluate({r.membrane.positions.data(), static_cast<std::size_t>(g.size())}, {g.data(), static_cast<std::size_t>(g.size())});
+  EXPECT_GT(t33.max_particle_force({g.data(), static_cast<std::size_t>(g.size())}), 100 * r.stages[1].summary.force_tolerance_abs);
+
+  RestOptions bad = o;
+  bad.start_params = find_preset("T3.2").params;  // 2D
+  EXPECT_THROW(run_rest(bad), InputError);
+  bad.start_params = find_preset("T3.3").params;
+  bad.start_params->n = 122;
+  bad.start_params->radius_um = 3.0;
+  EXPECT_THROW(run_rest(bad), InputError);
 }
 
 }  // namespace

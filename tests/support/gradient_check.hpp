@@ -89,4 +89,38 @@ inline RigidBalance rigid_balance(int dim, const Eigen::VectorXd& x, const Eigen
   return {f.norm() / std::max(fs, 1e-300), tq.norm() / std::max(ts, 1e-300)};
 }
 
+// EnergyTerm::rank_one_hessian of a penalty on Q at a state x where Q = Q_ref (so dE/dQ = 0 and
+// the Hessian is exactly c v v^T): v matches central differences of Q, and the second difference
+// of E along random directions u matches c (v.u)^2. Returns the worst relative error of both.
+inline double check_rank_one_hessian(const EnergyTerm& term, const std::function<double(std::span<const double>)>& quantity,
+                                     Eigen::VectorXd x, double h, unsigned seed) {
+  Eigen::VectorXd v(x.size());
+  const double c = term.rank_one_hessian(cs(x), ms(v));
+  if (!(c > 0)) return 1e300;
+  double worst = 0;
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const double xi = x[i];
+    x[i] = xi + h;
+    const double qp = quantity(cs(x));
+    x[i] = xi - h;
+    const double qm = quantity(cs(x));
+    x[i] = xi;
+    worst = std::max(worst, std::abs((qp - qm) / (2 * h) - v[i]) / std::max(v.cwiseAbs().maxCoeff(), 1e-300));
+  }
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> nd;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::VectorXd u(x.size());
+    for (Eigen::Index i = 0; i < u.size(); ++i) u[i] = nd(rng);
+    u /= u.norm();
+    const double t = 1e-4;
+    const double e0 = term.evaluate(cs(x), {});
+    const Eigen::VectorXd xp = x + t * u, xm = x - t * u;
+    const double second = (term.evaluate(cs(xp), {}) - 2 * e0 + term.evaluate(cs(xm), {})) / (t * t);
+    const double expect = c * std::pow(v.dot(u), 2);
+    worst = std::max(worst, std::abs(second - expect) / expect);
+  }
+  return worst;
+}
+
 }  // namespace erythro::testing_support

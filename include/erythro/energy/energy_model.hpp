@@ -1,5 +1,7 @@
 #pragma once
+#include <array>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -44,6 +46,15 @@ class EnergyModel {
   const std::vector<unsigned char>& fixed() const { return fixed_; }
   int num_fixed() const;
 
+  // A rigid rotation that leaves the energy unchanged (a symmetry of the loading, e.g. a cell held
+  // only by two spherical beads on one axis may turn freely about that axis), removed from the
+  // gradient so that minimisers do not wander along it: evaluate() projects the gradient onto the
+  // complement of the rotation field u_i = axis x (p_i - point) (3D; fixed particles excluded).
+  // The minima are unchanged: where the energy is invariant under the rotation, its gradient has
+  // no component along u at a minimum. axis need not be normalised; point and axis in um.
+  void set_projected_rotation(const std::array<double, 3>& point, const std::array<double, 3>& axis);
+  void clear_projected_rotation() { rotation_.reset(); }
+
   // Largest characteristic force of the terms (pN): the force scale of relative tolerances
   // (1 pN if no term sets one).
   double force_scale() const;
@@ -57,6 +68,11 @@ class EnergyModel {
   std::vector<std::unique_ptr<EnergyTerm>> terms_;
   std::vector<unsigned char> fixed_;
   std::vector<std::vector<int>> graph_;
+  struct Rotation {
+    std::array<double, 3> point, axis;
+  };
+  std::optional<Rotation> rotation_;
+  void project_rotation(std::span<const double> x, std::span<double> grad) const;
 };
 
 }  // namespace erythro

@@ -29,6 +29,16 @@ class EnergyTerm {
   // area); its Hessian is dense (low rank). Local terms couple only particles that share an
   // interaction (EnergyModel::interaction_graph()) or, like contact penalties, none.
   virtual bool is_global() const { return false; }
+
+  // A global penalty on one quantity Q (volume, section area: E = k/2 ((Q - Q_ref)/Q_ref)^2) has
+  // the Hessian c dQ dQ^T + (dE/dQ) d2Q, dominated near Q_ref by its rank-one part. Writes dQ/dx
+  // into v (size dim*N, overwritten) and returns c = d2E/dQ2 > 0; a preconditioner can then take
+  // the term in exactly (Sherman-Morrison). 0 = no such part (the default; v untouched).
+  virtual double rank_one_hessian(std::span<const double> x, std::span<double> v) const {
+    (void)x;
+    (void)v;
+    return 0.0;
+  }
 };
 
 }  // namespace erythro

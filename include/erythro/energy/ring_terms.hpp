@@ -53,6 +53,7 @@ class RingArea final : public EnergyTerm {
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
   double characteristic_force() const override;
   bool is_global() const override { return true; }
+  double rank_one_hessian(std::span<const double> x, std::span<double> v) const override;  // v = dA/dx, c = k_a / A_ref^2
 
   static double signed_area(std::span<const double> x);
 

@@ -72,6 +72,7 @@ class SurfaceVolume final : public EnergyTerm {
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
   double characteristic_force() const override;
   bool is_global() const override { return true; }
+  double rank_one_hessian(std::span<const double> x, std::span<double> v) const override;  // v = dV/dx, c = k_V / V_ref^2
 
   static double enclosed_volume(std::span<const double> x, const SurfaceTopology& topo);
 

@@ -43,10 +43,12 @@ MeshData read_vtp(const std::filesystem::path& path);
 MeshData read_mesh(const std::filesystem::path& path);
 
 // ParaView collection of snapshots: each entry a time value and a file path relative to the
-// .pvd's directory.
+// .pvd's directory; entries sharing a time with different parts are shown together (e.g. a cell
+// and its beads).
 struct PvdEntry {
   double time = 0.0;
   std::string file;
+  int part = 0;
 };
 void write_pvd(const std::filesystem::path& path, const std::vector<PvdEntry>& entries);
 

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,12 @@ struct RestOptions {
   std::string preset;               // name, for the record
   ModelParameters params;           // params.n = particles of the first stage
   int refine = 0;                   // adaptive refinements after the first stage (Sec. 3.2.4)
+  // Continuation to another branch: when set, every stage minimises with these coefficients
+  // instead, and the final shape is then re-minimised with `params` as one more stage on the same
+  // mesh (e.g. T6.1's biconcave discocyte, reached from T3.3's; from the sphere T6.1 rests as a
+  // cup). Must share dim, radius and reduction with params (the same reference); n follows params.
+  std::optional<ModelParameters> start_params;
+  std::string start_preset;         // its name, for the record
   MinimizerKind minimizer = MinimizerKind::Lbfgs;
   MinimizerOptions minimizer_options;
   // Symmetry breaking: the initial circle/sphere gets seeded radial noise of this amplitude (um),

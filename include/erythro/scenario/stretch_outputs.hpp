@@ -1,0 +1,29 @@
+#pragma once
+#include <filesystem>
+#include <string>
+
+#include "erythro/scenario/rest.hpp"
+#include "erythro/scenario/stretch.hpp"
+
+namespace erythro {
+
+// Everything a stretching run's files record.
+struct StretchRecord {
+  std::string preset;
+  std::string start_preset;  // of a continuation rest (RestOptions::start_preset), or empty
+  const ModelParameters& params;
+  const RestResult& rest;
+  const StretchOptions& options;
+  const StretchResult& result;
+};
+
+// The summary as JSON (what summary.json holds).
+std::string stretch_summary_json(const StretchRecord& record);
+
+// Writes curve.csv, rest_with_beads.csv, summary.json, force_diameter.svg (thesis Fig. 6.7),
+// energy_terms.svg (Fig. 6.8), rest_with_beads.svg (Fig. 6.3), free.vtp, rest_with_beads.vtp,
+// shapes/stretch_<um>.vtp, beads/{plus,minus}_stretch_<um>.vtp and shapes.pvd (cell and beads) into dir
+// (created); atomically, summary.json last.
+void write_stretch_outputs(const StretchRecord& record, const std::filesystem::path& dir);
+
+}  // namespace erythro

@@ -1,0 +1,27 @@
+#include "erythro/scenario/loading_records.hpp"
+
+#include "erythro/io/run_json.hpp"
+
+namespace erythro {
+
+nlohmann::ordered_json rest_record_json(const RestResult& rest, const std::string& start_preset) {
+  nlohmann::ordered_json rs;
+  rs["converged"] = rest.converged;
+  rs["diameter_um"] = rest.metrics.diameter_um;
+  rs["thickness_max_um"] = rest.metrics.thickness_max_um;
+  rs["thickness_min_um"] = rest.metrics.thickness_min_um;
+  rs["branch"] = rest.metrics.branch;
+  rs["concavity"] = rest.metrics.concavity;
+  rs["start_preset"] = start_preset.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(start_preset);
+  rs["wall_s"] = rest.wall_s;
+  return rs;
+}
+
+void add_loading_model_json(nlohmann::ordered_json& j, const ModelParameters& params, MinimizerKind kind,
+                            const MinimizerOptions& options) {
+  j["model"] = model_parameters_json(params);
+  j["minimizer"] = to_string(kind);
+  j["force_tolerance_relative"] = options.force_tolerance;
+}
+
+}  // namespace erythro
