@@ -412,7 +412,11 @@ StretchResult run_stretch(const Membrane& rest, const ModelParameters& params, c
     if (bracketed && side == +1) lb *= 0.5;
     double sc = lb != la ? sb - lb * (sb - sa) / (lb - la) : sb + dir * o.rest_scan_step_um;
     if (!bracketed) sc = std::clamp(sc, sb - kMaxSecantJump_um, sb + kMaxSecantJump_um);
-    if (bracketed && std::abs(sb - sa) < 1e-7) break;
+    if (bracketed && std::abs(sb - sa) < 1e-7) {  // the load jumps across zero: no state carries none
+      failure = fmt::format("no unloaded separation found: the load jumps from {:.4g} to {:.4g} pN at {:.6f} um",
+                            a.point.load_pN, b.point.load_pN, sb);
+      break;
+    }
     const State& near = std::abs(sc - sa) < std::abs(sc - sb) ? a : b;
     State c;
     try {
@@ -452,6 +456,7 @@ StretchResult run_stretch(const Membrane& rest, const ModelParameters& params, c
   r.rest_summary = best.summary;
   r.rest_positions = best.x;
   // A few separations either side of the minimum, for the energy curve (thesis Fig. 6.3).
+  const int search_evals = rest_evals;
   for (const double side_dir : {-1.0, 1.0}) {
     Vec x = best.x;
     double from = r.rest_separation_um;
@@ -469,7 +474,7 @@ StretchResult run_stretch(const Membrane& rest, const ModelParameters& params, c
       "(thesis Fig. 6.3); patches held on the bead surfaces (distance to the surface, Eq. 4.2); from the beads "
       "touching the free cell (S = {:.4f} um) and one step of {} um, secant steps on L (bracketed: Illinois) to "
       "|L| <= {} pN; {} minimisations ({} of them for the curve either side of the minimum)",
-      s0, o.rest_scan_step_um, o.rest_load_tolerance_pN, rest_evals, 2 * o.rest_curve_points);
+      s0, o.rest_scan_step_um, o.rest_load_tolerance_pN, rest_evals, rest_evals - search_evals);
   if (!r.rest_found)
     r.rest_method += fmt::format("; {}: the stretch starts from {} (load {:.4g} pN)", failure,
                                  bracketed ? "the separation of least load" : "the beads touching the free cell",
