@@ -1,6 +1,5 @@
 // erythro stretch: rest -> beads attached -> rest with beads -> optical-tweezer stretch (thesis Ch. 6).
 #include <cstdio>
-#include <optional>
 #include <unistd.h>
 
 #include <fmt/format.h>
