@@ -7,12 +7,13 @@
 // Powell & Reid 1974): one gradient per colour and coordinate. Fixed particles are not unknowns.
 // A global penalty with a rank-one Hessian part c v v^T (EnergyTerm::rank_one_hessian: the volume
 // or section-area penalty) joins the preconditioner through Sherman-Morrison: M = P + c v v^T,
-// M^-1 g = P^-1 g - w (c w.g) / (1 + c v.w), w = P^-1 v. The local Hessian P alone is often
+// M^-1 g = P^-1 g - w (c w.g) / (1 + c v.w), w = P^-1 v. The local Hessian P alone can be
 // indefinite at a volume-constrained shape (without the penalty the cell would change volume),
-// and the diagonal shift that made it definite spoiled the preconditioner of soft cells (T6.1 with
-// beads: ~30 CG iterations per step). M is positive definite when P is, or when P has exactly one
-// negative pivot and 1 + c v.w < 0 (det M = det P (1 + c v.w), and a positive rank-one update
-// lifts at most one eigenvalue across zero).
+// and a diagonal shift that makes it definite weakens the preconditioner. M is positive definite
+// when P is, or when P has exactly one negative pivot and 1 + c v.w < 0 (det M = det P (1 + c v.w),
+// and a positive rank-one update lifts at most one eigenvalue across zero), so near a minimum no
+// shift is needed. Far from one, a soft cell's P has several negative pivots (T6.1 with beads: up
+// to 9) and the shift is still used: measured, the rank-one part saved ~10% there.
 #include <algorithm>
 #include <cmath>
 #include <vector>
