@@ -18,7 +18,7 @@ struct StretchArgs {
   RestFlags rest;
   LoadingFlags loading;
   std::string out = "out/stretch", bead_diameter = "4.12um", contact_diameter = "1um:2um";
-  std::string stretch_max = "7um", stretch_step = "0.5um", rest_scan_step;
+  std::string stretch_max, stretch_step, rest_scan_step;  // empty: 7um, 0.5um
   std::vector<std::string> stretches;
   bool quiet = false, no_shapes = false;
 };
@@ -39,23 +39,22 @@ void parse_contact_diameter(const std::string& text, StretchOptions& o) {
 int run_stretch_command(const StretchArgs& a) {
   RestOptions rest = rest_options_from(a.rest);
   rest.snapshot_every = 0;
-  if (rest.params.dim != 3)
-    throw InputError("dim", std::to_string(rest.params.dim),
-                     "3: stretching is 3D only (a 2D ring cannot contract across the pull, thesis Sec. 6.2.2)");
+  require_stretch_dimension(rest.params.dim);  // before the rest run
   StretchOptions so;
   so.bead_diameter_um = parse_quantity(a.bead_diameter, QuantityKind::Length, "--bead-diameter");
   if (!(so.bead_diameter_um > 0)) throw InputError("--bead-diameter", a.bead_diameter, "a diameter > 0, e.g. 4.12um");
   parse_contact_diameter(a.contact_diameter, so);
   if (!a.stretches.empty()) {
-    if (a.stretch_max != "7um" || a.stretch_step != "0.5um")
+    if (!a.stretch_max.empty() || !a.stretch_step.empty())
       throw InputError("--stretches", "given with --stretch-max/--stretch-step", "either a list or a maximum and step");
     for (const std::string& s : a.stretches) so.stretches_um.push_back(parse_quantity(s, QuantityKind::Length, "--stretches"));
   } else {
-    const double max = parse_quantity(a.stretch_max, QuantityKind::Length, "--stretch-max");
-    const double step = parse_quantity(a.stretch_step, QuantityKind::Length, "--stretch-step");
+    const std::string max_text = a.stretch_max.empty() ? "7um" : a.stretch_max;
+    const double max = parse_quantity(max_text, QuantityKind::Length, "--stretch-max");
+    const double step = parse_quantity(a.stretch_step.empty() ? "0.5um" : a.stretch_step, QuantityKind::Length, "--stretch-step");
     if (!(max > 0)) throw InputError("--stretch-max", a.stretch_max, "a distance > 0, e.g. 7um");
     if (!(step > 0) || step > max)
-      throw InputError("--stretch-step", a.stretch_step, fmt::format("a step in (0, stretch-max = {}]", a.stretch_max));
+      throw InputError("--stretch-step", a.stretch_step, fmt::format("a step in (0, stretch-max = {}]", max_text));
     so.stretches_um = default_stretches(max, step);
   }
   if (!a.rest_scan_step.empty()) {

@@ -184,6 +184,12 @@ double dao_axial_diameter(double f) { return 0.016 * f + 7.6165; }
 double dao_transverse_diameter(double f) { return -0.0059 * f + 6.7801; }
 double dao_force_at_axial(double axial_um) { return (axial_um - 7.6165) / 0.016; }
 
+void require_stretch_dimension(int dim) {
+  if (dim != 3)
+    throw InputError("dimension", std::to_string(dim),
+                     "3 (stretching is 3D only: a 2D ring cannot contract across the pull, thesis Sec. 6.2.2)");
+}
+
 MinimizerOptions stretch_minimizer_defaults() {
   MinimizerOptions o = loading_minimizer_defaults(3);
   o.max_displacement_um = 0.5;
@@ -231,9 +237,7 @@ void StretchOptions::validate() const {
 
 StretchResult run_stretch(const Membrane& rest, const ModelParameters& params, const StretchOptions& o) {
   o.validate();
-  if (rest.dim != 3 || !rest.surface)
-    throw InputError("dimension", std::to_string(rest.dim),
-                     "3 (stretching is 3D only: a 2D ring cannot contract across the pull, thesis Sec. 6.2.2)");
+  require_stretch_dimension(rest.surface ? rest.dim : 2);
   const auto t0 = Clock::now();
   StretchResult r;
   const std::vector<double> stretches = o.stretches_um.empty() ? default_stretches() : o.stretches_um;

@@ -19,6 +19,9 @@ double dao_axial_diameter(double force_pN);       // 0.016 F + 7.6165
 double dao_transverse_diameter(double force_pN);  // -0.0059 F + 6.7801
 double dao_force_at_axial(double axial_um);       // the inverse of Eq. 6.1
 
+// Throws InputError ("dimension") unless dim is 3: stretching is 3D only.
+void require_stretch_dimension(int dim);
+
 // The loading defaults (loading.hpp) with Newton's per-step displacement cap raised from 0.02 to
 // 0.5 um: stretching moves the cell microns, and the cap cut Newton's steps short (T6.1, N = 1922:
 // rest with beads 67 -> 33 s, 15 stretch steps 12 -> 7.9 s, the same force at 7 um, 247.3 pN).
