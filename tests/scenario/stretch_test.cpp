@@ -1,6 +1,7 @@
 #include "erythro/scenario/stretch.hpp"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -147,6 +148,48 @@ TEST(Stretch, MissingUnloadedStateIsReportedNotHidden) {
   // Every load the search saw had the same sign: there was no root to find.
   for (const RestWithBeadsPoint& p : r.rest_curve) EXPECT_GT(p.load_pN, 0) << p.separation_um;
   ASSERT_EQ(r.steps.size(), 2u);
+}
+
+// Every StretchOptions field is refused by name when bad (the CLI's own checks name its flags).
+TEST(Stretch, OptionsRefuseEveryBadField) {
+  auto refused = [](StretchOptions o, const std::string& field) {
+    try {
+      o.validate();
+      ADD_FAILURE() << "accepted; expected a refusal of " << field;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), field) << e.what();
+    }
+  };
+  const StretchOptions good;
+  EXPECT_NO_THROW(good.validate());
+  StretchOptions o = good;
+  o.bead_diameter_um = -1;
+  refused(o, "bead diameter");
+  o = good;
+  o.contact_diameter_min_um = 0;
+  refused(o, "contact diameter");
+  o = good;
+  o.contact_diameter_max_um = 0.5;  // below min (1 um)
+  refused(o, "contact diameter");
+  o = good;
+  o.stretches_um = {0, std::nan("")};
+  refused(o, "stretch 2");
+  o = good;
+  o.contact_stiffness = -1;
+  refused(o, "contact stiffness");
+  o = good;
+  o.contact_factor = std::numeric_limits<double>::infinity();
+  refused(o, "contact factor");
+  o = good;
+  o.rest_scan_step_um = 0;
+  refused(o, "rest scan step");
+  o = good;
+  o.rest_load_tolerance_pN = 0;
+  refused(o, "rest load tolerance");
+  o = good;
+  o.rest_curve_points = -1;
+  refused(o, "rest curve points");
+  EXPECT_THROW(require_stretch_dimension(2), InputError);
 }
 
 TEST(Stretch, RefusesWhatTheSetupCannotTake) {
