@@ -1,5 +1,4 @@
 // erythro rest: sphere/circle -> resting shape.
-#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <unistd.h>
@@ -23,17 +22,7 @@ struct RestArgs {
 int run_rest_command(const RestArgs& a) {
   RestOptions o = rest_options_from(a.rest);
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
-  auto last = std::chrono::steady_clock::now();
-  if (tty) {
-    o.progress = [&](const RestProgress& p) {
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last < std::chrono::milliseconds(250)) return;
-      last = now;
-      std::fprintf(stderr, "\r  stage %d  N=%d  iteration %7ld  energy %.6e J  max force %.3e pN (tolerance %.1e)   ",
-                   p.stage, p.n, p.iteration, p.energy * 1e-18, p.max_force, p.force_tolerance);
-      std::fflush(stderr);
-    };
-  }
+  o.progress = rest_progress_line(tty);
   std::fprintf(stderr, "erythro rest: preset %s, %dD, N=%d, %d refinement(s), minimiser %s\n", o.preset.c_str(),
                o.params.dim, o.params.n, o.refine, to_string(o.minimizer).c_str());
   const RestResult r = run_rest(o);

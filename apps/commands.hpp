@@ -24,5 +24,7 @@ Runner add_compare_profiles_command(CLI::App& app);
 Runner add_indent_command(CLI::App& app);
 Runner add_hertz_fit_command(CLI::App& app);
 Runner add_stretch_command(CLI::App& app);
+Runner add_shape_command(CLI::App& app);
+Runner add_render_command(CLI::App& app);
 
 }  // namespace erythro::cli

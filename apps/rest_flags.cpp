@@ -1,9 +1,14 @@
 #include "rest_flags.hpp"
 
+#include <chrono>
+#include <cstdio>
+#include <memory>
+
 #include "erythro/config/case_file.hpp"
 #include "erythro/config/presets.hpp"
 #include "erythro/config/quantity.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/io/mesh_io.hpp"
 
 namespace erythro::cli {
 
@@ -22,6 +27,15 @@ void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
                   scope + "lbfgs (default), fire, damped (the thesis's damped dynamics) or newton (truncated Newton)");
   sub->add_option("--force-tolerance", f.force_tolerance, scope + "max particle force / force scale (default 1e-6)");
   sub->add_option("--max-iterations", f.max_iterations, scope + "iteration limit per stage");
+  sub->add_option("--stage", f.stage,
+                  "morphology stage: stomatocyte-III, -II, -I, discocyte, echinocyte-I, -II, -III (spicule regions of "
+                  "thesis Table 7.2; stomatocytes by uniform alpha0)");
+  sub->add_option("--morphology", f.morphology,
+                  "morphology value KEY=VALUE with its unit, e.g. N_spic=12, r_spic=0.55um, L_spic=1.42um, N_web=3; "
+                  "2D leaflet term N_sec, d0, k_d, dP_ref, L_i; 3D ADE k_r, da0 (repeatable)");
+  sub->add_option("--rest-mesh", f.rest_mesh,
+                  "start the rest from this mesh (.vtp, e.g. an earlier run's shape.vtp, or .off) instead of the "
+                  "circle/sphere; it is minimised again with this run's model");
   sub->add_option("--seed", f.seed, "seed of the symmetry-breaking perturbation");
   sub->add_option("--perturbation", f.perturbation, "amplitude of the symmetry-breaking perturbation, e.g. 1nm");
 }
@@ -40,6 +54,15 @@ RestOptions rest_options_from(const RestFlags& a) {
   o.preset = preset.name;
   o.params = apply_overrides(preset.params, ov);
   for (const std::string& s : a.scales) scale_coefficient(o.params, s);
+  MorphologySettings ms = cf.morphology;
+  if (!a.stage.empty()) ms.stage = a.stage;
+  for (const std::string& s : a.morphology) parse_morphology_setting(s, ms);
+  if (!a.rest_mesh.empty()) {
+    o.start_shape = load_membrane(a.rest_mesh, o.params.dim, o.params.radius_um);
+    o.start_shape_source = a.rest_mesh;
+    o.params.n = o.start_shape->num_particles();
+  }
+  o.params = apply_morphology(o.params, ms, !o.start_shape);
   o.refine = a.refine.value_or(cf.run.refine.value_or(0));
   if (!a.start_preset.empty()) {
     const Preset& start = find_preset(a.start_preset);
@@ -47,6 +70,7 @@ RestOptions rest_options_from(const RestFlags& a) {
     o.start_params = start.params;
     o.start_params->n = o.params.n;  // the same mesh
     o.start_params->scaling = o.params.scaling;
+    o.start_params->morphology = o.params.morphology;  // the same cell, other coefficients
   }
   o.minimizer = parse_minimizer(!a.minimizer.empty() ? a.minimizer : cf.run.minimizer.value_or("lbfgs"), "--minimizer");
   if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) o.minimizer_options.force_tolerance = *t;
@@ -56,6 +80,19 @@ RestOptions rest_options_from(const RestFlags& a) {
   else if (cf.run.perturbation_um) o.perturbation_um = *cf.run.perturbation_um;
   if (cf.run.snapshot_every) o.snapshot_every = *cf.run.snapshot_every;
   return o;
+}
+
+std::function<void(const RestProgress&)> rest_progress_line(bool show) {
+  if (!show) return {};
+  auto last = std::make_shared<std::chrono::steady_clock::time_point>(std::chrono::steady_clock::now());
+  return [last](const RestProgress& p) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now - *last < std::chrono::milliseconds(250)) return;
+    *last = now;
+    std::fprintf(stderr, "\r  stage %d  N=%d  iteration %7ld  energy %.6e J  max force %.3e pN (tolerance %.1e)   ",
+                 p.stage, p.n, p.iteration, p.energy * 1e-18, p.max_force, p.force_tolerance);
+    std::fflush(stderr);
+  };
 }
 
 }  // namespace erythro::cli

@@ -2,6 +2,7 @@
 // Flags of every command that starts by computing a resting shape (rest, indent): the preset or
 // case file, model overrides and the rest minimisation, resolved into RestOptions in one place.
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,6 +20,8 @@ struct RestFlags {
   std::optional<long> max_iterations;
   std::optional<std::uint64_t> seed;
   std::vector<std::string> sets, scales;  // "KEY=VALUE" model settings, "KEY=FACTOR" multipliers
+  std::string stage, rest_mesh;           // morphology stage; start the rest from this mesh file
+  std::vector<std::string> morphology;    // "KEY=VALUE" [morphology] settings
 };
 
 // Registers the flags on sub; `scope` prefixes the help of the minimiser flags (e.g. "rest shape: ").
@@ -26,5 +29,8 @@ void add_rest_flags(CLI::App* sub, RestFlags& flags, const std::string& scope);
 
 // Preset (or the case file's), then the case file's [model] and [run], then the flags.
 RestOptions rest_options_from(const RestFlags& flags);
+
+// A progress line on stderr (at most 4 per second), or an empty function when `show` is false.
+std::function<void(const RestProgress&)> rest_progress_line(bool show);
 
 }  // namespace erythro::cli

@@ -1,5 +1,7 @@
 // Benchmarks: energy + gradient evaluation at the thesis's mesh sizes, and sphere -> discocyte
 // convergence with each minimiser. Report ratios (e.g. damped / fire), not absolute promises.
+#include <cmath>
+
 #include <benchmark/benchmark.h>
 
 #include "erythro/config/presets.hpp"
@@ -37,11 +39,9 @@ void BM_EnergyGradient(benchmark::State& state) {
 }
 BENCHMARK(BM_EnergyGradient)->Arg(482)->Arg(1922)->Arg(7682)->Unit(benchmark::kMicrosecond);
 
-void BM_EnergyTerm(benchmark::State& state) {
-  const Membrane m = squashed(1922);
-  ModelParameters p = find_preset("T4.1-3D").params;
-  const EnergyModel model = build_energy_model(m, p);
-  const auto& term = model.term(static_cast<std::size_t>(state.range(0)));
+// Times term `index` of model at the membrane's positions (energy + gradient).
+void time_term(benchmark::State& state, const Membrane& m, const EnergyModel& model, std::size_t index) {
+  const auto& term = model.term(index);
   Eigen::VectorXd g(m.positions.size());
   for (auto _ : state) {
     g.setZero();
@@ -50,7 +50,33 @@ void BM_EnergyTerm(benchmark::State& state) {
   }
   state.SetLabel(std::string(term.name()));
 }
+
+void BM_EnergyTerm(benchmark::State& state) {
+  const Membrane m = squashed(1922);
+  const EnergyModel model = build_energy_model(m, find_preset("T4.1-3D").params);
+  time_term(state, m, model, static_cast<std::size_t>(state.range(0)));
+}
 BENCHMARK(BM_EnergyTerm)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+// The morphology terms beside the others of their model: 3D with the area-difference term
+// (term 4 = E_ADE; 0..3 as above), 2D App. C's ring (N = 80) with the leaflet term (term 3 = E_d;
+// 0 = stretch, 1 = bending, 2 = area). Compare a term's time with the bending term's.
+void BM_MorphologyTerm(benchmark::State& state) {
+  const bool three_d = state.range(0) == 3;
+  ModelParameters p = find_preset(three_d ? "T7.1-3D" : "T4.1-2D").params;
+  Membrane m;
+  if (three_d) {
+    m = squashed(1922);
+    p.morphology.area_difference = {0.1, 1.1};
+  } else {
+    p.n = 80;
+    m = make_ring(80, 3.0);
+    for (int i = 0; i < 80; ++i) m.positions[2 * i] *= 1 + 0.1 * std::cos(8 * 2 * M_PI * i / 80.0);
+    p.morphology.leaflet = {8, 0.05, 100.0, 0.43, 1.2};
+  }
+  time_term(state, m, build_energy_model(m, p), static_cast<std::size_t>(state.range(1)));
+}
+BENCHMARK(BM_MorphologyTerm)->Args({3, 2})->Args({3, 4})->Args({2, 1})->Args({2, 3})->Unit(benchmark::kMicrosecond);
 
 // Sphere -> resting shape at N = 1922: directly, and via 482 -> 1922 refinement (the thesis's
 // path). Preset 0 = T3.3 (the discocyte), 1 = T4.1-3D (reaches a triaxial disc).

@@ -11,6 +11,7 @@
 
 #include "erythro/analysis/cross_section.hpp"
 #include "erythro/core/error.hpp"
+#include "membrane_check.hpp"
 
 namespace erythro {
 namespace {
@@ -60,20 +61,7 @@ Vec orient_axis(const Vec& axis, double third_moment, double l1) {
   return axis[k] >= 0 ? axis : Vec(-axis);
 }
 
-void validate(const Membrane& m) {
-  if (m.dim != 2 && m.dim != 3) throw InputError("dim", std::to_string(m.dim), "2 or 3");
-  if (m.positions.size() % m.dim != 0)
-    throw InputError("positions", fmt::format("{} values", m.positions.size()), "a multiple of dim");
-  if (m.num_particles() < 3)
-    throw InputError("positions", fmt::format("{} particles", m.num_particles()), "at least 3 particles");
-  if (!m.positions.allFinite()) throw InputError("positions", "non-finite", "finite coordinates (um)");
-  if (m.dim == 3) {
-    if (!m.surface) throw MeshError("measure_shape: a 3D membrane needs its surface topology");
-    if (m.surface->num_vertices() != m.num_particles())
-      throw MeshError(fmt::format("measure_shape: surface has {} vertices but the membrane {} particles",
-                                  m.surface->num_vertices(), m.num_particles()));
-  }
-}
+void validate(const Membrane& m) { analysis_detail::check_membrane(m, "measure_shape"); }
 
 // Thickness statistics of a section in its frame (x, z), see the header for the definitions.
 void measure_section(const std::vector<Vector2d>& sec, ShapeMetrics& out) {

@@ -23,7 +23,7 @@ using config_detail::ModelKeyStatus;
 using config_detail::TomlNode;
 
 // The scenarios a case file may name. The one list: a new scenario adds its name here.
-constexpr std::string_view kScenarios[] = {"rest"};
+constexpr std::string_view kScenarios[] = {"rest", "shape"};
 constexpr std::string_view kMinimizers[] = {"fire", "lbfgs", "damped", "newton"};
 constexpr std::string_view kRunKeys[] = {"refine",  "minimizer", "force_tolerance", "max_iterations",
                                          "seed",    "perturbation", "snapshot_every"};
@@ -96,6 +96,42 @@ void read_model_table(const TomlNode& table, const std::string& source, const Pr
   }
 }
 
+constexpr std::string_view kMorphologyKeys[] = {"stage", "N_spic", "r_spic", "L_spic", "N_web", "N_sec",
+                                                "d0", "k_d", "dP_ref", "L_i", "k_r", "da0"};
+
+// One [morphology] key into out; false for an unknown key.
+bool read_morphology_key(const TomlNode& node, const std::string& field, MorphologySettings& out) {
+  const std::string& k = node.key;
+  auto count = [&](const char* allowed) { return read_int_in(node, field, 0, allowed); };
+  if (k == "stage") out.stage = config_detail::read_string(node, field);
+  else if (k == "N_spic") out.n_spic = count("an integer >= 0 (number of spicule regions)");
+  else if (k == "N_web") out.n_web = count("an integer >= 0 (rings of edges per region; 0 = from L_spic, Eq. 7.6)");
+  else if (k == "N_sec") out.n_sec = count("an integer >= 0 (leaflet sections; 0 = term off)");
+  else if (k == "r_spic") out.r_spic_um = config_detail::read_quantity(node, QuantityKind::Length, field);
+  else if (k == "L_spic") out.l_spic_um = config_detail::read_quantity(node, QuantityKind::Length, field);
+  else if (k == "d0") out.d0_um = config_detail::read_quantity(node, QuantityKind::Length, field);
+  else if (k == "dP_ref") out.dp_ref_um = config_detail::read_quantity(node, QuantityKind::Length, field);
+  else if (k == "L_i") out.l_i_um = config_detail::read_quantity(node, QuantityKind::Length, field);
+  else if (k == "k_d") out.k_d = config_detail::read_quantity(node, QuantityKind::Energy, field);
+  else if (k == "k_r") out.k_r = config_detail::read_quantity(node, QuantityKind::Energy, field);
+  else if (k == "da0") out.da0 = config_detail::read_number(node, field);
+  else return false;
+  return true;
+}
+
+void read_morphology_table(const TomlNode& table, const std::string& source, const Preset& preset, CaseFile& out) {
+  for (const TomlNode& member : table.members) {
+    const std::string field = fmt::format("{}: morphology.{}", source, member.key);
+    if (!read_morphology_key(member, field, out.morphology))
+      throw InputError(field, member.text, "unknown key in [morphology]; allowed: " + join(kMorphologyKeys));
+  }
+  try {
+    (void)apply_morphology(apply_overrides(preset.params, out.model), out.morphology);
+  } catch (const InputError& e) {
+    throw InputError(fmt::format("{}: morphology.{}", source, e.field()), e.value(), e.allowed());
+  }
+}
+
 void read_run_table(const TomlNode& table, const std::string& source, RunSettings& out) {
   for (const TomlNode& member : table.members) {
     const std::string field = fmt::format("{}: run.{}", source, member.key);
@@ -140,18 +176,21 @@ CaseFile parse_case_toml(std::string_view text, std::string_view source_name) {
   const TomlNode* case_table = nullptr;
   const TomlNode* model_table = nullptr;
   const TomlNode* run_table = nullptr;
+  const TomlNode* morphology_table = nullptr;
   for (const TomlNode& entry : document.members) {
     const std::string field = fmt::format("{}: {}", source, entry.key);
     if (entry.type != TomlNode::Type::Table)
-      throw InputError(field, entry.text, "keys belong in a table: [case], [model] or [run]");
+      throw InputError(field, entry.text, "keys belong in a table: [case], [model], [morphology] or [run]");
     if (entry.key == "case") {
       case_table = &entry;
     } else if (entry.key == "model") {
       model_table = &entry;
     } else if (entry.key == "run") {
       run_table = &entry;
+    } else if (entry.key == "morphology") {
+      morphology_table = &entry;
     } else {
-      throw InputError(field, entry.text, "unknown table; allowed: [case], [model], [run]");
+      throw InputError(field, entry.text, "unknown table; allowed: [case], [model], [morphology], [run]");
     }
   }
   if (case_table == nullptr)
@@ -166,6 +205,7 @@ CaseFile parse_case_toml(std::string_view text, std::string_view source_name) {
     throw InputError(source + ": case.preset", e.value(), e.allowed());
   }
   if (model_table != nullptr) read_model_table(*model_table, source, *preset, out);
+  if (morphology_table != nullptr) read_morphology_table(*morphology_table, source, *preset, out);
   if (run_table != nullptr) read_run_table(*run_table, source, out.run);
   return out;
 }
@@ -199,12 +239,9 @@ std::pair<std::string, std::string> split_assignment(std::string_view text, cons
   return {trimmed(text.substr(0, eq)), trimmed(text.substr(eq + 1))};
 }
 
-}  // namespace
-
-void parse_model_setting(std::string_view assignment, int dim, ModelOverrides& out) {
-  const std::string keys = config_detail::join(config_detail::model_keys(dim));
-  const auto [key, value] =
-      split_assignment(assignment, "--set", "KEY=VALUE with a [model] key and its unit, e.g. k_B=5.3e-15J/rad; keys: " + keys);
+// A command-line VALUE as the TOML node it would be in a file: a number when it parses as one
+// (integer without '.', 'e', 'E'), else a string (a quantity with its unit, a name).
+TomlNode command_line_node(const std::string& key, const std::string& value) {
   TomlNode node;
   node.key = key;
   node.text = value;
@@ -218,6 +255,16 @@ void parse_model_setting(std::string_view assignment, int dim, ModelOverrides& o
   } else {
     node.type = TomlNode::Type::String;
   }
+  return node;
+}
+
+}  // namespace
+
+void parse_model_setting(std::string_view assignment, int dim, ModelOverrides& out) {
+  const std::string keys = config_detail::join(config_detail::model_keys(dim));
+  const auto [key, value] =
+      split_assignment(assignment, "--set", "KEY=VALUE with a [model] key and its unit, e.g. k_B=5.3e-15J/rad; keys: " + keys);
+  const TomlNode node = command_line_node(key, value);
   const std::string field = "--set " + key;
   switch (config_detail::read_model_key(node, dim, field, out)) {
     case ModelKeyStatus::Stored: return;
@@ -225,6 +272,44 @@ void parse_model_setting(std::string_view assignment, int dim, ModelOverrides& o
       throw InputError(field, value, fmt::format("a key of {}D models; this model is {}D, its keys: {}", dim == 2 ? 3 : 2, dim, keys));
     case ModelKeyStatus::Unknown: throw InputError(field, value, "a [model] key; allowed: " + keys);
   }
+}
+
+bool MorphologySettings::empty() const {
+  return !stage && !n_spic && !n_web && !n_sec && !r_spic_um && !l_spic_um && !d0_um && !k_d && !dp_ref_um && !l_i_um &&
+         !k_r && !da0;
+}
+
+std::string morphology_keys() { return join(kMorphologyKeys); }
+
+void parse_morphology_setting(std::string_view assignment, MorphologySettings& out) {
+  const auto [key, value] = split_assignment(assignment, "--morphology",
+                                             "KEY=VALUE with a [morphology] key and its unit, e.g. r_spic=0.25um; keys: " + morphology_keys());
+  const TomlNode node = command_line_node(key, value);
+  if (!read_morphology_key(node, "--morphology " + key, out))
+    throw InputError("--morphology " + key, value, "a [morphology] key; allowed: " + morphology_keys());
+}
+
+ModelParameters apply_morphology(ModelParameters p, const MorphologySettings& s, bool check_count) {
+  if (s.stage) {
+    p.morphology = find_stage(*s.stage, p.dim).morphology;
+  }
+  Morphology& m = p.morphology;
+  if (!s.empty() && !s.stage) m.stage.clear();
+  if (s.n_spic) m.spicules.count = *s.n_spic;
+  if (s.r_spic_um) m.spicules.tip_radius_um = *s.r_spic_um;
+  if (s.l_spic_um) m.spicules.perimeter_um = *s.l_spic_um;
+  if (s.n_web) m.spicules.web_rings = *s.n_web;
+  if (s.n_sec) m.leaflet.sections = *s.n_sec;
+  if (s.d0_um) m.leaflet.offset_um = *s.d0_um;
+  if (s.k_d) m.leaflet.stiffness = *s.k_d;
+  if (s.dp_ref_um) m.leaflet.target_um = *s.dp_ref_um;
+  if (s.l_i_um) m.leaflet.section_length_um = *s.l_i_um;
+  if (s.k_r) m.area_difference.stiffness = *s.k_r;
+  if (s.da0) m.area_difference.reduced_target = *s.da0;
+  if (s.stage && (s.n_spic || s.r_spic_um || s.l_spic_um || s.n_web || s.n_sec || s.k_r || s.da0))
+    m.stage = *s.stage + " (modified)";
+  p.validate(check_count);
+  return p;
 }
 
 void scale_coefficient(ModelParameters& params, std::string_view assignment) {

@@ -58,13 +58,13 @@ CoefficientScaling parse_coefficient_scaling(const std::string& text, const std:
                    "divide_by_n (k = k / N)");
 }
 
-void ModelParameters::validate() const {
+void ModelParameters::validate(bool check_count) const {
   if (dim != 2 && dim != 3) throw InputError("dim", std::to_string(dim), "2 (ring) or 3 (surface)");
   const bool two_d = dim == 2;
 
   if (two_d) {
     if (n < 3) throw InputError("n", std::to_string(n), "an integer >= 3 (a 2D ring needs at least 3 particles)");
-  } else if (!is_geodesic_sphere_count(n)) {
+  } else if (check_count && !is_geodesic_sphere_count(n)) {
     int below = 0, above = 0;
     if (n < 1'000'000'000) nearest_sphere_counts(n < 3 ? 3 : n, below, above);
     const std::string nearest =
@@ -102,6 +102,7 @@ void ModelParameters::validate() const {
   if (scaling != CoefficientScaling::None && scaling != CoefficientScaling::MultiplyByN &&
       scaling != CoefficientScaling::DivideByN)
     throw InputError("scaling", std::to_string(static_cast<int>(scaling)), "none, multiply_by_n or divide_by_n");
+  morphology.validate(dim);
 }
 
 double ModelParameters::local_factor() const {

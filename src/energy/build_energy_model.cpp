@@ -6,7 +6,9 @@
 #include <string>
 
 #include "erythro/core/error.hpp"
+#include "erythro/energy/area_difference_terms.hpp"
 #include "erythro/energy/ring_terms.hpp"
+#include "erythro/morphology/spicule_regions.hpp"
 #include "erythro/energy/surface_terms.hpp"
 
 namespace erythro {
@@ -22,8 +24,15 @@ std::vector<double> per_interaction(std::size_t count, double value, const std::
   return out;
 }
 
-std::vector<double> angles(std::size_t count, double alpha0_deg, const std::vector<double>& field) {
-  if (field.empty()) return std::vector<double>(count, alpha0_deg * M_PI / 180.0);
+// Spontaneous angles: the caller's field, else the morphology's spicule regions, else uniform.
+std::vector<double> angles(const Membrane& m, std::size_t count, const ModelParameters& p, const std::vector<double>& field) {
+  const double uniform = p.alpha0_deg * M_PI / 180.0;
+  if (field.empty()) {
+    if (!p.morphology.spicules.active()) return std::vector<double>(count, uniform);
+    return spicule_alpha0_field(m, build_spicule_regions(m, p.morphology.spicules), uniform);
+  }
+  if (p.morphology.spicules.active())
+    throw InputError("alpha0 field", std::to_string(field.size()) + " entries", "none when the morphology has spicule regions (they set alpha0)");
   if (field.size() != count)
     throw InputError("alpha0 field", std::to_string(field.size()) + " entries",
                      "one entry per bending interaction (" + std::to_string(count) + ")");
@@ -62,6 +71,7 @@ InteractionFields without_frozen_interactions(const Membrane& m, const std::vect
 }
 
 EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& params, const InteractionFields& fields) {
+  params.morphology.validate(membrane.dim);
   const int n = membrane.num_particles();
   // The k/N switch counts this membrane's particles (a refined shape may come with the
   // parameters of the first, coarser stage).
@@ -79,9 +89,15 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
     const double lm = mean(l0);
     model.add(std::make_unique<RingStretch>(per_interaction(n, f * params.k_stretch, fields.stretch_factor, "stretch_factor"), l0));
     model.add(std::make_unique<RingBending>(per_interaction(n, f * params.k_bend, fields.bend_factor, "bend_factor"),
-                                            angles(n, params.alpha0_deg, fields.alpha0_rad), lm));
+                                            angles(membrane, static_cast<std::size_t>(n), params, fields.alpha0_rad), lm));
     const double a_ref = params.reduction * RingArea::signed_area({ref.data(), static_cast<std::size_t>(ref.size())});
     model.add(std::make_unique<RingArea>(params.k_area, a_ref, lm));
+    if (const LeafletSpec& lf = params.morphology.leaflet; lf.active()) {
+      // App. C: sections of L_i (whole reference links) spread evenly along the ring.
+      const int links = std::max(1, static_cast<int>(std::lround(lf.section_length_um / lm)));
+      model.add(std::make_unique<RingLeafletDifference>(n, evenly_spaced_sections(n, lf.sections, links), lf.offset_um,
+                                                        lf.stiffness, std::vector<double>(static_cast<std::size_t>(lf.sections), lf.target_um), lm));
+    }
     // Bending at i couples i-1, i, i+1: particles up to two links apart interact.
     std::vector<std::vector<int>> graph(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {
@@ -111,9 +127,12 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
   model.add(std::make_unique<SurfaceStretch>(topo, per_interaction(ne, f * params.k_stretch, fields.stretch_factor, "stretch_factor"), l0));
   model.add(std::make_unique<SurfaceLocalArea>(topo, per_interaction(nt, f * params.k_area, fields.area_factor, "area_factor"), a0));
   model.add(std::make_unique<SurfaceBending>(topo, per_interaction(ne, f * params.k_bend, fields.bend_factor, "bend_factor"),
-                                             angles(ne, params.alpha0_deg, fields.alpha0_rad), lm));
+                                             angles(membrane, ne, params, fields.alpha0_rad), lm));
   const double v_ref = params.reduction * SurfaceVolume::enclosed_volume({ref.data(), static_cast<std::size_t>(ref.size())}, *topo);
   model.add(std::make_unique<SurfaceVolume>(topo, params.k_volume, v_ref, lm));
+  if (const AreaDifferenceSpec& ade = params.morphology.area_difference; ade.active())
+    model.add(std::make_unique<SurfaceAreaDifference>(topo, ade.stiffness, ade.reduced_target,
+                                                      std::accumulate(a0.begin(), a0.end(), 0.0), lm));
   // Stretch couples an edge's ends, local area a triangle's corners, bending a hinge's four vertices.
   std::vector<std::vector<int>> graph(static_cast<std::size_t>(n));
   for (const Hinge& h : topo->hinges()) {

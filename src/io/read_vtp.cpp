@@ -179,13 +179,37 @@ class VtpReader {
                   "3 (x y z)");
     const std::vector<double> xyz = doubles(points_array, 3 * static_cast<std::size_t>(num_points));
 
-    if (num_polys > 0) return read_surface(piece, num_points, num_polys, xyz);
-    if (num_lines > 0) return read_ring(piece, num_points, num_lines, xyz);
+    std::vector<VtkField> fields = point_fields(piece, num_points);
+    if (num_polys > 0) {
+      MeshData mesh = read_surface(piece, num_points, num_polys, xyz);
+      mesh.point_fields = std::move(fields);
+      return mesh;
+    }
+    if (num_lines > 0) return read_ring(piece, num_points, num_lines, xyz, fields);
     throw error(piece, "a Piece with NumberOfPolys=\"0\" and NumberOfLines=\"0\"",
                 "triangles in <Polys> (3D) or one closed polyline in <Lines> (2D)");
   }
 
  private:
+  // The Piece's <PointData> arrays (none when absent), in point order.
+  std::vector<VtkField> point_fields(const XmlElement& piece, long long num_points) const {
+    std::vector<VtkField> out;
+    const XmlElement* data = single_child(piece, "PointData", false);
+    if (data == nullptr) return out;
+    for (const XmlElement* array : data->children_named("DataArray")) {
+      VtkField f;
+      f.name = array_label(*array);
+      const std::string comp = array->attribute("NumberOfComponents").value_or("1");
+      const std::optional<long long> c = io_detail::parse_integer(io_detail::trim(comp));
+      if (!c || *c < 1 || *c > 9)
+        throw error(*array, fmt::format("NumberOfComponents=\"{}\"", comp), "an integer from 1 to 9");
+      f.components = static_cast<int>(*c);
+      f.values = doubles(*array, static_cast<std::size_t>(*c) * static_cast<std::size_t>(num_points));
+      out.push_back(std::move(f));
+    }
+    return out;
+  }
+
   MeshData read_surface(const XmlElement& piece, long long num_points, long long num_polys,
                         const std::vector<double>& xyz) const {
     const XmlElement& polys = *single_child(piece, "Polys", true);
@@ -205,7 +229,7 @@ class VtpReader {
   }
 
   MeshData read_ring(const XmlElement& piece, long long num_points, long long num_lines,
-                     const std::vector<double>& xyz) const {
+                     const std::vector<double>& xyz, const std::vector<VtkField>& fields) const {
     const XmlElement& lines = *single_child(piece, "Lines", true);
     if (num_lines != 1)
       throw error(piece, fmt::format("NumberOfLines=\"{}\"", num_lines), "one closed polyline (the 2D ring)");
@@ -235,7 +259,15 @@ class VtpReader {
       positions[2 * static_cast<Eigen::Index>(k)] = xyz[3 * p];
       positions[2 * static_cast<Eigen::Index>(k) + 1] = xyz[3 * p + 1];
     }
-    return io_detail::make_ring_mesh(path_, std::move(positions));
+    MeshData mesh = io_detail::make_ring_mesh(path_, std::move(positions));
+    for (const VtkField& f : fields) {  // in ring order
+      VtkField g{f.name, f.components, std::vector<double>(f.values.size())};
+      const auto c = static_cast<std::size_t>(f.components);
+      for (std::size_t k = 0; k < n; ++k)
+        for (std::size_t j = 0; j < c; ++j) g.values[c * k + j] = f.values[c * static_cast<std::size_t>(line[k]) + j];
+      mesh.point_fields.push_back(std::move(g));
+    }
+    return mesh;
   }
 
   const std::filesystem::path& path_;

@@ -24,6 +24,29 @@ nlohmann::ordered_json model_parameters_json(const ModelParameters& p) {
   c["alpha0_deg"] = p.alpha0_deg;
   c["scaling"] = to_string(p.scaling);
   c["local_factor"] = p.local_factor();
+  const Morphology& m = p.morphology;
+  if (m.any() || !m.stage.empty()) {
+    nlohmann::ordered_json mj;
+    mj["stage"] = m.stage;
+    if (m.spicules.active()) {
+      mj["N_spic"] = m.spicules.count;
+      mj["r_spic_um"] = m.spicules.tip_radius_um;
+      mj["L_spic_um"] = m.spicules.perimeter_um;
+      if (m.spicules.web_rings > 0) mj["N_web"] = m.spicules.web_rings;
+    }
+    if (m.leaflet.active()) {
+      mj["N_sec"] = m.leaflet.sections;
+      mj["d0_um"] = m.leaflet.offset_um;
+      mj["k_d_J"] = m.leaflet.stiffness / units::J;
+      mj["dP_ref_um"] = m.leaflet.target_um;
+      mj["L_i_um"] = m.leaflet.section_length_um;
+    }
+    if (m.area_difference.active()) {
+      mj["k_r_J"] = m.area_difference.stiffness / units::J;
+      mj["da0"] = m.area_difference.reduced_target;
+    }
+    c["morphology"] = mj;
+  }
   return c;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <random>
 
+#include <fmt/format.h>
+
 #include "erythro/core/error.hpp"
 #include "erythro/energy/build_energy_model.hpp"
 #include "erythro/mesh/generators.hpp"
@@ -43,7 +45,10 @@ bool is_isotropic(const Membrane& m) {
 }  // namespace
 
 RestResult run_rest(const RestOptions& options) {
-  options.params.validate();
+  options.params.validate(!options.start_shape);
+  if (options.start_shape && options.start_shape->dim != options.params.dim)
+    throw InputError("start shape", fmt::format("{}D ({})", options.start_shape->dim, options.start_shape_source),
+                     fmt::format("a {}D shape, as the model", options.params.dim));
   options.minimizer_options.validate();
   if (options.refine < 0 || options.refine > 4)
     throw InputError("refine", std::to_string(options.refine), "an integer from 0 to 4 (each refinement ~4x the particles in 3D, 2x in 2D)");
@@ -53,7 +58,7 @@ RestResult run_rest(const RestOptions& options) {
   const ModelParameters& p = options.params;
   if (options.start_params) {
     const ModelParameters& q = *options.start_params;
-    q.validate();
+    q.validate(!options.start_shape);
     const std::string field = "start preset" + (options.start_preset.empty() ? std::string() : " " + options.start_preset);
     if (q.dim != p.dim) throw InputError(field, std::to_string(q.dim) + "D", std::to_string(p.dim) + "D, like the run");
     if (q.radius_um != p.radius_um)
@@ -63,9 +68,14 @@ RestResult run_rest(const RestOptions& options) {
   }
   const int last_stage = options.refine + (options.start_params ? 1 : 0);
   RestResult res;
-  Membrane m = p.dim == 2 ? make_ring(p.n, p.radius_um) : make_sphere_with_count(p.n, p.radius_um);
   std::mt19937_64 rng(options.seed);
-  perturb_radially(m, options.perturbation_um, rng);
+  Membrane m;
+  if (options.start_shape) {
+    m = *options.start_shape;
+  } else {
+    m = p.dim == 2 ? make_ring(p.n, p.radius_um) : make_sphere_with_count(p.n, p.radius_um);
+    perturb_radially(m, options.perturbation_um, rng);
+  }
 
   long offset = 0;  // cumulative iterations
   res.converged = true;
@@ -112,7 +122,9 @@ RestResult run_rest(const RestOptions& options) {
       st.summary.iterations = its;
       st.summary.evaluations = evs;
       offset += s.iterations;
-      const bool saddle = s.converged() && p.reduction < 0.999 && is_isotropic(m);
+      // Spicule regions break the sphere's symmetry themselves, and an echinocyte with evenly
+      // spread spicules is isotropic without being the shrunk sphere: no check then.
+      const bool saddle = s.converged() && p.reduction < 0.999 && !p.morphology.spicules.active() && is_isotropic(m);
       if (!saddle || attempt >= options.saddle_retries || options.saddle_retries == 0) {
         if (saddle) {
           st.summary.message = "stopped on the uniformly shrunk " + std::string(p.dim == 2 ? "circle" : "sphere") +

@@ -34,6 +34,7 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
                                 : describe_sphere_count(r.membrane.num_particles());
   j["preset"] = o.preset;
   if (o.start_params) j["start_preset"] = o.start_preset;
+  if (o.start_shape) j["start_shape"] = o.start_shape_source;
   j["minimizer"] = to_string(o.minimizer);
   j["converged"] = r.converged;
   j["termination"] = r.termination;
@@ -68,7 +69,8 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   return j.dump(2) + "\n";
 }
 
-void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::filesystem::path& dir) {
+void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::filesystem::path& dir,
+                        const std::vector<VtkField>& extra_shape_fields, const std::string& summary_json) {
   std::filesystem::create_directories(dir);
   std::filesystem::remove(dir / "summary.json");  // a stale summary must not vouch for new files
   const int dim = o.params.dim;
@@ -148,8 +150,9 @@ void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::fi
       for (int d = 0; d < 3; ++d) f.values.push_back(d < dim ? x[dim * i + d] - ref[dim * i + d] : 0.0);
     return f;
   };
-  write_vtp(dir / "shape.vtp", dim, r.membrane.surface.get(), r.membrane.positions,
-            {displacement_field(r.membrane.positions, r.membrane.reference)});
+  std::vector<VtkField> shape_fields = {displacement_field(r.membrane.positions, r.membrane.reference)};
+  shape_fields.insert(shape_fields.end(), extra_shape_fields.begin(), extra_shape_fields.end());
+  write_vtp(dir / "shape.vtp", dim, r.membrane.surface.get(), r.membrane.positions, shape_fields);
   std::vector<PvdEntry> entries;
   for (std::size_t i = 0; i < r.snapshots.size(); ++i) {
     const Snapshot& s = r.snapshots[i];
@@ -158,7 +161,7 @@ void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::fi
     entries.push_back({static_cast<double>(s.iteration), name});
   }
   write_pvd(dir / "shapes.pvd", entries);
-  write_file_atomic(dir / "summary.json", rest_summary_json(r, o));
+  write_file_atomic(dir / "summary.json", summary_json.empty() ? rest_summary_json(r, o) : summary_json);
 }
 
 }  // namespace erythro

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -244,4 +245,68 @@ TEST(Cli, StretchWritesCurveSummaryAndShapes) {
   for (const char* f : {"rest_with_beads.csv", "force_diameter.svg", "energy_terms.svg", "rest_with_beads.svg", "shapes.pvd",
                         "free.vtp", "rest_with_beads.vtp", "shapes/stretch_001.000um.vtp", "beads/plus_stretch_001.000um.vtp"})
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+}
+
+TEST(Cli, ShapeRefusesWhatTheMeshCannotHost) {
+  const std::string base = "shape --quiet --out " + temp("shape-bad").string();
+  // r_spic below half an edge: Echinocyte III's 0.16 um tips on the 482-particle sphere (edges ~0.58 um).
+  expect_refused(base + " --preset T7.1-3D --n 482 --stage echinocyte-III", "invalid r_spic = 0.16 um");
+  // More spicules than the particles can host.
+  expect_refused(base + " --preset T7.1-3D --n 482 --morphology N_spic=200 --morphology r_spic=0.6um --morphology L_spic=1um", "invalid N_spic = 200");
+  expect_refused(base + " --preset T7.1-2D --morphology N_spic=60 --morphology r_spic=0.2um --morphology L_spic=0.3um", "invalid N_spic = 60");
+  // A region larger than the surface.
+  expect_refused(base + " --preset T7.1-3D --n 482 --morphology N_spic=1 --morphology r_spic=0.6um --morphology N_web=30", "invalid N_web = 30");
+  expect_refused(base + " --preset T7.1-2D --morphology N_spic=1 --morphology r_spic=0.6um --morphology L_spic=30um", "invalid L_spic = 30 um");
+  // Bad values by name.
+  expect_refused(base + " --preset T7.1-3D --stage echinocyte-V", "invalid stage = echinocyte-V");
+  expect_refused(base + " --preset T7.1-3D --morphology N_sec=8", "N_sec");                  // 2D only
+  expect_refused(base + " --preset T7.1-2D --morphology k_r=1e-19J", "k_r");                 // 3D only
+  expect_refused(base + " --preset T7.1-2D --morphology r_spic=0.3", "--morphology r_spic");  // no unit
+  expect_refused(base + " --preset T7.1-2D --morphology spikes=3", "--morphology spikes");
+  expect_refused(base + " --preset T7.1-2D --max-tip-radius -1um", "max_tip_radius_um");
+  // A mesh from a file that is open, or non-manifold.
+  const auto open = temp("shape-open.off");
+  std::ofstream(open) << "OFF\n4 3 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 1 2 3\n";
+  const RunResult r = run_cli(base + " --preset T7.1-3D --rest-mesh " + open.string());
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("open"), std::string::npos) << r.output;
+  const auto bowtie = temp("shape-bowtie.off");
+  std::ofstream(bowtie) << "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
+                           "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 4 5\n3 0 6 4\n3 0 5 6\n3 4 6 5\n";
+  const RunResult b = run_cli(base + " --preset T7.1-3D --rest-mesh " + bowtie.string());
+  EXPECT_NE(b.exit_code, 0) << b.output;
+  EXPECT_NE(b.output.find("manifold"), std::string::npos) << b.output;
+}
+
+TEST(Cli, ShapeWritesSummaryAndRestartsFromItsMesh) {
+  const auto out = temp("shape-2d");
+  const RunResult r = run_cli("shape --preset T7.1-2D --stage echinocyte-III --quiet --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(out / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  for (const char* k : {"spicules_detected", "spicule_tip_radius_um", "spicule_height_um", "sphericity", "N_spic", "r_spic_um", "cost"})
+    EXPECT_TRUE(j["morphology"].contains(k)) << k;
+  EXPECT_EQ(j["model"]["morphology"]["stage"], "echinocyte-III");
+  // Loading commands take the stage, or the shape itself.
+  const RunResult again = run_cli("shape --preset T7.1-2D --stage echinocyte-III --quiet --rest-mesh " + (out / "shape.vtp").string() +
+                                  " --out " + temp("shape-2d-again").string());
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  std::ifstream in2(temp("shape-2d-again") / "summary.json");
+  const auto j2 = nlohmann::json::parse(in2);
+  EXPECT_LT(j2["iterations"].get<long>(), j["iterations"].get<long>() / 10);
+  EXPECT_EQ(j2["start_shape"], (out / "shape.vtp").string());
+}
+
+TEST(Cli, RenderDrawsMeshFilesAndRefusesMismatchedLabels) {
+  const auto mesh = temp("render-sphere.off");
+  ASSERT_EQ(run_cli("mesh --n 122 --radius 3.3um --out " + mesh.string()).exit_code, 0);
+  const auto svg = temp("render.svg");
+  const RunResult r = run_cli("render " + mesh.string() + " " + mesh.string() + " --labels A B --top-and-side --out " + svg.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(svg);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str().rfind("<svg", 0), 0u);
+  EXPECT_NE(text.str().find(">A<"), std::string::npos);
+  expect_refused("render " + mesh.string() + " --labels A B --out " + svg.string(), "--labels");
 }

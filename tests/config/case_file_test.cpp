@@ -7,7 +7,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "config/input_error_message.hpp"
+#include "support/input_error.hpp"
 #include "erythro/config/presets.hpp"
 
 namespace erythro {

@@ -5,7 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "config/input_error_message.hpp"
+#include "support/input_error.hpp"
 
 namespace erythro {
 namespace {

@@ -158,3 +158,38 @@ TEST(BuildEnergyModel, FrozenInteractionsDifferByAConstant) {
 
 }  // namespace
 }  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// The morphology adds its terms: the leaflet term to a 2D model, the area-difference term to a 3D
+// one (named as their classes say), and nothing when off.
+TEST(BuildEnergyModel, MorphologyAddsItsTerms) {
+  ModelParameters p2 = find_preset("T4.1-2D").params;
+  p2.n = 80;
+  const Membrane ring = make_ring(80, 3.0);
+  EXPECT_EQ(build_energy_model(ring, p2).num_terms(), 3u);
+  p2.morphology.leaflet = {8, 0.05, 100.0, 0.43, 1.2};
+  const EnergyModel m2 = build_energy_model(ring, p2);
+  ASSERT_EQ(m2.num_terms(), 4u);
+  EXPECT_EQ(m2.term(3).name(), "leaflet_difference");
+  ModelParameters p3 = find_preset("T7.1-3D").params;
+  p3.n = 482;
+  const Membrane sphere = make_sphere_with_count(482, 3.3);
+  EXPECT_EQ(build_energy_model(sphere, p3).num_terms(), 4u);
+  p3.morphology.area_difference = {1.0, 1.0};
+  const EnergyModel m3 = build_energy_model(sphere, p3);
+  ASSERT_EQ(m3.num_terms(), 5u);
+  EXPECT_EQ(m3.term(4).name(), "area_difference");
+  // On the reference sphere with the mesh's own target (da0 = its reduced difference, ~1) the
+  // term is ~0; at da0 = 1.5 it is (2 pi k_r / A0)(M - 1.5 M_sphere)^2 with M ~ 4 pi r.
+  std::vector<double> e(m3.num_terms());
+  m3.evaluate({sphere.positions.data(), static_cast<std::size_t>(sphere.positions.size())}, {}, e);
+  EXPECT_LT(e[4], 1e-4 * 2 * M_PI / (4 * M_PI * 3.3 * 3.3) * std::pow(4 * M_PI * 3.3, 2));
+  // Both are refused in the other dimension.
+  p2.morphology.area_difference = {1.0, 1.0};
+  EXPECT_THROW(build_energy_model(ring, p2), InputError);
+}
+
+}  // namespace
+}  // namespace erythro

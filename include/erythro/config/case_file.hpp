@@ -33,11 +33,33 @@ struct RunSettings {
   std::optional<int> snapshot_every;         // iterations between VTK snapshots, >= 0 (0 = none)
 };
 
+// Morphology settings (thesis Ch. 7, App. C) a case file's [morphology] table or the command
+// line may give: a named stage (find_stage) and/or explicit values overriding it. Internal units.
+//   stage = "echinocyte-II"                       (a stage of stage_names())
+//   N_spic = 17, r_spic = "0.25 um", L_spic = "0.87 um", N_web = 2      (spicule regions)
+//   N_sec = 8, d0 = "50 nm", k_d = "100 J", dP_ref = "0.43 um", L_i = "1.2 um"   (2D leaflet term)
+//   k_r = "1e-19 J", da0 = 1.2                    (3D area-difference elasticity)
+struct MorphologySettings {
+  std::optional<std::string> stage;
+  std::optional<int> n_spic, n_web, n_sec;
+  std::optional<double> r_spic_um, l_spic_um, d0_um, k_d, dp_ref_um, l_i_um, k_r, da0;
+  bool empty() const;
+};
+// The keys of [morphology], in documentation order.
+std::string morphology_keys();
+// One "KEY=VALUE" morphology setting (the [morphology] keys and units), stored into out. Throws
+// InputError naming "--morphology KEY" for an unknown key or a bad value.
+void parse_morphology_setting(std::string_view assignment, MorphologySettings& out);
+// params with the settings applied: the stage's morphology first, then the
+// explicit values; then validate()d (check_count as in ModelParameters::validate).
+ModelParameters apply_morphology(ModelParameters params, const MorphologySettings& settings, bool check_count = true);
+
 // A TOML case file:
 //   [case]   scenario = "rest", preset = "T3.3"            (both required)
 //   [model]  n = 482, radius = "3.3 um", R_V = 0.6, k_L = "2.1e-4 N/m", k_B = "5.3e-15 J/rad",
 //            k_A = "1.4e11 J/m^4", k_V = "7e-10 J", alpha0 = "180 deg", scaling = "none"
 //            (2D: R_A, k_l, k_b, k_a instead; names of the other dimension are refused)
+//   [morphology] (optional; scenario "shape" or "rest") the MorphologySettings keys above
 //   [run]    refine = 1, minimizer = "fire", force_tolerance = 1e-6, max_iterations = 200000,
 //            seed = 1, perturbation = "1 nm", snapshot_every = 500
 // Unknown tables or keys, wrong types, wrong or missing units and out-of-range values throw
@@ -46,6 +68,7 @@ struct CaseFile {
   std::string scenario;
   std::string preset;
   ModelOverrides model;
+  MorphologySettings morphology;
   RunSettings run;
 };
 CaseFile parse_case_toml(std::string_view text, std::string_view source_name);

@@ -1,6 +1,8 @@
 #pragma once
 #include <string>
 
+#include "erythro/config/morphology.hpp"
+
 namespace erythro {
 
 // How the table coefficients of the local terms (2D: k_l, k_b; 3D: k_L, k_A, k_B) are turned
@@ -26,12 +28,14 @@ struct ModelParameters {
   double k_volume = 0.0;       // 3D: k_V, global volume penalty, pN*um (unused in 2D)
   double alpha0_deg = 180.0;   // spontaneous internal angle, degrees, in (0, 360); 180 = flat
   CoefficientScaling scaling = CoefficientScaling::None;
+  Morphology morphology;       // spicule regions, leaflet / area-difference terms (none by default)
 
   // Throws InputError naming the offending field (with its thesis symbol, e.g. "k_L"), its
   // value and what is allowed: dim not 2/3; n < 3 (2D) or not a geodesic count (3D);
   // radius not positive/finite; reduction outside (0, 1]; a negative or non-finite coefficient;
-  // alpha0 outside (0, 360).
-  void validate() const;
+  // alpha0 outside (0, 360); a bad morphology (Morphology::validate). check_count = false skips
+  // the geodesic-count test of n (a mesh read from a file may have any count).
+  void validate(bool check_count = true) const;
 
   // Per-interaction coefficients after `scaling` (what the energy terms use).
   double local_factor() const;  // 1, N, or 1/N

@@ -7,18 +7,19 @@
 
 namespace erythro {
 
-// Shape read from a file: positions (um) and, for 3D, the validated surface connectivity.
-struct MeshData {
-  int dim = 3;
-  std::shared_ptr<const SurfaceTopology> surface;  // null for a 2D ring
-  Eigen::VectorXd positions;                       // um, size dim*N
-};
-
 // A per-point or per-cell data array for VTK output. values.size() == components * count.
 struct VtkField {
   std::string name;  // include the unit, e.g. "displacement_um", "bending_energy_J"
   int components = 1;
   std::vector<double> values;
+};
+
+// Shape read from a file: positions (um) and, for 3D, the validated surface connectivity.
+struct MeshData {
+  int dim = 3;
+  std::shared_ptr<const SurfaceTopology> surface;  // null for a 2D ring
+  Eigen::VectorXd positions;                       // um, size dim*N
+  std::vector<VtkField> point_fields;              // .vtp <PointData> arrays, in particle order (OFF: none)
 };
 
 // OFF (3D only): "OFF", counts line, vertices, then "3 a b c" faces. Positions in um.
@@ -41,6 +42,15 @@ MeshData read_vtp(const std::filesystem::path& path);
 
 // By extension: .off or .vtp.
 MeshData read_mesh(const std::filesystem::path& path);
+
+// A membrane from a mesh file (read_mesh), for starting a resting-shape minimisation from it.
+// Its stress-free reference: where the file has a point array "displacement_um" (erythro's
+// shape.vtp: position - reference), reference = position - displacement, exactly the reference
+// the shape was computed with; otherwise the mesh projected centrally onto the circle/sphere of
+// radius reference_radius_um about its centroid, which must keep every triangle's orientation
+// (3D) or the ring's order (2D) -- a star-shaped mesh -- else MeshError. expected_dim: 2 or 3,
+// refused (InputError naming the file) when the file holds the other dimension.
+Membrane load_membrane(const std::filesystem::path& path, int expected_dim, double reference_radius_um);
 
 // ParaView collection of snapshots: each entry a time value and a file path relative to the
 // .pvd's directory; entries sharing a time with different parts are shown together (e.g. a cell

@@ -8,6 +8,7 @@
 
 #include "erythro/analysis/shape_metrics.hpp"
 #include "erythro/config/model_parameters.hpp"
+#include "erythro/io/mesh_io.hpp"
 #include "erythro/minimize/minimizer.hpp"
 #include "erythro/mesh/membrane.hpp"
 
@@ -33,6 +34,12 @@ struct RestOptions {
   // cup). Must share dim, radius and reduction with params (the same reference); n follows params.
   std::optional<ModelParameters> start_params;
   std::string start_preset;         // its name, for the record
+  // Start from this shape (with its reference) instead of the perturbed circle/sphere: e.g. a
+  // resting shape written by an earlier run (load_membrane of its shape.vtp), or a mesh of one's
+  // own. Its dimension must be params.dim; params.n then follows the shape (any particle count).
+  // Not perturbed; refinement and continuation apply as usual.
+  std::optional<Membrane> start_shape;
+  std::string start_shape_source;   // where it came from, for the record (e.g. the file)
   MinimizerKind minimizer = MinimizerKind::Lbfgs;
   MinimizerOptions minimizer_options;
   // Symmetry breaking: the initial circle/sphere gets seeded radial noise of this amplitude (um),
@@ -91,8 +98,11 @@ RestResult run_rest(const RestOptions& options);
 
 // Writes summary.json, profile.csv, evans_fung.csv, ponder.csv, energy.csv, shape.vtp,
 // snapshots/*.vtp and shapes.pvd into dir (created). Every file is written atomically and
-// summary.json last, so a directory with a summary.json is complete.
-void write_rest_outputs(const RestResult& result, const RestOptions& options, const std::filesystem::path& dir);
+// summary.json last, so a directory with a summary.json is complete. A scenario built on the
+// rest (erythro shape) adds point arrays to shape.vtp (extra_shape_fields) and gives its own
+// summary (summary_json; empty = rest_summary_json), written last all the same.
+void write_rest_outputs(const RestResult& result, const RestOptions& options, const std::filesystem::path& dir,
+                        const std::vector<VtkField>& extra_shape_fields = {}, const std::string& summary_json = {});
 
 // The summary as JSON (what summary.json holds).
 std::string rest_summary_json(const RestResult& result, const RestOptions& options);

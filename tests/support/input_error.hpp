@@ -1,5 +1,5 @@
 #pragma once
-// Test helper for the configuration tests: the message of the InputError a call throws.
+// Test helpers: the message, or the field, of the InputError a call throws.
 #include <string>
 #include <utility>
 
@@ -15,6 +15,17 @@ std::string input_error_message(F&& f) {
     std::forward<F>(f)();
   } catch (const InputError& e) {
     return e.what();
+  }
+  return "(no InputError thrown)";
+}
+
+// Runs f; returns the field() of the InputError it throws, or "(no InputError thrown)".
+template <class F>
+std::string input_error_field(F&& f) {
+  try {
+    std::forward<F>(f)();
+  } catch (const InputError& e) {
+    return e.field();
   }
   return "(no InputError thrown)";
 }

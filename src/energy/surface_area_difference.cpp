@@ -1,0 +1,72 @@
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "dihedral.hpp"
+#include "erythro/core/error.hpp"
+#include "erythro/energy/area_difference_terms.hpp"
+
+namespace erythro {
+using detail::V3;
+
+namespace {
+
+// Adds s * dM/dx to out (size 3N): M = (1/2) sum_e l_e beta_e, so per hinge
+// dM = (1/2) (beta_e dl_e + l_e dbeta_e).
+void add_mean_curvature_gradient(std::span<const double> x, const SurfaceTopology& topo, double s,
+                                 std::span<double> out) {
+  for (const Hinge& h : topo.hinges()) {
+    const detail::HingeGeometry g = detail::hinge_geometry(x, h, true);
+    const double sl = 0.5 * s * g.length, sb = 0.5 * s * g.beta;
+    detail::add3(out, h.a, sl * g.ga);
+    detail::add3(out, h.b, sl * g.gb);
+    detail::add3(out, h.v0, sl * g.g0 - sb * g.e_hat);
+    detail::add3(out, h.v1, sl * g.g1 + sb * g.e_hat);
+  }
+}
+
+}  // namespace
+
+SurfaceAreaDifference::SurfaceAreaDifference(std::shared_ptr<const SurfaceTopology> topo, double k_r_pNum,
+                                             double reduced_target, double reference_area_um2, double l0_mean_um)
+    : topo_(std::move(topo)), k_(k_r_pNum), a0_(reference_area_um2), m0_(0.0), l0_mean_(l0_mean_um) {
+  if (!topo_) throw Error("SurfaceAreaDifference: no surface topology");
+  if (!(k_ >= 0) || !std::isfinite(k_))
+    throw InputError("k_r", fmt::format("{:g} pN*um", k_), "a finite bending modulus >= 0");
+  if (!(a0_ > 0) || !std::isfinite(a0_))
+    throw InputError("A0", fmt::format("{:g} um^2", a0_), "a positive, finite reference area");
+  if (!std::isfinite(reduced_target))
+    throw InputError("Delta a0", fmt::format("{:g}", reduced_target),
+                     "a finite reduced area difference (1 = sphere)");
+  m0_ = 4.0 * M_PI * std::sqrt(a0_ / (4.0 * M_PI)) * reduced_target;
+}
+
+double SurfaceAreaDifference::integrated_mean_curvature(std::span<const double> x, const SurfaceTopology& topo) {
+  double sum = 0.0;
+  for (const Hinge& h : topo.hinges()) {
+    const detail::HingeGeometry g = detail::hinge_geometry(x, h, false);
+    sum += g.length * g.beta;
+  }
+  return 0.5 * sum;
+}
+
+double SurfaceAreaDifference::reduced_area_difference(std::span<const double> x, const SurfaceTopology& topo,
+                                                      double reference_area_um2) {
+  return integrated_mean_curvature(x, topo) / (4.0 * M_PI * std::sqrt(reference_area_um2 / (4.0 * M_PI)));
+}
+
+double SurfaceAreaDifference::evaluate(std::span<const double> x, std::span<double> grad) const {
+  const double c = 4.0 * M_PI * k_ / a0_;  // E = c/2 (M - M0)^2
+  const double dm = integrated_mean_curvature(x, *topo_) - m0_;
+  if (!grad.empty() && c != 0.0) add_mean_curvature_gradient(x, *topo_, c * dm, grad);
+  return 0.5 * c * dm * dm;
+}
+
+double SurfaceAreaDifference::rank_one_hessian(std::span<const double> x, std::span<double> v) const {
+  std::fill(v.begin(), v.end(), 0.0);
+  add_mean_curvature_gradient(x, *topo_, 1.0, v);
+  return 4.0 * M_PI * k_ / a0_;
+}
+
+}  // namespace erythro
