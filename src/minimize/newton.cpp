@@ -5,19 +5,22 @@
 // sparse LDL^T factorisation (Eigen SimplicialLDLT) of the local terms' Hessian, assembled by
 // finite differences over a distance-2 colouring of the model's interaction graph (Curtis,
 // Powell & Reid 1974): one gradient per colour and coordinate. Fixed particles are not unknowns.
-// A global penalty with a rank-one Hessian part c v v^T (EnergyTerm::rank_one_hessian: the volume
-// or section-area penalty) joins the preconditioner through Sherman-Morrison: M = P + c v v^T,
-// M^-1 g = P^-1 g - w (c w.g) / (1 + c v.w), w = P^-1 v. The local Hessian P alone can be
-// indefinite at a volume-constrained shape (without the penalty the cell would change volume),
-// and a diagonal shift that makes it definite weakens the preconditioner. M is positive definite
-// when P is, or when P has exactly one negative pivot and 1 + c v.w < 0 (det M = det P (1 + c v.w),
-// and a positive rank-one update lifts at most one eigenvalue across zero), so near a minimum no
+// Global penalties with a rank-one Hessian part c_i v_i v_i^T (EnergyTerm::rank_one_hessian: the
+// volume or section-area penalty, the area-difference term) join the preconditioner through the
+// Woodbury identity: M = P + V C V^T (V = [v_1 .. v_k], C = diag(c_i)), M^-1 g = P^-1 g -
+// W S^-1 W^T g with W = P^-1 V and the k x k capacitance S = C^-1 + V^T W (k = 1:
+// Sherman-Morrison). The local Hessian P alone can be indefinite at a volume-constrained shape
+// (without the penalty the cell would change volume), and a diagonal shift that makes it definite
+// weakens the preconditioner. By the inertia of the bordered matrix [P V; V^T -C^-1], M has
+// neg(P) + pos(S) - k negative eigenvalues, so M is positive definite exactly when P has at most k
+// negative pivots and S has that many negative eigenvalues (and none zero): near a minimum no
 // shift is needed. Far from one, a soft cell's P has several negative pivots (T6.1 with beads: up
 // to 9) and the shift is still used: measured, the rank-one part saved ~10% there.
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
+#include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -36,9 +39,12 @@ struct NewtonCache {
   // Diagonal shift that made the last factorisation positive definite (relative to the largest
   // diagonal entry; 0 = none was needed): where the next search starts.
   double relative_shift = 0;
-  // Sherman-Morrison part (rank1_c = 0: none): w = P^-1 v on the unknowns, s = 1 + c v.w.
+  // Woodbury part (lowrank false: none): W = P^-1 V on the unknowns and S^-1 (k x k). For k = 1
+  // the scalar Sherman-Morrison form is applied, z -= w (c w.r) / (1 + c v.w), with rank1_c = c
+  // and rank1_s = 1 + c v.w (the arithmetic the single-penalty models were validated with).
+  bool lowrank = false;
+  Eigen::MatrixXd lowrank_w, lowrank_sinv;
   double rank1_c = 0, rank1_s = 1;
-  Eigen::VectorXd rank1_w;
 };
 
 std::shared_ptr<NewtonCache> make_newton_cache() { return std::make_shared<NewtonCache>(); }
@@ -140,21 +146,20 @@ class NewtonSolver {
     if (!(diag_max > 0)) diag_max = 1;
     SpMat eye(m_, m_);
     eye.setIdentity();
-    // The rank-one part of a single global penalty, if the model has one.
-    Eigen::VectorXd v_red;
-    double c = 0;
-    {
-      int globals = 0;
-      for (std::size_t t = 0; t < model_.num_terms(); ++t) globals += model_.term(t).is_global() ? 1 : 0;
-      if (globals == 1)
-        for (std::size_t t = 0; t < model_.num_terms(); ++t)
-          if (model_.term(t).is_global()) {
-            Eigen::VectorXd v_full(x.size());
-            c = model_.term(t).rank_one_hessian(cspan(x), mspan(v_full));
-            if (c > 0 && std::isfinite(c)) gather(v_full, v_red);
-            else c = 0;
-          }
+    // The rank-one parts of the global penalties (columns of V, weights c).
+    Eigen::MatrixXd v_red(m_, 0);
+    std::vector<double> c;
+    for (std::size_t t = 0; t < model_.num_terms(); ++t) {
+      if (!model_.term(t).is_global()) continue;
+      Eigen::VectorXd v_full(x.size()), v;
+      const double ct = model_.term(t).rank_one_hessian(cspan(x), mspan(v_full));
+      if (!(ct > 0 && std::isfinite(ct))) continue;
+      gather(v_full, v);
+      v_red.conservativeResize(m_, v_red.cols() + 1);
+      v_red.col(v_red.cols() - 1) = v;
+      c.push_back(ct);
     }
+    const auto k = static_cast<long>(c.size());
     // Shifts tried: from a tenth of the last one that worked (the Hessian changes little between
     // the builds of a sweep, and each failed try costs a factorisation), growing tenfold.
     double shift = cache_->relative_shift > 0 ? 0.1 * cache_->relative_shift * diag_max : 0.0;
@@ -165,15 +170,24 @@ class NewtonSolver {
         const auto& dd = ldlt_.vectorD();
         const long negative = (dd.array() < 0).count(), zero = (dd.array() == 0).count();
         bool ok = negative == 0 && zero == 0;
-        cache_->rank1_c = 0;
-        if (c > 0 && zero == 0 && negative <= 1) {
-          Eigen::VectorXd w = ldlt_.solve(v_red);
-          const double sm = 1 + c * v_red.dot(w);
-          if (w.allFinite() && ((negative == 0 && sm > 0) || (negative == 1 && sm < 0))) {
+        cache_->lowrank = false;
+        if (k > 0 && zero == 0 && negative <= k) {
+          Eigen::MatrixXd w = ldlt_.solve(v_red);
+          Eigen::MatrixXd cap = v_red.transpose() * w;
+          for (long i = 0; i < k; ++i) cap(i, i) += 1.0 / c[static_cast<std::size_t>(i)];
+          cap = 0.5 * (cap + cap.transpose()).eval();
+          const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(cap);
+          const auto& ev = es.eigenvalues();
+          const double scale = ev.cwiseAbs().maxCoeff();
+          const long neg_s = (ev.array() < 0).count();
+          const bool regular = w.allFinite() && scale > 0 && (ev.cwiseAbs().array() > 1e-14 * scale).all();
+          if (regular && neg_s == negative) {
             ok = true;
-            cache_->rank1_c = c;
-            cache_->rank1_s = sm;
-            cache_->rank1_w = std::move(w);
+            cache_->lowrank = true;
+            cache_->lowrank_w = std::move(w);
+            cache_->lowrank_sinv = es.eigenvectors() * ev.cwiseInverse().asDiagonal() * es.eigenvectors().transpose();
+            cache_->rank1_c = c[0];
+            cache_->rank1_s = 1 + c[0] * v_red.col(0).dot(cache_->lowrank_w.col(0));
           }
         }
         if (ok) {
@@ -211,7 +225,13 @@ class NewtonSolver {
   // z = M^-1 r on the free unknowns (r a reduced vector).
   Eigen::VectorXd apply(const Eigen::VectorXd& r) const {
     Eigen::VectorXd z = ldlt_.solve(r);
-    if (cache_->rank1_c > 0) z -= cache_->rank1_w * (cache_->rank1_c * cache_->rank1_w.dot(r) / cache_->rank1_s);
+    if (!cache_->lowrank) return z;
+    if (cache_->lowrank_w.cols() == 1) {
+      const auto w = cache_->lowrank_w.col(0);
+      z -= w * (cache_->rank1_c * w.dot(r) / cache_->rank1_s);
+    } else {
+      z -= cache_->lowrank_w * (cache_->lowrank_sinv * (cache_->lowrank_w.transpose() * r));
+    }
     return z;
   }
 

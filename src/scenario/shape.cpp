@@ -26,6 +26,18 @@ double reference_area(const Membrane& m) {
   return a;
 }
 
+// Region index per particle (-1 outside): 2D the region's particles, 3D its edges' ends.
+std::vector<int> region_of_particle(const Membrane& m, const SpiculeRegions& regions) {
+  std::vector<int> out(static_cast<std::size_t>(m.num_particles()), -1);
+  for (std::size_t k = 0; k < regions.interactions.size(); ++k)
+    for (int i : regions.interactions[k]) {
+      if (m.dim == 2) out[static_cast<std::size_t>(i)] = static_cast<int>(k);
+      else
+        for (int v : m.surface->edges()[static_cast<std::size_t>(i)]) out[static_cast<std::size_t>(v)] = static_cast<int>(k);
+    }
+  return out;
+}
+
 }  // namespace
 
 ShapeResult run_shape(const ShapeOptions& o) {
@@ -41,33 +53,22 @@ ShapeResult run_shape(const ShapeOptions& o) {
   const Membrane& m = r.rest.membrane;
   r.regions = build_spicule_regions(m, p.morphology.spicules);
   r.spicules = measure_spicules(m, r.detection);
-  {
-    std::vector<unsigned char> in_region(static_cast<std::size_t>(m.num_particles()), 0);
-    for (const auto& region : r.regions.interactions)
-      for (int i : region) {
-        if (m.dim == 2) in_region[static_cast<std::size_t>(i)] = 1;
-        else
-          for (int v : m.surface->edges()[static_cast<std::size_t>(i)]) in_region[static_cast<std::size_t>(v)] = 1;
-      }
-    for (const Spicule& s : r.spicules.spicules) r.tips_in_regions += in_region[static_cast<std::size_t>(s.tip)];
-  }
+  const std::vector<int> region = region_of_particle(m, r.regions);
+  for (const Spicule& s : r.spicules.spicules) r.tips_in_regions += region[static_cast<std::size_t>(s.tip)] >= 0 ? 1 : 0;
   r.curvature = vertex_mean_curvature(m);
   const std::span<const double> x{m.positions.data(), static_cast<std::size_t>(m.positions.size())};
+  const EnergyModel model = build_energy_model(m, p);
   if (m.dim == 3) {
     r.reduced_area_difference = SurfaceAreaDifference::reduced_area_difference(x, *m.surface, reference_area(m));
-  } else if (p.morphology.leaflet.active()) {
-    const EnergyModel model = build_energy_model(m, p);
+  } else {
     for (std::size_t t = 0; t < model.num_terms(); ++t)
       if (const auto* lf = dynamic_cast<const RingLeafletDifference*>(&model.term(t)))
         for (const auto& s : lf->sections())
           r.leaflet_difference_um.push_back(RingLeafletDifference::section_difference(x, m.num_particles(), s, p.morphology.leaflet.offset_um));
   }
-  // Cost of one evaluation of the final model (median of a few batches, for the cost comparison
-  // of morphology methods; the benchmarks measure it properly).
+  // Mean time of one evaluation of the final model over 200, for the cost comparison of the
+  // morphology methods in a run's summary (erythro_bench times the terms properly).
   {
-    ModelParameters q = p;
-    q.n = m.num_particles();
-    const EnergyModel model = build_energy_model(m, q);
     Eigen::VectorXd g(m.positions.size());
     const int reps = 200;
     const auto t0 = std::chrono::steady_clock::now();
@@ -147,14 +148,8 @@ void write_shape_outputs(const ShapeResult& r, const ShapeOptions& o, const std:
                  s.tip_radius_um, s.height_um});
     t.write(dir / "spicules.csv");
   }
-  // Region index per particle (-1 outside): 2D the region's particles, 3D its edges' ends.
-  VtkField region{"spicule_region", 1, std::vector<double>(static_cast<std::size_t>(n), -1.0)};
-  for (std::size_t k = 0; k < r.regions.interactions.size(); ++k)
-    for (int i : r.regions.interactions[k]) {
-      if (m.dim == 2) region.values[static_cast<std::size_t>(i)] = static_cast<double>(k);
-      else
-        for (int v : m.surface->edges()[static_cast<std::size_t>(i)]) region.values[static_cast<std::size_t>(v)] = static_cast<double>(k);
-    }
+  VtkField region{"spicule_region", 1, {}};
+  for (int k : region_of_particle(m, r.regions)) region.values.push_back(k);
   VtkField curvature{"mean_curvature_per_um", 1, r.curvature};
   VtkField tips{"spicule_tip", 1, std::vector<double>(static_cast<std::size_t>(n), 0.0)};
   for (const Spicule& s : r.spicules.spicules) tips.values[static_cast<std::size_t>(s.tip)] = 1.0;

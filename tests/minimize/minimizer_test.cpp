@@ -230,5 +230,30 @@ TEST(Newton, FewStepsFixedParticlesAndCache) {
   EXPECT_THROW(minimize(MinimizerKind::Newton, bare, z, o), Error);
 }
 
+// Two global penalties (volume and area difference, each with a rank-one Hessian part): Newton
+// takes both into its preconditioner (Woodbury) and reaches the minimum L-BFGS finds.
+TEST(Newton, TwoGlobalPenaltiesReachTheSameMinimum) {
+  const Membrane m = make_sphere_with_count(122, 3.0);
+  ModelParameters p = sphere_params(0.8);
+  p.morphology.area_difference = {50.0, 1.05};
+  const EnergyModel model = build_energy_model(m, p);
+  int globals = 0;
+  for (std::size_t t = 0; t < model.num_terms(); ++t) globals += model.term(t).is_global() ? 1 : 0;
+  ASSERT_EQ(globals, 2);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.05, 0.05);
+  Eigen::VectorXd x = m.positions;
+  for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += u(rng);
+  MinimizerOptions o;
+  o.force_tolerance = 1e-8;
+  o.max_iterations = 200000;
+  Eigen::VectorXd a = x, b = x;
+  const MinimizerSummary sn = minimize(MinimizerKind::Newton, model, a, o);
+  const MinimizerSummary sl = minimize(MinimizerKind::Lbfgs, model, b, o);
+  ASSERT_TRUE(sn.converged()) << sn.message;
+  ASSERT_TRUE(sl.converged()) << sl.message;
+  EXPECT_NEAR(sn.energy, sl.energy, 1e-6 * std::abs(sl.energy));
+}
+
 }  // namespace
 }  // namespace erythro
