@@ -55,7 +55,7 @@ loading_row() {
   else f35=-; f7=-; ax=-; tr=-; fi
   jq -r --arg l "$label" --arg f35 "$f35" --arg f7 "$f7" --arg ax "$ax" --arg tr "$tr" \
     '[$l, (.model.morphology.stage // "discocyte"), .preset, (.rest_axial_um // "-"), (.rest_transverse_um // "-"), $f35, $f7, $ax, $tr,
-      (.force_200nm_nN // "-"), (.rest_found // "-"), .converged, ((.rest_with_beads_wall_s // 0) + (.stretch_wall_s // 0) + (.wall_s // 0))] | @tsv' "$s"
+      (.force_200nm_nN // "-"), (if .rest_found == null then "-" else .rest_found end), .converged, ((.rest_with_beads_wall_s // 0) + (.stretch_wall_s // 0) + (.wall_s // 0))] | @tsv' "$s"
 }
 
 # Thesis Fig. 7.4 (2D row) and the stomatocyte branch: T7.1-2D, N = 100.
