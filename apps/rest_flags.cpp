@@ -29,7 +29,7 @@ void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
   sub->add_option("--max-iterations", f.max_iterations, scope + "iteration limit per stage");
   sub->add_option("--stage", f.stage,
                   "morphology stage: stomatocyte-III, -II, -I, discocyte, echinocyte-I, -II, -III (spicule regions of "
-                  "thesis Table 7.2; stomatocytes by uniform alpha0)");
+                  "thesis Table 7.2; stomatocytes: one concave region)");
   sub->add_option("--morphology", f.morphology,
                   "morphology value KEY=VALUE with its unit, e.g. N_spic=12, r_spic=0.55um, L_spic=1.42um, N_web=3; "
                   "2D leaflet term N_sec, d0, k_d, dP_ref, L_i; 3D ADE k_r, da0 (repeatable)");

@@ -43,4 +43,13 @@ double SurfaceLocalArea::characteristic_force() const {
   return *std::max_element(k_.begin(), k_.end()) * a0_mean * l0;
 }
 
+double SurfaceLocalArea::surface_area(std::span<const double> x, const SurfaceTopology& topo) {
+  double a = 0;
+  for (const auto& [i0, i1, i2] : topo.triangles()) {
+    const V3 p0 = detail::load3(x, i0);
+    a += 0.5 * (detail::load3(x, i1) - p0).cross(detail::load3(x, i2) - p0).norm();
+  }
+  return a;
+}
+
 }  // namespace erythro

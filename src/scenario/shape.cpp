@@ -10,6 +10,7 @@
 #include "erythro/core/units.hpp"
 #include "erythro/energy/area_difference_terms.hpp"
 #include "erythro/energy/build_energy_model.hpp"
+#include "erythro/energy/surface_terms.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
 #include "erythro/io/shape_render.hpp"
@@ -17,14 +18,6 @@
 namespace erythro {
 namespace {
 
-double reference_area(const Membrane& m) {
-  double a = 0;
-  for (const auto& t : m.surface->triangles()) {
-    const Eigen::Vector3d p0 = m.reference.segment<3>(3 * t[0]);
-    a += 0.5 * (m.reference.segment<3>(3 * t[1]) - p0).cross(m.reference.segment<3>(3 * t[2]) - p0).norm();
-  }
-  return a;
-}
 
 // Region index per particle (-1 outside): 2D the region's particles, 3D its edges' ends.
 std::vector<int> region_of_particle(const Membrane& m, const SpiculeRegions& regions) {
@@ -59,7 +52,7 @@ ShapeResult run_shape(const ShapeOptions& o) {
   const std::span<const double> x{m.positions.data(), static_cast<std::size_t>(m.positions.size())};
   const EnergyModel model = build_energy_model(m, p);
   if (m.dim == 3) {
-    r.reduced_area_difference = SurfaceAreaDifference::reduced_area_difference(x, *m.surface, reference_area(m));
+    r.reduced_area_difference = SurfaceAreaDifference::reduced_area_difference(x, *m.surface, SurfaceLocalArea::surface_area({m.reference.data(), static_cast<std::size_t>(m.reference.size())}, *m.surface));
   } else {
     for (std::size_t t = 0; t < model.num_terms(); ++t)
       if (const auto* lf = dynamic_cast<const RingLeafletDifference*>(&model.term(t)))

@@ -11,6 +11,7 @@
 #include "energy/test_shapes.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/energy/area_difference_terms.hpp"
+#include "erythro/energy/surface_terms.hpp"
 #include "support/gradient_check.hpp"
 
 namespace erythro {
@@ -24,14 +25,7 @@ using testing_support::ms;
 using testing_support::rigid_balance;
 
 
-double mesh_area(const Eigen::VectorXd& x, const SurfaceTopology& topo) {
-  double a = 0;
-  for (const auto& [i, j, k] : topo.triangles()) {
-    const Eigen::Vector3d p = x.segment<3>(3 * i), q = x.segment<3>(3 * j), r = x.segment<3>(3 * k);
-    a += 0.5 * (q - p).cross(r - p).norm();
-  }
-  return a;
-}
+double mesh_area(const Eigen::VectorXd& x, const SurfaceTopology& topo) { return SurfaceLocalArea::surface_area(cs(x), topo); }
 
 // Cube [0, a]^3, each face split along a diagonal, outward-oriented; vertex index x + 2y + 4z.
 Membrane cube(double a) {

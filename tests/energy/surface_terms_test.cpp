@@ -117,3 +117,19 @@ TEST(SurfaceVolume, RankOneHessianIsTheVolumeGradientWithKOverVrefSquared) {
 
 }  // namespace
 }  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// The 12-vertex icosphere is the regular icosahedron: 20 equilateral triangles of side
+// a = R / sin(2 pi / 5).
+TEST(SurfaceLocalArea, SurfaceAreaOfTheIcosahedron) {
+  const Membrane m = make_icosphere(GeodesicClass::I, 1, 2.0);
+  ASSERT_EQ(m.num_particles(), 12);
+  const double a = 2.0 / std::sin(2 * M_PI / 5);
+  EXPECT_NEAR(SurfaceLocalArea::surface_area({m.positions.data(), static_cast<std::size_t>(m.positions.size())}, *m.surface),
+              20 * std::sqrt(3.0) / 4 * a * a, 1e-12);
+}
+
+}  // namespace
+}  // namespace erythro

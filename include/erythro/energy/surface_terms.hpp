@@ -34,6 +34,9 @@ class SurfaceLocalArea final : public EnergyTerm {
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
   double characteristic_force() const override;
 
+  // Total area (um^2) of the triangles of topo at positions x (size 3N, um).
+  static double surface_area(std::span<const double> x, const SurfaceTopology& topo);
+
  private:
   std::shared_ptr<const SurfaceTopology> topo_;
   std::vector<double> k_, a0_;
