@@ -17,6 +17,10 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Ceres REQUIRED)
+# MPI is optional: without it `erythro sweep` runs locally only.
+find_package(MPI COMPONENTS CXX)
 
 set(ERYTHRO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
@@ -43,7 +47,11 @@ target_include_directories(erythro_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(erythro_lib PUBLIC ERYTHRO_VERSION="${PROJECT_VERSION}")
 target_link_libraries(erythro_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE tomlplusplus::tomlplusplus erythro_options)
+  PRIVATE tomlplusplus::tomlplusplus SQLite::SQLite3 Ceres::ceres erythro_options)
+if(MPI_CXX_FOUND)
+  target_link_libraries(erythro_lib PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(erythro_lib PRIVATE ERYTHRO_HAVE_MPI=1)
+endif()
 # Eigen's headers are not -Wconversion clean; treat them as system headers.
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(erythro_lib SYSTEM PUBLIC ${_eigen_inc})
@@ -65,6 +73,11 @@ if(ERYTHRO_BUILD_TESTS)
   add_dependencies(erythro_tests erythro)
   include(GoogleTest)
   gtest_discover_tests(erythro_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+    add_test(NAME MpiSweep.SameResultsAsLocal
+             COMMAND bash ${CMAKE_SOURCE_DIR}/tests/study/mpi_sweep_test.sh $<TARGET_FILE:erythro> ${MPIEXEC_EXECUTABLE})
+    set_tests_properties(MpiSweep.SameResultsAsLocal PROPERTIES TIMEOUT 600)
+  endif()
 endif()
 
 if(ERYTHRO_BUILD_BENCHMARKS)

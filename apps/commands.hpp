@@ -26,5 +26,9 @@ Runner add_hertz_fit_command(CLI::App& app);
 Runner add_stretch_command(CLI::App& app);
 Runner add_shape_command(CLI::App& app);
 Runner add_render_command(CLI::App& app);
+Runner add_moduli_command(CLI::App& app);
+Runner add_sweep_command(CLI::App& app);
+Runner add_results_command(CLI::App& app);
+Runner add_calibrate_command(CLI::App& app);
 
 }  // namespace erythro::cli

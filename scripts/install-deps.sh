@@ -11,6 +11,9 @@ packages=(
   libfmt-dev             # fmt: formatting of messages and tables
   libgtest-dev libgmock-dev   # GoogleTest: unit tests under ctest
   libbenchmark-dev       # Google Benchmark: benchmarks
+  libsqlite3-dev         # SQLite: the results database of sweeps
+  libopenmpi-dev openmpi-bin   # OpenMPI: sweeps across the ranks of a cluster job
+  libceres-dev           # Ceres Solver: least-squares calibration of the coefficients
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -56,10 +56,16 @@ TomlNode convert(const toml::node& source, std::string key) {
       for (Positioned& m : members) out.members.push_back(std::move(m.node));
       break;
     }
-    case toml::node_type::array:
+    case toml::node_type::array: {
       out.type = TomlNode::Type::Array;
-      out.text = "(an array)";
+      std::string text = "[";
+      for (auto&& element : *source.as_array()) {
+        out.members.push_back(convert(element, ""));
+        text += (out.members.size() > 1 ? ", " : "") + out.members.back().text;
+      }
+      out.text = out.members.empty() ? "[]" : text + "]";
       break;
+    }
     default:
       out.type = TomlNode::Type::DateTime;
       out.text = "(a date/time)";

@@ -17,7 +17,7 @@ struct TomlNode {
   std::string text;              // String: the string; otherwise the value as TOML writes it (for messages)
   std::int64_t integer = 0;      // Integer
   double number = 0.0;           // Integer or Float
-  std::vector<TomlNode> members; // Table: its entries in document order
+  std::vector<TomlNode> members; // Table: its entries in document order; Array: its elements (key "")
 
   std::string_view type_name() const;           // "a string", "an integer", "a table", ...
   const TomlNode* find(std::string_view member_key) const;  // nullptr when absent

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "erythro/analysis/physical_moduli_json.hpp"
 #include "erythro/contact/contact_stiffness.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
@@ -157,6 +158,7 @@ std::string indent_summary_json(const IndentRecord& rec) {
   j["adhesion"] = adh;
   j["rest"] = rest_record_json(rec.rest);
   add_loading_model_json(j, rec.params, rec.options.minimizer, rec.options.minimizer_options);
+  j["physical_moduli"] = physical_moduli_json(physical_moduli(rec.params, rec.rest.membrane));
   ordered_json steps = ordered_json::array();
   for (const IndentStep& s : r.steps) {
     ordered_json sj;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "erythro/analysis/physical_moduli_json.hpp"
 #include "erythro/analysis/shape_metrics_json.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
@@ -63,6 +64,7 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   }
   j["stages"] = stages;
   j["model"] = model_parameters_json(o.params);
+  j["physical_moduli"] = physical_moduli_json(physical_moduli(o.params, r.membrane));
   j["perturbation_um"] = o.perturbation_um;
   j["seed"] = o.seed;
   j["force_tolerance_relative"] = o.minimizer_options.force_tolerance;

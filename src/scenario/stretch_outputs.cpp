@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "erythro/analysis/physical_moduli_json.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
@@ -146,6 +147,7 @@ std::string stretch_summary_json(const StretchRecord& rec) {
   fr["thickness_um"] = r.free_thickness_um;
   j["free_rest"] = fr;
   add_loading_model_json(j, rec.params, rec.options.minimizer, rec.options.minimizer_options);
+  j["physical_moduli"] = physical_moduli_json(physical_moduli(rec.params, rec.rest.membrane));
   j["rest_with_beads_minimizer"] = minimizer_summary_json(r.rest_summary);
   ordered_json steps = ordered_json::array();
   for (const StretchStep& s : r.steps) {

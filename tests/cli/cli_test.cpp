@@ -87,6 +87,28 @@ TEST(Cli, RestWritesSummaryAndExitsZero) {
   EXPECT_TRUE(j["converged"].get<bool>());
   EXPECT_TRUE(j.contains("perimeter_um"));
   EXPECT_TRUE(j.contains("section_area_um2"));
+  EXPECT_TRUE(j["physical_moduli"].contains("line_bending_modulus_J_m"));
+}
+
+TEST(Cli, ModuliPrintsSiValuesWithRelationsAndFollowsOverrides) {
+  const RunResult r = run_cli("moduli --preset T3.3");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  const auto& m = j["physical_moduli"];
+  // k_L = 1.8e-3 N/m: mu = sqrt(3)/4 k_L = 779.42 uN/m.
+  EXPECT_NEAR(m["shear_modulus_uN_per_m"]["value"].get<double>(), 779.4228634, 1e-6);
+  EXPECT_NE(m["bending_modulus_J"]["relation"].get<std::string>().find("sqrt(3)/8 k_B"), std::string::npos);
+  EXPECT_EQ(j["n"], 482);
+  const RunResult s = run_cli("moduli --preset T3.3 --scale k_L=2 --n 1922 --scaling divide_by_n");
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  const auto k = nlohmann::json::parse(s.output)["physical_moduli"];
+  EXPECT_NEAR(k["shear_modulus_uN_per_m"]["value"].get<double>(), 2 * 779.4228634 / 1922, 1e-6);
+  EXPECT_EQ(k["local_factor"].get<double>(), 1.0 / 1922);
+  const RunResult t = run_cli("moduli --preset T4.1-2D --refine 1");
+  ASSERT_EQ(t.exit_code, 0) << t.output;
+  EXPECT_EQ(nlohmann::json::parse(t.output)["physical_moduli"]["n"], 800);
+  expect_refused("moduli --preset T3.3 --n 500", "invalid n = 500");
+  expect_refused("moduli --preset T3.3 --refine 9", "refine");
 }
 
 TEST(Cli, NonConvergenceGivesNonZeroExit) {
@@ -121,7 +143,8 @@ TEST(Cli, IndentWritesCurveAndSummary2D) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream in(out / "summary.json");
   const auto j = nlohmann::json::parse(in);
-  for (const char* key : {"height_um", "contact_diameter_um", "upper_surface", "force_100nm_nN", "force_200nm_nN", "hertz", "slip"})
+  for (const char* key : {"height_um", "contact_diameter_um", "upper_surface", "force_100nm_nN", "force_200nm_nN", "hertz", "slip",
+                          "physical_moduli"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_GT(j["force_100nm_nN"].get<double>(), 0.0);
   EXPECT_TRUE(j["force_200nm_nN"].is_null());  // not in this depth list
@@ -231,7 +254,8 @@ TEST(Cli, StretchWritesCurveSummaryAndShapes) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   std::ifstream sj(out / "summary.json");
   const auto j = nlohmann::json::parse(sj);
-  for (const char* key : {"rest_axial_um", "rest_transverse_um", "contact_diameter_um", "rest_method", "dao_2003", "steps"})
+  for (const char* key : {"rest_axial_um", "rest_transverse_um", "contact_diameter_um", "rest_method", "dao_2003", "steps",
+                          "physical_moduli"})
     EXPECT_TRUE(j.contains(key)) << key;
   EXPECT_EQ(j["steps"].size(), 3u);
   EXPECT_EQ(j["free_rest"]["start_preset"], "T3.3");

@@ -1,0 +1,62 @@
+// erythro calibrate: fit coefficients to experimental targets through the sweep machinery.
+#include <cmath>
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "study_flags.hpp"
+#include "erythro/io/atomic_file.hpp"
+#include "erythro/study/calibration.hpp"
+
+namespace erythro::cli {
+namespace {
+
+struct CalibrateArgs {
+  std::string file, out;
+  SweepFlags flags;
+};
+
+int run_calibrate_command(const CalibrateArgs& a) {
+  const CalibrationSpec spec = load_calibration_file(a.file, scenario_has_option);
+  CalibrationOptions o;
+  o.sweep = sweep_options_from(a.flags);
+  if (!a.flags.quiet)
+    o.log = [&spec](const std::string& line) {
+      std::fprintf(stderr, "erythro calibrate %s: %s\n", spec.name.c_str(), line.c_str());
+      std::fflush(stderr);
+    };
+  const auto r = run_calibration(spec, o);
+  if (!r) return kExitOk;  // an MPI rank other than 0
+  const std::filesystem::path out = a.out.empty() ? spec.directory / (spec.name + ".out") : std::filesystem::path(a.out);
+  std::string csv = "target,x,model,reference,sigma,residual\n";
+  for (const TargetResidual& t : r->points)
+    csv += fmt::format("\"{}\",{:.10g},{:.10g},{:.10g},{:.10g},{:.6g}\n", t.target, t.x, t.model, t.reference, t.sigma, t.residual);
+  write_file_atomic(out / "residuals.csv", csv);
+  const std::string json = calibration_json(spec, *r);
+  write_file_atomic(out / "summary.json", json);
+  std::fputs(json.c_str(), stdout);
+  std::string fitted;
+  for (std::size_t i = 0; i < spec.coefficients.size(); ++i)
+    fitted += fmt::format("{}{} = {:.4g} {}", i ? ", " : "", spec.coefficients[i].key, r->fitted[i], spec.coefficients[i].unit);
+  std::fprintf(stderr, "erythro calibrate %s: %s after %d iterations (%ld cases run, %ld reused, %.1f s): %s; cost %.4g -> %.4g, chi2/dof %.3g; %s\n",
+               spec.name.c_str(), r->converged ? "converged" : "NOT converged", r->iterations, r->cases_run, r->cases_reused,
+               r->wall_s, fitted.c_str(), r->cost_start, r->cost, r->chi2_per_dof,
+               r->all_within_error ? "every target within its error" : "some target outside its error");
+  std::fprintf(stderr, "erythro calibrate %s: files in %s (summary.json, residuals.csv)\n", spec.name.c_str(), out.string().c_str());
+  return r->converged ? kExitOk : kExitNotConverged;
+}
+
+}  // namespace
+
+Runner add_calibrate_command(CLI::App& app) {
+  auto a = std::make_shared<CalibrateArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "calibrate", "Fit coefficients (log space, bounds; Ceres Levenberg-Marquardt) to experimental targets; evaluations run and resume as a sweep");
+  sub->add_option("file", a->file, "the calibration file (TOML)")->required();
+  sub->add_option("--out", a->out, "output directory (default: <file dir>/<name>.out)");
+  add_sweep_flags(sub, a->flags);
+  return [a] { return run_calibrate_command(*a); };
+}
+
+}  // namespace erythro::cli

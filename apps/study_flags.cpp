@@ -1,0 +1,76 @@
+#include "study_flags.hpp"
+
+#include <unistd.h>
+
+#include <array>
+#include <climits>
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "erythro/core/error.hpp"
+
+namespace erythro::cli {
+
+bool scenario_has_option(std::string_view scenario, std::string_view option) {
+  CLI::App app;
+  Runner (*add)(CLI::App&) = nullptr;
+  if (scenario == "rest") add = add_rest_command;
+  else if (scenario == "shape") add = add_shape_command;
+  else if (scenario == "indent") add = add_indent_command;
+  else if (scenario == "stretch") add = add_stretch_command;
+  if (!add) return false;
+  add(app);
+  CLI::App* sub = app.get_subcommands({}).back();
+  return sub->get_option_no_throw("--" + std::string(option)) != nullptr;
+}
+
+std::filesystem::path own_executable() {
+  std::array<char, PATH_MAX> buf{};
+  const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+  if (n <= 0) throw Error("cannot find the erythro executable (/proc/self/exe) to run the cases with");
+  return std::filesystem::path(std::string(buf.data(), static_cast<std::size_t>(n)));
+}
+
+void add_sweep_flags(CLI::App* sub, SweepFlags& f) {
+  sub->add_option("--jobs,-j", f.jobs, "concurrent cases (per rank under MPI); default: the machine's cores");
+  sub->add_option("--retry", f.retry, "stored statuses to run again: error, timeout, not_converged, diverged, refused")
+      ->expected(1, -1);
+  sub->add_option("--max-cases", f.max_cases, "start at most this many cases, then stop (a partial sweep)");
+  sub->add_flag("--quiet", f.quiet, "no progress line");
+}
+
+SweepOptions sweep_options_from(const SweepFlags& f) {
+  SweepOptions o;
+  o.executable = own_executable();
+  o.jobs = f.jobs;
+  o.max_cases = f.max_cases;
+  for (const std::string& s : f.retry) o.retry.insert(case_status_from_string(s));
+  o.validate();
+  return o;
+}
+
+std::function<void(const SweepProgress&)> sweep_progress_line(bool show, const std::string& prefix) {
+  if (!show) return {};
+  const bool tty = isatty(STDERR_FILENO);
+  return [tty, prefix](const SweepProgress& p) {
+    const long todo = p.total - p.skipped;
+    const double eta = p.finished > 0 ? p.elapsed_s / static_cast<double>(p.finished) * static_cast<double>(todo - p.finished) : 0;
+    const std::string line =
+        fmt::format("{}{}/{} cases ({} stored before), {} failed, {} running, {:.0f} s elapsed{}", prefix,
+                    p.skipped + p.finished, p.total, p.skipped, p.failed, p.running, p.elapsed_s,
+                    p.finished > 0 && p.finished < todo ? fmt::format(", ~{:.0f} s left", eta) : "");
+    if (tty) {
+      std::fprintf(stderr, "\r%-110s", line.c_str());
+      if (p.finished == todo) std::fputc('\n', stderr);
+    } else if (p.last && p.last->status != CaseStatus::Ok) {
+      std::fprintf(stderr, "%s; case %s (%s): %s %s\n", line.c_str(), p.last->hash.c_str(), p.last->label.c_str(),
+                   to_string(p.last->status).c_str(), p.last->message.c_str());
+    } else if (p.finished == todo || p.finished % 10 == 0) {
+      std::fprintf(stderr, "%s\n", line.c_str());
+    }
+    std::fflush(stderr);
+  };
+}
+
+}  // namespace erythro::cli

@@ -1,0 +1,124 @@
+#pragma once
+// Calibration of stiffness coefficients against experimental targets (the thesis tuned them by
+// hand, Sec. 8.2): weighted least squares in log space with bounds (Ceres Solver's
+// Levenberg-Marquardt), each model evaluation a study case run through the sweep machinery, so a
+// calibration resumes from its database and uses every core (or rank): a Jacobian is one batch
+// of 1 + P cases (forward differences in log space).
+//
+// A calibration file (TOML):
+//   [calibration]
+//   name = "joint"                  # optional; default: the file's stem
+//   fd_step = 0.05                  # log-space finite-difference step (default 0.05 = 5%)
+//   max_iterations = 25             # optimiser iterations (default 25)
+//   timeout = "1800 s"              # per case (optional)
+//   [coefficients]                  # the fitted model coefficients, absolute, with units
+//   k_L = { start = "1e-5 N/m", lower = "1e-7 N/m", upper = "1e-3 N/m" }
+//   k_B = { start = "5e-15 J/rad", lower = "1e-17 J/rad", upper = "1e-12 J/rad" }
+//   [loading.indent]                # a scenario run at every evaluation (a study's [fixed])
+//   scenario = "indent"
+//   preset = "T4.1-3D"
+//   no-shapes = true
+//   [[target]]                      # a summary number
+//   name = "adhered height"; loading = "indent"; key = "height_um"; value = 2.1; sigma = 0.21
+//   [[target]]                      # a curve: y against the reference column (or points) at each x
+//   name = "Eq. 4.1"; loading = "indent"; file = "curve.csv"; x = "depth_nm"; y = "resultant_force_nN"
+//   reference = "reference_eq4_1_nN"     # or points = [[x, y], ...] (interpolated linearly)
+//   relative_sigma = 0.43                # or sigma = <absolute, in y's unit>
+//   x_min = 10; x_max = 200              # optional: the x range used
+// Every coefficient is given to every loading as --set KEY=VALUE: one set for all loadings.
+// Residual of a target point: (model - target) / sigma.
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "erythro/study/study_spec.hpp"
+#include "erythro/study/sweep.hpp"
+
+namespace erythro {
+
+struct CalibrationCoefficient {
+  std::string key;   // a model key of the loadings' dimension, e.g. "k_L"
+  std::string unit;  // the unit the values are written in, e.g. "N/m"
+  double start = 0, lower = 0, upper = 0;  // in unit; 0 < lower <= start <= upper
+};
+
+struct CalibrationTarget {
+  std::string name, loading;
+  // a summary number (key != "") or a curve (file != "")
+  std::string key;
+  double value = 0;
+  std::string file, x, y, reference;
+  std::vector<std::pair<double, double>> points;  // (x, y), x increasing
+  double sigma = 0, relative_sigma = 0;            // one of them > 0
+  double x_min = -1e300, x_max = 1e300;
+};
+
+struct CalibrationSpec {
+  std::string name;
+  std::filesystem::path directory, database;
+  double fd_step = 0.05;
+  int max_iterations = 25;
+  double timeout_s = 0;
+  std::vector<CalibrationCoefficient> coefficients;
+  std::vector<StudySpec> loadings;  // name = "<calibration>-<loading>", its [fixed] parameters
+  std::vector<std::string> loading_names;
+  std::vector<CalibrationTarget> targets;
+  std::string source_text;
+  std::filesystem::path database_path() const;
+};
+
+// Refuses with InputError naming "<source>: <table>.<key>": unknown keys, bounds not ordered or
+// not positive, units that differ between start and bounds, a coefficient or loading parameter
+// the scenario does not take, a target naming an unknown loading, no sigma, no targets.
+CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view source_name,
+                                       const std::filesystem::path& directory, const OptionValidator& validator);
+CalibrationSpec load_calibration_file(const std::filesystem::path& path, const OptionValidator& validator);
+
+struct TargetResidual {
+  std::string target;
+  double x = 0;           // curve point's x (NaN for a summary number)
+  double model = 0, reference = 0, sigma = 0;
+  double residual = 0;    // (model - reference) / sigma
+};
+
+struct CalibrationResult {
+  std::vector<double> start, fitted;              // per coefficient, in its unit
+  std::vector<bool> at_bound;
+  double cost_start = 0, cost = 0;                // 1/2 sum r^2
+  int residuals = 0;
+  double chi2_per_dof = 0;                        // sum r^2 / max(1, m - P)
+  std::vector<TargetResidual> points;             // at the fitted set
+  // per target: RMS and max |r| at the fitted set, and whether it is within the error (RMS <= 1)
+  struct TargetFit { std::string name; double rms = 0, max_abs = 0; int points = 0; bool within_error = false; };
+  std::vector<TargetFit> targets;
+  bool all_within_error = false;
+  // d ln(target) / d ln(coefficient) at the fitted set: a summary number's own value, a curve's
+  // mean model value; [target][coefficient]
+  std::vector<std::vector<double>> sensitivity;
+  // Standard error of ln(coefficient) at the fitted set, from the Gauss-Newton covariance
+  // (J^T J)^-1 of the sigma-weighted residuals (finite-difference J): the fitted value is known
+  // to a factor exp(+-log_sd). Infinite when the targets do not determine the coefficient.
+  std::vector<double> log_sd;
+  std::string termination;    // Ceres's message
+  bool converged = false;
+  int iterations = 0;
+  long cases_run = 0, cases_reused = 0;           // model evaluations computed / found in the database
+  double wall_s = 0;
+};
+
+struct CalibrationOptions {
+  SweepOptions sweep;          // executable, jobs (per rank)
+  std::function<void(const std::string&)> log;  // a line per optimiser step
+};
+
+// Runs the calibration; nullopt on an MPI rank other than 0 (it has served cases).
+std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, const CalibrationOptions& options);
+
+// The result as JSON text (the fitted set with units, the residual table, the sensitivities,
+// the verdict) — summary.json of `erythro calibrate`.
+std::string calibration_json(const CalibrationSpec& spec, const CalibrationResult& r);
+
+}  // namespace erythro
