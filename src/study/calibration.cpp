@@ -405,9 +405,9 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
     k.start = s0;
     k.lower = lo;
     k.upper = hi;
-    // The loadings must take it: check with the model-setting parser through a dry run is the
-    // command's job; here, the key must be a plain model key.
+    // Every loading must take it as --set KEY=VALUE.
     if (k.key.find_first_of("=. ") != std::string::npos) throw InputError(field, k.key, "a model key such as k_L");
+    for (const StudySpec& l : spec.loadings) study_detail::check_parameter(l.scenario, "set." + k.key, field, validator);
     spec.coefficients.push_back(k);
   }
 

@@ -63,6 +63,22 @@ class Statement {
   sqlite3_stmt* stmt_ = nullptr;
 };
 
+// The ten case columns position .. erythro_version, from column c0 of a row of s.
+void read_case_columns(const Statement& s, int c0, CaseRecord& r) {
+  r.position = s.integer(c0);
+  r.label = s.text(c0 + 1);
+  r.scenario = s.text(c0 + 2);
+  r.inputs_json = s.text(c0 + 3);
+  r.args_json = s.text(c0 + 4);
+  r.status = case_status_from_string(s.text(c0 + 5));
+  r.exit_code = static_cast<int>(s.integer(c0 + 6));
+  r.message = s.text(c0 + 7);
+  r.summary_json = s.text(c0 + 8);
+  r.erythro_version = s.text(c0 + 9);
+}
+constexpr const char* kCaseColumns =
+    "position, label, scenario, inputs_json, args_json, status, exit_code, message, summary_json, erythro_version";
+
 bool is_timing_key(const std::string& k) {
   auto ends = [&k](std::string_view s) { return k.size() >= s.size() && k.compare(k.size() - s.size(), s.size(), s) == 0; };
   return k == "timing" || k == "wall_s" || ends("_wall_s") || ends("_us");
@@ -253,16 +269,7 @@ std::vector<CaseRecord> ResultsDatabase::cases(bool with_curves) const {
   while (s.step(path_)) {
     CaseRecord r;
     r.hash = s.text(0);
-    r.position = s.integer(1);
-    r.label = s.text(2);
-    r.scenario = s.text(3);
-    r.inputs_json = s.text(4);
-    r.args_json = s.text(5);
-    r.status = case_status_from_string(s.text(6));
-    r.exit_code = static_cast<int>(s.integer(7));
-    r.message = s.text(8);
-    r.summary_json = s.text(9);
-    r.erythro_version = s.text(10);
+    read_case_columns(s, 1, r);
     r.wall_s = s.number(11);
     r.started_utc = s.text(12);
     r.finished_utc = s.text(13);
@@ -281,22 +288,13 @@ std::vector<CaseRecord> ResultsDatabase::cases(bool with_curves) const {
 }
 
 std::optional<CaseRecord> ResultsDatabase::find(const std::string& hash) const {
-  Statement s(db_, "SELECT position, label, scenario, inputs_json, args_json, status, exit_code, message, summary_json, "
-                   "erythro_version FROM cases WHERE hash = ?", path_);
+  const std::string sql = std::string("SELECT ") + kCaseColumns + " FROM cases WHERE hash = ?";
+  Statement s(db_, sql.c_str(), path_);
   s.bind(1, hash);
   if (!s.step(path_)) return std::nullopt;
   CaseRecord r;
   r.hash = hash;
-  r.position = s.integer(0);
-  r.label = s.text(1);
-  r.scenario = s.text(2);
-  r.inputs_json = s.text(3);
-  r.args_json = s.text(4);
-  r.status = case_status_from_string(s.text(5));
-  r.exit_code = static_cast<int>(s.integer(6));
-  r.message = s.text(7);
-  r.summary_json = s.text(8);
-  r.erythro_version = s.text(9);
+  read_case_columns(s, 0, r);
   Statement c(db_, "SELECT name, csv FROM curves WHERE hash = ? ORDER BY name", path_);
   c.bind(1, hash);
   while (c.step(path_)) r.curves[c.text(0)] = c.text(1);

@@ -66,6 +66,9 @@ TEST(Calibration, RefusesBadFiles) {
   EXPECT_NE(msg(kLoading + kCoeff + "[[target]]\nfile = \"curve.csv\"\nx = \"depth_nm\"\ny = \"f\"\nsigma = 1\n").find("reference"),
             std::string::npos);
   EXPECT_NE(msg("[calibration]\nfd_step = 2\n" + kLoading + kCoeff + kTarget).find("fd_step"), std::string::npos);
+  EXPECT_NE(msg(kLoading + "[coefficients]\nk_Q = { start = \"1 J\", lower = \"0.1 J\", upper = \"10 J\" }\n" + kTarget)
+                .find("coefficients.k_Q"),
+            std::string::npos);
 }
 
 // --- recovery of a known set -------------------------------------------------------------

@@ -135,6 +135,9 @@ TEST(StudySpec, RefusesBadStudyFiles) {
   EXPECT_NE(msg(head + "[fixed]\nn = 122\n[vary]\nn = [122, 482]\n").find("not both"), std::string::npos);
   EXPECT_NE(msg(head + "[vary]\nout = [\"a\", \"b\"]\n").find("--out"), std::string::npos);
   EXPECT_NE(msg(head + "[vary]\n\"foo.k_B\" = [1, 2]\n").find("FAMILY"), std::string::npos);
+  EXPECT_NE(msg(head + "[vary]\n\"set.k_Q\" = [\"1 N/m\"]\n").find("set.KEY with KEY one of"), std::string::npos);
+  EXPECT_NE(msg(head + "[vary]\n\"scale.R_V\" = [1, 2]\n").find("scale.KEY with KEY one of"), std::string::npos);
+  EXPECT_NE(msg(head + "[vary]\n\"morphology.colour\" = [1, 2]\n").find("morphology.KEY"), std::string::npos);
   EXPECT_NE(msg(head + "[fixed]\nn = 122\n").find("[vary]"), std::string::npos);
   EXPECT_NE(msg("[study]\nscenario = \"dance\"\n[vary]\nn = [1]\n").find("study.scenario"), std::string::npos);
   EXPECT_NE(msg("[study]\n[vary]\nn = [1]\n").find("study.scenario"), std::string::npos);
