@@ -140,21 +140,7 @@ class Evaluator {
     }
     c.label = spec_.loading_names[loading] + ": " + label;
     c.hash = case_hash(l.scenario, c.parameters);
-    c.args.push_back(l.scenario);
-    for (const auto& [key, val] : c.parameters) {
-      if (key.rfind("set.", 0) == 0) {
-        c.args.push_back("--set");
-        c.args.push_back(key.substr(4) + "=" + val.args.at(0));
-      } else if (key.rfind("scale.", 0) == 0 || key.rfind("morphology.", 0) == 0) {
-        const std::size_t dot = key.find('.');
-        c.args.push_back("--" + key.substr(0, dot));
-        c.args.push_back(key.substr(dot + 1) + "=" + val.args.at(0));
-      } else if (!val.args.empty()) {
-        c.args.push_back("--" + key);
-        for (const std::string& a : val.args)
-          if (!a.empty()) c.args.push_back(a);
-      }
-    }
+    c.args = case_arguments(l.scenario, c.parameters);
     return c;
   }
 

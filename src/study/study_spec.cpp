@@ -230,6 +230,13 @@ std::string value_text(const StudyValue& v) {
 
 const std::vector<std::string>& study_scenarios() { return kScenarios; }
 
+std::vector<std::string> case_arguments(std::string_view scenario,
+                                        const std::vector<std::pair<std::string, StudyValue>>& parameters) {
+  std::vector<std::string> args{std::string(scenario)};
+  for (const auto& [k, v] : parameters) append_args(k, v, args);
+  return args;
+}
+
 std::string case_hash(std::string_view scenario, const std::vector<std::pair<std::string, StudyValue>>& parameters) {
   std::vector<std::pair<std::string, StudyValue>> sorted = parameters;
   std::stable_sort(sorted.begin(), sorted.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
@@ -296,8 +303,7 @@ std::vector<StudyCase> StudySpec::expand() const {
     // A one-at-a-time case where the varied value equals the fixed base is the base case.
     c.hash = case_hash(scenario, c.parameters);
     if (!seen.insert(c.hash).second) continue;
-    c.args.push_back(scenario);
-    for (const auto& [k, v] : c.parameters) append_args(k, v, c.args);
+    c.args = case_arguments(scenario, c.parameters);
     for (const auto& [k, v] : combo) c.label += (c.label.empty() ? "" : ", ") + k + "=" + value_text(v);
     if (combo.empty()) c.label = "base";
     cases.push_back(std::move(c));

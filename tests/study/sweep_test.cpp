@@ -69,7 +69,9 @@ TEST(Sweep, PartialSweepResumesWithoutRecomputingAndMatchesAnUninterruptedRun) {
   EXPECT_TRUE(second.all_ok());
   const ResultsDatabase db(spec.database_path());
   for (const CaseRecord& r : db.cases()) {
-    if (started.count(r.hash)) EXPECT_EQ(started[r.hash], r.started_utc + r.timing_json) << "case " << r.hash << " was recomputed";
+    if (started.count(r.hash)) {
+      EXPECT_EQ(started[r.hash], r.started_utc + r.timing_json) << "case " << r.hash << " was recomputed";
+    }
   }
   // A third run has nothing to do.
   EXPECT_EQ(run_sweep(spec, options(2)).ran, 0);
@@ -136,7 +138,9 @@ n = [40, 44, 48, 52, 56, 60, 64, 68, 72, 76]
   EXPECT_TRUE(resumed.all_ok());
   const ResultsDatabase after(db_path);
   for (const CaseRecord& r : after.cases()) {
-    if (kept.count(r.hash)) EXPECT_EQ(kept[r.hash], r.started_utc + r.timing_json) << "case " << r.hash << " was recomputed";
+    if (kept.count(r.hash)) {
+      EXPECT_EQ(kept[r.hash], r.started_utc + r.timing_json) << "case " << r.hash << " was recomputed";
+    }
   }
 
   const auto dir2 = study_dir("killed-reference", text);

@@ -96,6 +96,11 @@ StudySpec load_study_file(const std::filesystem::path& path, const OptionValidat
 // any change of any input gives another key. 16 lower-case hex digits.
 std::string case_hash(std::string_view scenario, const std::vector<std::pair<std::string, StudyValue>>& parameters);
 
+// The command line of a case (after the program name, without --out): the scenario, then each
+// parameter as its option (KEY=VALUE families as "--set KEY=VALUE", flags alone, false left out).
+std::vector<std::string> case_arguments(std::string_view scenario,
+                                        const std::vector<std::pair<std::string, StudyValue>>& parameters);
+
 // The scenarios a study may run.
 const std::vector<std::string>& study_scenarios();
 
