@@ -118,8 +118,7 @@ const nlohmann::json* json_path(const nlohmann::json& j, const std::string& dott
 // cases -> residuals, through the database (a case computed before is read back).
 class Evaluator {
  public:
-  Evaluator(const CalibrationSpec& spec, CaseRunner& runner, ResultsDatabase& db, const CalibrationOptions& o)
-      : spec_(spec), runner_(runner), db_(db), options_(o) {}
+  Evaluator(const CalibrationSpec& spec, CaseRunner& runner, ResultsDatabase& db) : spec_(spec), runner_(runner), db_(db) {}
 
   std::vector<double> to_values(const double* theta) const {
     std::vector<double> v;
@@ -237,7 +236,6 @@ class Evaluator {
   const CalibrationSpec& spec_;
   CaseRunner& runner_;
   ResultsDatabase& db_;
-  const CalibrationOptions& options_;
   long run_ = 0, reused_ = 0;
   long next_position_ = 0;
 };
@@ -472,7 +470,7 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
   db.set_meta("study_name", spec.name);
   db.set_meta("scenario", "calibration");
   db.set_meta("study_file", spec.source_text);
-  Evaluator ev(spec, *runner, db, options);
+  Evaluator ev(spec, *runner, db);
 
   const std::size_t p = spec.coefficients.size();
   std::vector<double> theta(p);
