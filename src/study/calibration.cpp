@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
@@ -14,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "erythro/core/error.hpp"
+#include "../io/read_text_file.hpp"
 #include "erythro/study/case_runner.hpp"
 #include "study_toml.hpp"
 
@@ -23,20 +23,6 @@ namespace {
 using config_detail::TomlNode;
 
 constexpr double kMissingResidual = 10.0;  // a curve point the model did not reach
-
-std::pair<double, std::string> value_unit(const TomlNode& node, const std::string& field) {
-  if (node.type == TomlNode::Type::Integer || node.type == TomlNode::Type::Float) return {node.number, ""};
-  if (node.type != TomlNode::Type::String)
-    throw InputError(field, node.text, "a value with its unit, e.g. \"1e-5 N/m\"");
-  const char* b = node.text.c_str();
-  char* e = nullptr;
-  const double v = std::strtod(b, &e);
-  if (e == b || !std::isfinite(v)) throw InputError(field, node.text, "a finite number with its unit, e.g. \"1e-5 N/m\"");
-  std::string unit(e);
-  unit.erase(0, unit.find_first_not_of(' '));
-  unit.erase(unit.find_last_not_of(' ') + 1);
-  return {v, unit};
-}
 
 double number_in(const TomlNode& t, const char* key, const std::string& field, double fallback, bool required) {
   const TomlNode* n = t.find(key);
@@ -240,6 +226,12 @@ class Evaluator {
   long next_position_ = 0;
 };
 
+// The finite-difference step of coefficient i at log value theta_i: forward, or backward where a
+// forward step would leave the upper bound.
+double fd_step(const CalibrationSpec& spec, std::size_t i, double theta_i) {
+  return theta_i + spec.fd_step <= std::log(spec.coefficients[i].upper) + 1e-12 ? spec.fd_step : -spec.fd_step;
+}
+
 class CalibrationCost final : public ceres::CostFunction {
  public:
   CalibrationCost(Evaluator& ev, const CalibrationSpec& spec, int residuals) : ev_(ev), spec_(spec) {
@@ -255,8 +247,7 @@ class CalibrationCost final : public ceres::CostFunction {
     if (jac)
       for (std::size_t i = 0; i < p; ++i) {
         std::vector<double> t(theta, theta + p);
-        // forward, or backward at the upper bound
-        steps[i] = t[i] + spec_.fd_step <= std::log(spec_.coefficients[i].upper) + 1e-12 ? spec_.fd_step : -spec_.fd_step;
+        steps[i] = fd_step(spec_, i, t[i]);
         t[i] += steps[i];
         points.push_back(ev_.to_values(t.data()));
       }
@@ -377,9 +368,9 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
     k.key = c.key;
     for (const char* part : {"start", "lower", "upper"})
       if (!c.find(part)) throw InputError(field + "." + part, "(missing)", "a required value with its unit");
-    auto [s0, u0] = value_unit(*c.find("start"), field + ".start");
-    auto [lo, u1] = value_unit(*c.find("lower"), field + ".lower");
-    auto [hi, u2] = value_unit(*c.find("upper"), field + ".upper");
+    auto [s0, u0] = study_detail::number_and_unit(*c.find("start"), field + ".start");
+    auto [lo, u1] = study_detail::number_and_unit(*c.find("lower"), field + ".lower");
+    auto [hi, u2] = study_detail::number_and_unit(*c.find("upper"), field + ".upper");
     if (u1 != u0 || u2 != u0)
       throw InputError(field, fmt::format("units \"{}\", \"{}\", \"{}\"", u0, u1, u2), "start, lower and upper in one unit");
     if (!(lo > 0 && lo <= s0 && s0 <= hi && lo < hi))
@@ -455,11 +446,8 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
 }
 
 CalibrationSpec load_calibration_file(const std::filesystem::path& path, const OptionValidator& validator) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("calibration file", path.string(), "a readable TOML file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_calibration_toml(text.str(), path.string(), std::filesystem::absolute(path).parent_path(), validator);
+  const std::string text = io_detail::read_text_file(path, "calibration file");
+  return parse_calibration_toml(text, path.string(), std::filesystem::absolute(path).parent_path(), validator);
 }
 
 std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, const CalibrationOptions& options) {
@@ -523,7 +511,7 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
   std::vector<std::vector<double>> pts{ev.to_values(theta.data())};
   for (std::size_t i = 0; i < p; ++i) {
     std::vector<double> t = theta;
-    t[i] += t[i] + spec.fd_step <= std::log(spec.coefficients[i].upper) + 1e-12 ? spec.fd_step : -spec.fd_step;
+    t[i] += fd_step(spec, i, t[i]);
     pts.push_back(ev.to_values(t.data()));
   }
   const auto res = ev.evaluate(pts);

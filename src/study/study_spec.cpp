@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
@@ -11,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "../config/model_keys.hpp"
+#include "../io/read_text_file.hpp"
 #include "erythro/config/case_file.hpp"
 #include "study_toml.hpp"
 #include "erythro/core/error.hpp"
@@ -73,11 +73,6 @@ StudyValue value_of(const TomlNode& node, const std::string& key, const std::str
   return StudyValue{{scalar_text(node, field)}};
 }
 
-}  // namespace study_detail
-
-namespace {
-using study_detail::value_of;
-
 // A number with an optional unit, "1e-6 N/m" -> (1e-6, "N/m").
 std::pair<double, std::string> number_and_unit(const TomlNode& node, const std::string& field) {
   if (node.type == TomlNode::Type::Integer || node.type == TomlNode::Type::Float) return {node.number, ""};
@@ -95,9 +90,6 @@ std::pair<double, std::string> number_and_unit(const TomlNode& node, const std::
   return {v, unit};
 }
 
-}  // namespace
-
-namespace study_detail {
 std::vector<StudyValue> range_values(const TomlNode& table, const std::string& field) {
   const TomlNode* from = table.find("from");
   const TomlNode* to = table.find("to");
@@ -151,10 +143,6 @@ std::vector<StudyValue> range_values(const TomlNode& table, const std::string& f
   return out;
 }
 
-}  // namespace study_detail
-
-
-namespace study_detail {
 void check_parameter(const std::string& scenario, const std::string& key, const std::string& field,
                      const OptionValidator& validator) {
   std::string family, sub;
@@ -203,6 +191,7 @@ void check_parameter(const std::string& scenario, const std::string& key, const 
 
 namespace {
 using study_detail::check_parameter;
+using study_detail::value_of;
 
 // The command-line arguments of one parameter value.
 void append_args(const std::string& key, const StudyValue& v, std::vector<std::string>& args) {
@@ -409,12 +398,8 @@ StudySpec parse_study_toml(std::string_view text, std::string_view source_name, 
 }
 
 StudySpec load_study_file(const std::filesystem::path& path, const OptionValidator& validator) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("study file", path.string(), "a readable TOML file");
-  std::stringstream text;
-  text << in.rdbuf();
-  const std::filesystem::path abs = std::filesystem::absolute(path);
-  return parse_study_toml(text.str(), path.string(), abs.parent_path(), validator);
+  const std::string text = io_detail::read_text_file(path, "study file");
+  return parse_study_toml(text, path.string(), std::filesystem::absolute(path).parent_path(), validator);
 }
 
 }  // namespace erythro
