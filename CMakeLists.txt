@@ -73,6 +73,9 @@ if(ERYTHRO_BUILD_TESTS)
   add_dependencies(erythro_tests erythro)
   include(GoogleTest)
   gtest_discover_tests(erythro_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  add_test(NAME ShippedFiles.EveryStudyAndCalibrationFileIsValid
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/study/shipped_files_test.sh $<TARGET_FILE:erythro> ${CMAKE_SOURCE_DIR})
+  set_tests_properties(ShippedFiles.EveryStudyAndCalibrationFileIsValid PROPERTIES TIMEOUT 300)
   if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     add_test(NAME MpiSweep.SameResultsAsLocal
              COMMAND bash ${CMAKE_SOURCE_DIR}/tests/study/mpi_sweep_test.sh $<TARGET_FILE:erythro> ${MPIEXEC_EXECUTABLE})

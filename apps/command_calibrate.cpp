@@ -15,10 +15,34 @@ namespace {
 struct CalibrateArgs {
   std::string file, out;
   SweepFlags flags;
+  bool list = false;
 };
+
+// --list: what the file fits and the cases its start point runs; nothing is run.
+int list_calibration(const CalibrationSpec& spec) {
+  std::printf("# calibration %s: %zu coefficients, %zu loadings, %zu targets, database %s\n", spec.name.c_str(),
+              spec.coefficients.size(), spec.loadings.size(), spec.targets.size(), spec.database_path().string().c_str());
+  std::vector<double> start;
+  for (const CalibrationCoefficient& k : spec.coefficients) {
+    std::printf("coefficient\t%s\tstart %g %s\tbounds [%g, %g] %s\n", k.key.c_str(), k.start, k.unit.c_str(), k.lower, k.upper,
+                k.unit.c_str());
+    start.push_back(k.start);
+  }
+  for (const CalibrationTarget& t : spec.targets)
+    std::printf("target\t%s\tloading %s\t%s\n", t.name.c_str(), t.loading.c_str(),
+                t.sigma > 0 ? fmt::format("sigma {:g}", t.sigma).c_str() : fmt::format("relative sigma {:g}", t.relative_sigma).c_str());
+  for (std::size_t l = 0; l < spec.loadings.size(); ++l) {
+    const StudyCase c = calibration_case(spec, l, start);
+    std::string cmd = "erythro";
+    for (const std::string& s : c.args) cmd += " " + (s.find(' ') != std::string::npos ? "'" + s + "'" : s);
+    std::printf("start case\t%s\t%s\t%s\n", spec.loading_names[l].c_str(), c.hash.c_str(), cmd.c_str());
+  }
+  return kExitOk;
+}
 
 int run_calibrate_command(const CalibrateArgs& a) {
   const CalibrationSpec spec = load_calibration_file(a.file, scenario_has_option);
+  if (a.list) return list_calibration(spec);
   CalibrationOptions o;
   o.sweep = sweep_options_from(a.flags);
   if (!a.flags.quiet)
@@ -55,6 +79,7 @@ Runner add_calibrate_command(CLI::App& app) {
       "calibrate", "Fit coefficients (log space, bounds; Ceres Levenberg-Marquardt) to experimental targets; evaluations run and resume as a sweep");
   sub->add_option("file", a->file, "the calibration file (TOML)")->required();
   sub->add_option("--out", a->out, "output directory (default: <file dir>/<name>.out)");
+  sub->add_flag("--list", a->list, "print the coefficients, targets and the start point's cases (command lines), and stop");
   add_sweep_flags(sub, a->flags);
   return [a] { return run_calibrate_command(*a); };
 }

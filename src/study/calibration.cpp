@@ -112,22 +112,7 @@ class Evaluator {
     return v;
   }
 
-  StudyCase case_of(std::size_t loading, const std::vector<double>& values) const {
-    const StudySpec& l = spec_.loadings[loading];
-    StudyCase c;
-    for (const StudyParameter& p : l.fixed) c.parameters.emplace_back(p.key, p.values.front());
-    std::string label;
-    for (std::size_t i = 0; i < values.size(); ++i) {
-      const CalibrationCoefficient& k = spec_.coefficients[i];
-      const std::string v = k.unit.empty() ? fmt::format("{:.6g}", values[i]) : fmt::format("{:.6g} {}", values[i], k.unit);
-      c.parameters.emplace_back("set." + k.key, StudyValue{{v}});
-      label += (label.empty() ? "" : ", ") + k.key + "=" + v;
-    }
-    c.label = spec_.loading_names[loading] + ": " + label;
-    c.hash = case_hash(l.scenario, c.parameters);
-    c.args = case_arguments(l.scenario, c.parameters);
-    return c;
-  }
+  StudyCase case_of(std::size_t loading, const std::vector<double>& values) const { return calibration_case(spec_, loading, values); }
 
   // Residuals of each point (values in the coefficients' units). Runs what the database lacks,
   // all points' cases as one batch. A point whose case failed gets an empty vector.
@@ -273,21 +258,45 @@ class CalibrationCost final : public ceres::CostFunction {
 
 class StepLogger final : public ceres::IterationCallback {
  public:
-  StepLogger(const CalibrationOptions& o, const Evaluator& ev) : o_(o), ev_(ev) {}
+  // theta: the log coefficients Ceres updates every iteration (the current accepted set)
+  StepLogger(const CalibrationOptions& o, const Evaluator& ev, const CalibrationSpec& spec, const std::vector<double>& theta)
+      : o_(o), ev_(ev), spec_(spec), theta_(theta) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
-    if (o_.log)
-      o_.log(fmt::format("iteration {:3d}: cost {:.6g} (change {:.3g}), step {}, trust radius {:.3g}; cases run {}, reused {}",
-                         s.iteration, s.cost, s.cost_change, s.step_is_successful ? "accepted" : "rejected",
-                         s.trust_region_radius, ev_.run(), ev_.reused()));
+    if (!o_.log) return ceres::SOLVER_CONTINUE;
+    std::string set;
+    for (std::size_t i = 0; i < spec_.coefficients.size(); ++i)
+      set += fmt::format("{}{} = {:.4g} {}", i ? ", " : "", spec_.coefficients[i].key, std::exp(theta_[i]), spec_.coefficients[i].unit);
+    o_.log(fmt::format("iteration {:3d}: cost {:.6g} (change {:.3g}), step {}, trust radius {:.3g}; cases run {}, reused {}; at {}",
+                       s.iteration, s.cost, s.cost_change, s.step_is_successful ? "accepted" : "rejected",
+                       s.trust_region_radius, ev_.run(), ev_.reused(), set));
     return ceres::SOLVER_CONTINUE;
   }
 
  private:
   const CalibrationOptions& o_;
   const Evaluator& ev_;
+  const CalibrationSpec& spec_;
+  const std::vector<double>& theta_;
 };
 
 }  // namespace
+
+StudyCase calibration_case(const CalibrationSpec& spec, std::size_t loading, const std::vector<double>& values) {
+  const StudySpec& l = spec.loadings.at(loading);
+  StudyCase c;
+  for (const StudyParameter& p : l.fixed) c.parameters.emplace_back(p.key, p.values.front());
+  std::string label;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const CalibrationCoefficient& k = spec.coefficients.at(i);
+    const std::string v = k.unit.empty() ? fmt::format("{:.6g}", values[i]) : fmt::format("{:.6g} {}", values[i], k.unit);
+    c.parameters.emplace_back("set." + k.key, StudyValue{{v}});
+    label += (label.empty() ? "" : ", ") + k.key + "=" + v;
+  }
+  c.label = spec.loading_names.at(loading) + ": " + label;
+  c.hash = case_hash(l.scenario, c.parameters);
+  c.args = case_arguments(l.scenario, c.parameters);
+  return c;
+}
 
 std::filesystem::path CalibrationSpec::database_path() const {
   return database.is_absolute() ? database : directory / database;
@@ -312,6 +321,10 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
       else if (m.key == "fd_step") {
         spec.fd_step = config_detail::read_number(m, field);
         if (!(spec.fd_step > 1e-4 && spec.fd_step < 1)) throw InputError(field, m.text, "a log-space step in (1e-4, 1), e.g. 0.05");
+      } else if (m.key == "function_tolerance") {
+        spec.function_tolerance = config_detail::read_number(m, field);
+        if (!(spec.function_tolerance >= 1e-12 && spec.function_tolerance <= 1e-2))
+          throw InputError(field, m.text, "a relative cost change in [1e-12, 1e-2], e.g. 1e-4");
       } else if (m.key == "max_iterations") {
         const auto n = config_detail::read_integer(m, field);
         if (n < 1 || n > 1000) throw InputError(field, m.text, "an integer in [1, 1000]");
@@ -320,7 +333,7 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
         spec.timeout_s = config_detail::read_quantity(m, QuantityKind::Time, field);
         if (!(spec.timeout_s > 0)) throw InputError(field, m.text, "a time > 0");
       } else {
-        throw InputError(field, m.text, "unknown key; allowed: name, database, fd_step, max_iterations, timeout");
+        throw InputError(field, m.text, "unknown key; allowed: name, database, fd_step, function_tolerance, max_iterations, timeout");
       }
     }
   }
@@ -492,14 +505,18 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
   // factor e^3 per step (the finite-difference Jacobian of a minimised model is only local).
   so.initial_trust_region_radius = 1.0;
   so.max_trust_region_radius = 3.0;
-  // Stop when a step changes the cost by less than 1e-8 of it or moves the (log) set by less than
-  // 1e-6: beyond that the model's own minimisation tolerance is what the optimiser would fit.
-  so.function_tolerance = 1e-8;
+  // Stop when a step changes the cost by less than function_tolerance of it (default 1e-8) or
+  // moves the (log) set by less than 1e-6: beyond that the model's own minimisation tolerance is
+  // what the optimiser would fit. Along a direction the targets hardly constrain, the cost falls
+  // by ~1e-4 per step for many steps; a file may stop there (the coefficient's uncertainty
+  // factor then says it is not determined).
+  so.function_tolerance = spec.function_tolerance;
   so.parameter_tolerance = 1e-6;
   so.gradient_tolerance = 1e-8;
   so.num_threads = 1;
   so.logging_type = ceres::SILENT;
-  StepLogger logger(options, ev);
+  StepLogger logger(options, ev, spec, theta);
+  so.update_state_every_iteration = true;  // so that the log line names the current set
   so.callbacks.push_back(&logger);
   ceres::Solver::Summary summary;
   ceres::Solve(so, &problem, &summary);
@@ -562,6 +579,22 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
     }
     r.sensitivity.push_back(row);
   }
+  for (const CalibrationTarget& tg : spec.targets) {
+    std::vector<double> row;
+    for (std::size_t i = 0; i < p; ++i) {
+      const double h = std::log(pts[i + 1][i]) - std::log(pts[0][i]);
+      double s = 0;
+      int n = 0;
+      if (res[i + 1].size() == res[0].size())
+        for (std::size_t k = 0; k < res[0].size(); ++k)
+          if (res[0][k].target == tg.name && res[0][k].residual != kMissingResidual && res[i + 1][k].residual != kMissingResidual) {
+            s += (res[i + 1][k].residual - res[0][k].residual) / h;
+            ++n;
+          }
+      row.push_back(n ? s / n : std::nan(""));
+    }
+    r.residual_sensitivity.push_back(row);
+  }
   // Covariance of the log coefficients from the Jacobian at the fitted set.
   {
     Eigen::MatrixXd J(m, static_cast<Eigen::Index>(p));
@@ -623,11 +656,15 @@ std::string calibration_json(const CalibrationSpec& spec, const CalibrationResul
   nlohmann::json targets = nlohmann::json::array();
   for (std::size_t t = 0; t < r.targets.size(); ++t) {
     const auto& f = r.targets[t];
-    nlohmann::json sens = nlohmann::json::object();
-    for (std::size_t i = 0; i < spec.coefficients.size(); ++i) sens[spec.coefficients[i].key] = num(r.sensitivity[t][i]);
+    nlohmann::json sens = nlohmann::json::object(), rsens = nlohmann::json::object();
+    for (std::size_t i = 0; i < spec.coefficients.size(); ++i) {
+      sens[spec.coefficients[i].key] = num(r.sensitivity[t][i]);
+      rsens[spec.coefficients[i].key] = num(r.residual_sensitivity[t][i]);
+    }
     nlohmann::json tj = {{"name", f.name},           {"loading", spec.targets[t].loading}, {"points", f.points},
                          {"rms_residual", f.rms},    {"max_abs_residual", f.max_abs},     {"within_error", f.within_error},
-                         {"sensitivity_dlnmodel_dlncoefficient", sens}};
+                         {"sensitivity_dlnmodel_dlncoefficient", sens},
+                         {"sensitivity_dresidual_dlncoefficient", rsens}};
     if (!spec.targets[t].key.empty()) {
       for (const TargetResidual& p : r.points)
         if (p.target == f.name) {

@@ -66,6 +66,10 @@ TEST(Calibration, RefusesBadFiles) {
   EXPECT_NE(msg(kLoading + kCoeff + "[[target]]\nfile = \"curve.csv\"\nx = \"depth_nm\"\ny = \"f\"\nsigma = 1\n").find("reference"),
             std::string::npos);
   EXPECT_NE(msg("[calibration]\nfd_step = 2\n" + kLoading + kCoeff + kTarget).find("fd_step"), std::string::npos);
+  EXPECT_NE(msg("[calibration]\nfunction_tolerance = 0.5\n" + kLoading + kCoeff + kTarget).find("function_tolerance"),
+            std::string::npos);
+  EXPECT_NE(msg("[calibration]\nfunction_tolerance = 0\n" + kLoading + kCoeff + kTarget).find("[1e-12, 1e-2]"),
+            std::string::npos);
   EXPECT_NE(msg(kLoading + "[coefficients]\nk_Q = { start = \"1 J\", lower = \"0.1 J\", upper = \"10 J\" }\n" + kTarget)
                 .find("coefficients.k_Q"),
             std::string::npos);
@@ -160,6 +164,18 @@ x_min = 40
   EXPECT_LT(ra_sd, 0.02) << out;
   EXPECT_LT(r.at("cost").get<double>(), 1e-2 * r.at("cost_start").get<double>()) << out;
   EXPECT_TRUE(r.at("all_within_error").get<bool>()) << out;
+  // The height's residual sensitivity (sigma per unit ln k) is its elasticity times height/sigma
+  // (one point, reference fixed): the two are computed separately from the same finite
+  // differences (one in log, one in linear), so they agree to O(step) = a few percent.
+  {
+    const nlohmann::json& t = r.at("targets").at(0);
+    const double h = t.at("model").get<double>(), sigma = t.at("sigma").get<double>();
+    for (const char* k : {"k_b", "R_A"}) {
+      const double e = t.at("sensitivity_dlnmodel_dlncoefficient").at(k).get<double>();
+      const double dr = t.at("sensitivity_dresidual_dlncoefficient").at(k).get<double>();
+      EXPECT_NEAR(dr, e * h / sigma, 0.1 * std::abs(dr) + 0.05) << k << "\n" << out;
+    }
+  }
   // A rerun reuses every evaluation from the database and lands on the same set.
   const nlohmann::json again = nlohmann::json::parse(run("calibrate " + (dir / "synthetic.toml").string() + " --jobs 2 --quiet"));
   EXPECT_EQ(again.at("cases_run").get<long>(), 0) << again.dump(2);

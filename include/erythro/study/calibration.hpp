@@ -9,6 +9,8 @@
 //   [calibration]
 //   name = "joint"                  # optional; default: the file's stem
 //   fd_step = 0.05                  # log-space finite-difference step (default 0.05 = 5%)
+//   function_tolerance = 1e-8       # stop when a step changes the cost by less than this
+//                                   # fraction of it (default 1e-8; allowed 1e-12 to 1e-2)
 //   max_iterations = 25             # optimiser iterations (default 25)
 //   timeout = "1800 s"              # per case (optional)
 //   [coefficients]                  # the fitted model coefficients, absolute, with units
@@ -60,6 +62,7 @@ struct CalibrationSpec {
   std::string name;
   std::filesystem::path directory, database;
   double fd_step = 0.05;
+  double function_tolerance = 1e-8;  // relative cost change that ends the fit
   int max_iterations = 25;
   double timeout_s = 0;
   std::vector<CalibrationCoefficient> coefficients;
@@ -76,6 +79,11 @@ struct CalibrationSpec {
 CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view source_name,
                                        const std::filesystem::path& directory, const OptionValidator& validator);
 CalibrationSpec load_calibration_file(const std::filesystem::path& path, const OptionValidator& validator);
+
+// The case one loading runs at a coefficient point (values in the coefficients' units, in the
+// order of spec.coefficients): the loading's parameters plus set.KEY = value for each coefficient.
+// Its hash keys the case in the calibration's database.
+StudyCase calibration_case(const CalibrationSpec& spec, std::size_t loading, const std::vector<double>& values);
 
 struct TargetResidual {
   std::string target;
@@ -98,6 +106,11 @@ struct CalibrationResult {
   // d ln(target) / d ln(coefficient) at the fitted set: a summary number's own value, a curve's
   // mean model value; [target][coefficient]
   std::vector<std::vector<double>> sensitivity;
+  // d residual / d ln(coefficient), in sigma per unit of ln(coefficient), averaged over a target's
+  // points; [target][coefficient]. Unlike `sensitivity` it counts a reference that moves with the
+  // model (Dao et al.'s diameters are read at the model's own force), so it says how strongly
+  // the target pulls on the coefficient.
+  std::vector<std::vector<double>> residual_sensitivity;
   // Standard error of ln(coefficient) at the fitted set, from the Gauss-Newton covariance
   // (J^T J)^-1 of the sigma-weighted residuals (finite-difference J): the fitted value is known
   // to a factor exp(+-log_sd). Infinite when the targets do not determine the coefficient.

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Every shipped study file (studies/*.toml) and calibration file (calibrations/*.toml) is read and
+# checked by erythro itself: options of the scenario, units, ranges, bounds, targets. `--list`
+# runs nothing. A broken copy of one of each must be refused (the check can fail).
+# Usage: shipped_files_test.sh ERYTHRO SOURCE_DIR   (registered with ctest)
+set -euo pipefail
+erythro=$1
+src=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+n=0
+for f in "$src"/studies/*.toml; do
+  cp "$f" "$dir/"   # --list reads only, but a copy keeps the source tree clean whatever happens
+  out=$("$erythro" sweep "$dir/$(basename "$f")" --list) || { echo "FAIL: $f refused"; exit 1; }
+  cases=$(grep -c -v '^#' <<<"$out" || true)
+  [ "$cases" -ge 1 ] || { echo "FAIL: $f lists no case"; exit 1; }
+  echo "ok $(basename "$f"): $cases cases"
+  n=$((n + 1))
+done
+for f in "$src"/calibrations/*.toml; do
+  cp "$f" "$dir/"
+  out=$("$erythro" calibrate "$dir/$(basename "$f")" --list) || { echo "FAIL: $f refused"; exit 1; }
+  starts=$(grep -c '^start case' <<<"$out" || true)
+  [ "$starts" -ge 1 ] || { echo "FAIL: $f lists no start case"; exit 1; }
+  echo "ok $(basename "$f"): $starts loadings"
+  n=$((n + 1))
+done
+[ "$n" -ge 2 ] || { echo "FAIL: no shipped files found under $src"; exit 1; }
+# The check can fail: an unknown option in a study, an unknown key in a calibration.
+first_study=$(ls "$src"/studies/*.toml | head -1)
+sed 's/^\[fixed\]/[fixed]\nprobe-colour = "red"/' "$first_study" > "$dir/broken-study.toml"
+if "$erythro" sweep "$dir/broken-study.toml" --list > /dev/null 2> "$dir/err"; then echo "FAIL: a broken study was accepted"; exit 1; fi
+grep -q "probe-colour" "$dir/err" || { echo "FAIL: the refusal does not name the field"; cat "$dir/err"; exit 1; }
+first_cal=$(ls "$src"/calibrations/*.toml | head -1)
+sed 's/^\[calibration\]/[calibration]\nmax_iteration = 3/' "$first_cal" > "$dir/broken-cal.toml"
+if "$erythro" calibrate "$dir/broken-cal.toml" --list > /dev/null 2> "$dir/err"; then echo "FAIL: a broken calibration was accepted"; exit 1; fi
+grep -q "max_iteration" "$dir/err" || { echo "FAIL: the refusal does not name the field"; cat "$dir/err"; exit 1; }
+echo "all $n shipped files valid; broken copies refused"
