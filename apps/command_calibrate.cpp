@@ -33,9 +33,7 @@ int list_calibration(const CalibrationSpec& spec) {
                 t.sigma > 0 ? fmt::format("sigma {:g}", t.sigma).c_str() : fmt::format("relative sigma {:g}", t.relative_sigma).c_str());
   for (std::size_t l = 0; l < spec.loadings.size(); ++l) {
     const StudyCase c = calibration_case(spec, l, start);
-    std::string cmd = "erythro";
-    for (const std::string& s : c.args) cmd += " " + (s.find(' ') != std::string::npos ? "'" + s + "'" : s);
-    std::printf("start case\t%s\t%s\t%s\n", spec.loading_names[l].c_str(), c.hash.c_str(), cmd.c_str());
+    std::printf("start case\t%s\t%s\t%s\n", spec.loading_names[l].c_str(), c.hash.c_str(), command_line(c.args).c_str());
   }
   return kExitOk;
 }
@@ -60,9 +58,7 @@ int run_calibrate_command(const CalibrateArgs& a) {
   const std::string json = calibration_json(spec, *r);
   write_file_atomic(out / "summary.json", json);
   std::fputs(json.c_str(), stdout);
-  std::string fitted;
-  for (std::size_t i = 0; i < spec.coefficients.size(); ++i)
-    fitted += fmt::format("{}{} = {:.4g} {}", i ? ", " : "", spec.coefficients[i].key, r->fitted[i], spec.coefficients[i].unit);
+  const std::string fitted = coefficient_list(spec, r->fitted);
   std::fprintf(stderr, "erythro calibrate %s: %s after %d iterations (%ld cases run, %ld reused, %.1f s): %s; cost %.4g -> %.4g, chi2/dof %.3g; %s\n",
                spec.name.c_str(), r->converged ? "converged" : "NOT converged", r->iterations, r->cases_run, r->cases_reused,
                r->wall_s, fitted.c_str(), r->cost_start, r->cost, r->chi2_per_dof,

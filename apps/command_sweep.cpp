@@ -26,9 +26,7 @@ int run_sweep_command(const SweepArgs& a) {
     std::printf("# study %s: %zu cases of `erythro %s`, database %s\n", spec.name.c_str(), cases.size(),
                 spec.scenario.c_str(), spec.database_path().string().c_str());
     for (std::size_t i = 0; i < cases.size(); ++i) {
-      std::string cmd = "erythro";
-      for (const std::string& s : cases[i].args) cmd += " " + (s.find(' ') != std::string::npos ? "'" + s + "'" : s);
-      std::printf("%zu\t%s\t%s\t%s\n", i, cases[i].hash.c_str(), cases[i].label.c_str(), cmd.c_str());
+      std::printf("%zu\t%s\t%s\t%s\n", i, cases[i].hash.c_str(), cases[i].label.c_str(), command_line(cases[i].args).c_str());
     }
     return kExitOk;
   }

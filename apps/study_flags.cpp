@@ -25,6 +25,12 @@ bool scenario_has_option(std::string_view scenario, std::string_view option) {
   return sub->get_option_no_throw("--" + std::string(option)) != nullptr;
 }
 
+std::string command_line(const std::vector<std::string>& args) {
+  std::string cmd = "erythro";
+  for (const std::string& a : args) cmd += " " + (a.find(' ') != std::string::npos ? "'" + a + "'" : a);
+  return cmd;
+}
+
 std::filesystem::path own_executable() {
   std::array<char, PATH_MAX> buf{};
   const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);

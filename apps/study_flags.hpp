@@ -16,6 +16,8 @@ namespace erythro::cli {
 
 // Whether `erythro <scenario>` has the option --<option> (the StudySpec validator).
 bool scenario_has_option(std::string_view scenario, std::string_view option);
+// "erythro ARG ..." with arguments that hold a space in single quotes (for --list).
+std::string command_line(const std::vector<std::string>& args);
 // This process's executable (runs the cases).
 std::filesystem::path own_executable();
 

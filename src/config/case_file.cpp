@@ -279,7 +279,13 @@ bool MorphologySettings::empty() const {
          !k_r && !da0;
 }
 
+std::vector<std::string_view> morphology_key_names() { return {std::begin(kMorphologyKeys), std::end(kMorphologyKeys)}; }
 std::string morphology_keys() { return join(kMorphologyKeys); }
+
+std::vector<std::string_view> stiffness_keys(int dim) {
+  if (dim == 2) return {"k_l", "k_b", "k_a"};
+  return {"k_L", "k_B", "k_A", "k_V"};
+}
 
 void parse_morphology_setting(std::string_view assignment, MorphologySettings& out) {
   const auto [key, value] = split_assignment(assignment, "--morphology",
@@ -313,7 +319,7 @@ ModelParameters apply_morphology(ModelParameters p, const MorphologySettings& s,
 }
 
 void scale_coefficient(ModelParameters& params, std::string_view assignment) {
-  const std::string keys = params.dim == 2 ? "k_l, k_b, k_a" : "k_L, k_B, k_A, k_V";
+  const std::string keys = config_detail::join(stiffness_keys(params.dim));
   const auto [key, value] = split_assignment(assignment, "--scale", "KEY=FACTOR, e.g. k_B=0.1; keys: " + keys);
   char* end = nullptr;
   const double factor = std::strtod(value.c_str(), &end);

@@ -112,8 +112,6 @@ class Evaluator {
     return v;
   }
 
-  StudyCase case_of(std::size_t loading, const std::vector<double>& values) const { return calibration_case(spec_, loading, values); }
-
   // Residuals of each point (values in the coefficients' units). Runs what the database lacks,
   // all points' cases as one batch. A point whose case failed gets an empty vector.
   std::vector<std::vector<TargetResidual>> evaluate(const std::vector<std::vector<double>>& points) {
@@ -122,7 +120,7 @@ class Evaluator {
     std::set<std::string> queued;
     for (std::size_t p = 0; p < points.size(); ++p)
       for (std::size_t l = 0; l < spec_.loadings.size(); ++l) {
-        cases[p].push_back(case_of(l, points[p]));
+        cases[p].push_back(calibration_case(spec_, l, points[p]));
         const StudyCase& c = cases[p].back();
         if (db_.find(c.hash)) {
           if (queued.insert(c.hash).second) ++reused_;
@@ -263,12 +261,11 @@ class StepLogger final : public ceres::IterationCallback {
       : o_(o), ev_(ev), spec_(spec), theta_(theta) {}
   ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
     if (!o_.log) return ceres::SOLVER_CONTINUE;
-    std::string set;
-    for (std::size_t i = 0; i < spec_.coefficients.size(); ++i)
-      set += fmt::format("{}{} = {:.4g} {}", i ? ", " : "", spec_.coefficients[i].key, std::exp(theta_[i]), spec_.coefficients[i].unit);
+    std::vector<double> values(theta_.size());
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = std::exp(theta_[i]);
     o_.log(fmt::format("iteration {:3d}: cost {:.6g} (change {:.3g}), step {}, trust radius {:.3g}; cases run {}, reused {}; at {}",
                        s.iteration, s.cost, s.cost_change, s.step_is_successful ? "accepted" : "rejected",
-                       s.trust_region_radius, ev_.run(), ev_.reused(), set));
+                       s.trust_region_radius, ev_.run(), ev_.reused(), coefficient_list(spec_, values)));
     return ceres::SOLVER_CONTINUE;
   }
 
@@ -280,6 +277,13 @@ class StepLogger final : public ceres::IterationCallback {
 };
 
 }  // namespace
+
+std::string coefficient_list(const CalibrationSpec& spec, const std::vector<double>& values) {
+  std::string out;
+  for (std::size_t i = 0; i < spec.coefficients.size() && i < values.size(); ++i)
+    out += fmt::format("{}{} = {:.4g} {}", i ? ", " : "", spec.coefficients[i].key, values[i], spec.coefficients[i].unit);
+  return out;
+}
 
 StudyCase calibration_case(const CalibrationSpec& spec, std::size_t loading, const std::vector<double>& values) {
   const StudySpec& l = spec.loadings.at(loading);
@@ -558,6 +562,16 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
     r.all_within_error = r.all_within_error && f.within_error;
     r.targets.push_back(f);
   }
+  // The log-space step of each coefficient's finite-difference point, and d r_k / d ln k_i for
+  // every residual k where both points have it (NaN where a point lacks it or it is missing).
+  std::vector<double> h(p);
+  for (std::size_t i = 0; i < p; ++i) h[i] = std::log(pts[i + 1][i]) - std::log(pts[0][i]);
+  const auto d_residual = [&](std::size_t k, std::size_t i) {
+    if (res[i + 1].size() != res[0].size() || res[0][k].residual == kMissingResidual ||
+        res[i + 1][k].residual == kMissingResidual)
+      return std::nan("");
+    return (res[i + 1][k].residual - res[0][k].residual) / h[i];
+  };
   // Sensitivity: elasticity of each target's (mean) model value to each coefficient.
   auto mean_model = [](const std::vector<TargetResidual>& v, const std::string& name) {
     double s = 0;
@@ -570,30 +584,23 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
     return n ? s / n : std::nan("");
   };
   for (const CalibrationTarget& tg : spec.targets) {
-    std::vector<double> row;
+    std::vector<double> row, rrow;
     const double base = mean_model(res[0], tg.name);
     for (std::size_t i = 0; i < p; ++i) {
-      const double h = std::log(pts[i + 1][i]) - std::log(pts[0][i]);
       const double v = res[i + 1].empty() ? std::nan("") : mean_model(res[i + 1], tg.name);
-      row.push_back((std::log(std::abs(v)) - std::log(std::abs(base))) / h);
-    }
-    r.sensitivity.push_back(row);
-  }
-  for (const CalibrationTarget& tg : spec.targets) {
-    std::vector<double> row;
-    for (std::size_t i = 0; i < p; ++i) {
-      const double h = std::log(pts[i + 1][i]) - std::log(pts[0][i]);
-      double s = 0;
+      row.push_back((std::log(std::abs(v)) - std::log(std::abs(base))) / h[i]);
+      double sum = 0;
       int n = 0;
-      if (res[i + 1].size() == res[0].size())
-        for (std::size_t k = 0; k < res[0].size(); ++k)
-          if (res[0][k].target == tg.name && res[0][k].residual != kMissingResidual && res[i + 1][k].residual != kMissingResidual) {
-            s += (res[i + 1][k].residual - res[0][k].residual) / h;
+      for (std::size_t k = 0; k < res[0].size(); ++k)
+        if (res[0][k].target == tg.name)
+          if (const double d = d_residual(k, i); std::isfinite(d)) {
+            sum += d;
             ++n;
           }
-      row.push_back(n ? s / n : std::nan(""));
+      rrow.push_back(n ? sum / n : std::nan(""));
     }
-    r.residual_sensitivity.push_back(row);
+    r.sensitivity.push_back(row);
+    r.residual_sensitivity.push_back(rrow);
   }
   // Covariance of the log coefficients from the Jacobian at the fitted set.
   {
@@ -604,9 +611,8 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
         ok = false;
         break;
       }
-      const double h = std::log(pts[i + 1][i]) - std::log(pts[0][i]);
       for (int k = 0; k < m; ++k)
-        J(k, static_cast<Eigen::Index>(i)) = (res[i + 1][static_cast<std::size_t>(k)].residual - res[0][static_cast<std::size_t>(k)].residual) / h;
+        J(k, static_cast<Eigen::Index>(i)) = (res[i + 1][static_cast<std::size_t>(k)].residual - res[0][static_cast<std::size_t>(k)].residual) / h[i];
     }
     r.log_sd.assign(p, std::numeric_limits<double>::infinity());
     if (ok) {

@@ -156,21 +156,12 @@ void check_parameter(const std::string& scenario, const std::string& key, const 
     // The KEY itself: a model key (set), a stiffness key (scale) or a [morphology] key, of either
     // dimension (the preset decides which; a key of the other dimension is refused by the case).
     std::vector<std::string> allowed;
-    if (family == "set") {
-      for (int dim : {2, 3})
-        for (std::string_view k : config_detail::model_keys(dim))
-          if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) allowed.emplace_back(k);
-    } else if (family == "scale") {
-      allowed = {"k_l", "k_b", "k_a", "k_L", "k_B", "k_A", "k_V"};
-    } else {
-      const std::string keys = morphology_keys();
-      std::size_t start = 0;
-      while (start < keys.size()) {
-        const std::size_t comma = keys.find(", ", start);
-        allowed.push_back(keys.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-        if (comma == std::string::npos) break;
-        start = comma + 2;
-      }
+    for (int dim : {2, 3}) {
+      const std::vector<std::string_view> keys = family == "set"     ? config_detail::model_keys(dim)
+                                                 : family == "scale" ? stiffness_keys(dim)
+                                                                     : morphology_key_names();
+      for (std::string_view k : keys)
+        if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) allowed.emplace_back(k);
     }
     if (std::find(allowed.begin(), allowed.end(), sub) == allowed.end())
       throw InputError(field, key, fmt::format("{}.KEY with KEY one of: {}", family, join(allowed)));

@@ -45,7 +45,8 @@ struct MorphologySettings {
   std::optional<double> r_spic_um, l_spic_um, d0_um, k_d, dp_ref_um, l_i_um, k_r, da0;
   bool empty() const;
 };
-// The keys of [morphology], in documentation order.
+// The keys of [morphology], in documentation order: as a list, and joined ("stage, N_spic, ...").
+std::vector<std::string_view> morphology_key_names();
 std::string morphology_keys();
 // One "KEY=VALUE" morphology setting (the [morphology] keys and units), stored into out. Throws
 // InputError naming "--morphology KEY" for an unknown key or a bad value.
@@ -78,6 +79,9 @@ CaseFile load_case_file(const std::filesystem::path& path);
 // "k_B=5.3e-15 J/rad", "n=1922", "R_V=0.6", stored into out. Throws InputError naming
 // "--set KEY" for an unknown key, a key of the other dimension, or a bad value.
 void parse_model_setting(std::string_view assignment, int dim, ModelOverrides& out);
+
+// The stiffness keys that --scale takes: 2D k_l, k_b, k_a; 3D k_L, k_B, k_A, k_V.
+std::vector<std::string_view> stiffness_keys(int dim);
 
 // Multiplies one coefficient of params by a factor: "KEY=FACTOR" with KEY one of the stiffness
 // keys of params' dimension (2D k_l, k_b, k_a; 3D k_L, k_B, k_A, k_V), FACTOR a finite number > 0.

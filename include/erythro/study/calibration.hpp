@@ -84,6 +84,8 @@ CalibrationSpec load_calibration_file(const std::filesystem::path& path, const O
 // order of spec.coefficients): the loading's parameters plus set.KEY = value for each coefficient.
 // Its hash keys the case in the calibration's database.
 StudyCase calibration_case(const CalibrationSpec& spec, std::size_t loading, const std::vector<double>& values);
+// "k_L = 2.1e-04 N/m, k_B = ..." for a coefficient point (values in the coefficients' units).
+std::string coefficient_list(const CalibrationSpec& spec, const std::vector<double>& values);
 
 struct TargetResidual {
   std::string target;
