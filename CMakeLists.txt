@@ -21,6 +21,9 @@ find_package(SQLite3 REQUIRED)
 find_package(Ceres REQUIRED)
 # MPI is optional: without it `erythro sweep` runs locally only.
 find_package(MPI COMPONENTS CXX)
+# librsvg (+ cairo): the PNG copy of every SVG plot.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 
 set(ERYTHRO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
@@ -47,7 +50,18 @@ target_include_directories(erythro_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(erythro_lib PUBLIC ERYTHRO_VERSION="${PROJECT_VERSION}")
 target_link_libraries(erythro_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE tomlplusplus::tomlplusplus SQLite::SQLite3 Ceres::ceres erythro_options)
+  PRIVATE tomlplusplus::tomlplusplus SQLite::SQLite3 Ceres::ceres PkgConfig::RSVG erythro_options)
+# GLib's and librsvg's headers are not -Wpedantic clean; system headers.
+target_include_directories(erythro_lib SYSTEM PRIVATE ${RSVG_INCLUDE_DIRS})
+
+# The report's script (web/dist, built from web/src by `npm run build`, committed) and style are
+# assembled into the library, so every report.html is self-contained and the binary needs no
+# files at run time (src/report/report_assets.cpp, .incbin).
+set(ERYTHRO_REPORT_JS ${CMAKE_SOURCE_DIR}/web/dist/erythro-report.js)
+set(ERYTHRO_REPORT_CSS ${CMAKE_SOURCE_DIR}/web/src/report.css)
+set_source_files_properties(${CMAKE_SOURCE_DIR}/src/report/report_assets.cpp PROPERTIES
+  OBJECT_DEPENDS "${ERYTHRO_REPORT_JS};${ERYTHRO_REPORT_CSS}"
+  COMPILE_DEFINITIONS "ERYTHRO_REPORT_JS_PATH=\"${ERYTHRO_REPORT_JS}\";ERYTHRO_REPORT_CSS_PATH=\"${ERYTHRO_REPORT_CSS}\"")
 if(MPI_CXX_FOUND)
   target_link_libraries(erythro_lib PRIVATE MPI::MPI_CXX)
   target_compile_definitions(erythro_lib PRIVATE ERYTHRO_HAVE_MPI=1)
@@ -76,6 +90,15 @@ if(ERYTHRO_BUILD_TESTS)
   add_test(NAME ShippedFiles.EveryStudyAndCalibrationFileIsValid
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/study/shipped_files_test.sh $<TARGET_FILE:erythro> ${CMAKE_SOURCE_DIR})
   set_tests_properties(ShippedFiles.EveryStudyAndCalibrationFileIsValid PROPERTIES TIMEOUT 300)
+  # The reports in a real browser (headless Chromium); skipped (77) without Chromium or
+  # web/node_modules unless ERYTHRO_REQUIRE_BROWSER=1 (CI).
+  add_test(NAME Report.RendersInHeadlessChromiumAndBrokenReportsFail
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report/browser_test.sh $<TARGET_FILE:erythro> ${CMAKE_SOURCE_DIR}/web
+                   ${CMAKE_BINARY_DIR}/browser-test)
+  set_tests_properties(Report.RendersInHeadlessChromiumAndBrokenReportsFail PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+  add_test(NAME Report.CommittedBundleMatchesItsSources
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report/bundle_test.sh ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/bundle-test)
+  set_tests_properties(Report.CommittedBundleMatchesItsSources PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
   if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     add_test(NAME MpiSweep.SameResultsAsLocal
              COMMAND bash ${CMAKE_SOURCE_DIR}/tests/study/mpi_sweep_test.sh $<TARGET_FILE:erythro> ${MPIEXEC_EXECUTABLE})

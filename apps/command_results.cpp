@@ -10,13 +10,14 @@
 #include "erythro/core/error.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/study/results_export.hpp"
+#include "erythro/study/study_report.hpp"
 #include "erythro/study/study_spec.hpp"
 
 namespace erythro::cli {
 namespace {
 
 struct ResultsArgs {
-  std::string study, csv, curves;
+  std::string study, csv, curves, report;
   std::vector<std::string> columns;
   bool digest = false;
 };
@@ -49,7 +50,11 @@ int run_results_command(const ResultsArgs& a) {
     const int n = export_curves(db, a.curves);
     std::fprintf(stderr, "erythro results: %d curve files written under %s\n", n, a.curves.c_str());
   }
-  if (!a.csv.empty() || !a.curves.empty()) return kExitOk;
+  if (!a.report.empty()) {
+    const auto path = write_study_report(db, a.report, a.columns);
+    std::fprintf(stderr, "erythro results: report %s\n", path.string().c_str());
+  }
+  if (!a.csv.empty() || !a.curves.empty() || !a.report.empty()) return kExitOk;
   // The listing.
   const auto cases = db.cases();
   const auto scalars = db.scalars();
@@ -90,6 +95,8 @@ Runner add_results_command(CLI::App& app) {
   sub->add_option("--columns", a->columns, "summary numbers to show or export, by dotted path (e.g. force_200nm_nN hertz.hertz.E_kPa)")
       ->expected(1, -1);
   sub->add_option("--curves", a->curves, "write every case's stored CSV tables to DIR/<hash>/");
+  sub->add_option("--report", a->report, "write the study's report (report.html: a bar chart per summary number, --columns or the "
+                                         "scenario's headline numbers; the cases' table) into DIR");
   sub->add_flag("--digest", a->digest, "print a digest of the stored content (inputs, statuses, summaries, curves; not timing)");
   return [a] { return run_results_command(*a); };
 }

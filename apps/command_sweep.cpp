@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "study_flags.hpp"
 #include "erythro/study/study_spec.hpp"
+#include "erythro/study/study_report.hpp"
 #include "erythro/study/sweep.hpp"
 
 namespace erythro::cli {
@@ -42,6 +43,8 @@ int run_sweep_command(const SweepArgs& a) {
   nlohmann::json by = nlohmann::json::object();
   for (const auto& [st, n] : s.by_status) by[to_string(st)] = n;
   j["stored_by_status"] = by;
+  const std::filesystem::path report = write_study_report(ResultsDatabase(s.database), spec.directory / (spec.name + ".report"));
+  j["report"] = report.string();
   std::puts(j.dump(2).c_str());
   std::fprintf(stderr, "erythro sweep %s: %ld cases, %ld stored before, %ld run in %.1f s%s; %s\n", spec.name.c_str(), s.total,
                s.skipped, s.ran, s.wall_s, mpi ? fmt::format(" on {} ranks", s.ranks).c_str() : "",

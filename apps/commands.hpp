@@ -30,5 +30,6 @@ Runner add_moduli_command(CLI::App& app);
 Runner add_sweep_command(CLI::App& app);
 Runner add_results_command(CLI::App& app);
 Runner add_calibrate_command(CLI::App& app);
+Runner add_validate_command(CLI::App& app);
 
 }  // namespace erythro::cli

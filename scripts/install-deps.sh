@@ -14,7 +14,12 @@ packages=(
   libsqlite3-dev         # SQLite: the results database of sweeps
   libopenmpi-dev openmpi-bin   # OpenMPI: sweeps across the ranks of a cluster job
   libceres-dev           # Ceres Solver: least-squares calibration of the coefficients
+  librsvg2-dev           # librsvg + cairo: the PNG copy of every SVG plot
+  chromium               # headless Chromium: the browser test of report.html (tests only)
 )
+# Node.js + npm (the browser test's playwright-core, and rebuilding the report script): the
+# machine's own when it has one, else Debian's.
+command -v node > /dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

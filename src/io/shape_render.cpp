@@ -1,4 +1,5 @@
 #include "erythro/io/shape_render.hpp"
+#include "erythro/io/svg_to_png.hpp"
 
 #include <algorithm>
 #include <array>
@@ -285,6 +286,8 @@ void render(const std::filesystem::path& path, const std::vector<std::pair<std::
   }
   svg += "</svg>\n";
   write_file_atomic(path, svg);
+  std::filesystem::path png = path;
+  write_png_from_svg(png.replace_extension(".png"), svg, 1.5);
 }
 
 }  // namespace

@@ -97,13 +97,82 @@ std::string render_line_plot_svg(const PlotSpec& spec, const std::vector<PlotSer
       if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (spec.log_y && s.y[i] <= 0)) continue;
       pts += fmt::format("{:.2f},{:.2f} ", px(s.x[i]), py(s.y[i]));
     }
-    svg += fmt::format("<polyline clip-path=\"url(#plot)\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\"{} points=\"{}\"/>\n", s.color,
-                       s.dashed ? " stroke-dasharray=\"6,4\"" : "", pts);
+    if (s.line)
+      svg += fmt::format("<polyline clip-path=\"url(#plot)\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\"{} points=\"{}\"/>\n",
+                         s.color, s.dashed ? " stroke-dasharray=\"6,4\"" : "", pts);
+    if (s.points)
+      for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+        if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (spec.log_y && s.y[i] <= 0)) continue;
+        svg += fmt::format("<circle clip-path=\"url(#plot)\" cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3.5\" fill=\"{}\"/>\n", px(s.x[i]),
+                           py(s.y[i]), s.color);
+      }
     const double ly = mt + 14 + 18 * legend++;
     svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\"{4}/>"
                        "<text x=\"{5}\" y=\"{6}\">{7}</text>\n",
                        ml + pw + 10, ly, ml + pw + 34, s.color, s.dashed ? " stroke-dasharray=\"6,4\"" : "", ml + pw + 40, ly + 4,
                        escape(s.label));
+  }
+  svg += "</svg>\n";
+  return svg;
+}
+
+std::string render_bar_chart_svg(const PlotSpec& spec, const std::vector<std::string>& categories,
+                                 const std::vector<PlotSeries>& series) {
+  const double ml = 80, mr = 170, mt = 40, mb = 160;
+  const double pw = spec.width - ml - mr, ph = spec.height - mt - mb;
+  auto ty = [&](double y) { return spec.log_y ? std::log10(y) : y; };
+  auto usable = [&](double y) { return std::isfinite(y) && (!spec.log_y || y > 0); };
+  double y0 = std::numeric_limits<double>::infinity(), y1 = -y0;
+  for (const auto& s : series)
+    for (std::size_t i = 0; i < s.y.size() && i < categories.size(); ++i)
+      if (usable(s.y[i])) {
+        y0 = std::min(y0, ty(s.y[i]));
+        y1 = std::max(y1, ty(s.y[i]));
+      }
+  if (!std::isfinite(y0)) { y0 = 0; y1 = 1; }
+  if (!spec.log_y) { y0 = std::min(y0, 0.0); y1 = std::max(y1, 0.0); }
+  if (y1 <= y0) y1 = y0 + 1;
+  const double pad = 0.06 * (y1 - y0);
+  if (spec.log_y || y0 < 0) y0 -= pad;
+  y1 += pad;
+  const double sy = ph / (y1 - y0);
+  auto pyt = [&](double t) { return mt + ph - (t - y0) * sy; };
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+      spec.width, spec.height, spec.width, spec.height);
+  svg += fmt::format("<text x=\"{}\" y=\"22\" font-size=\"15\" text-anchor=\"middle\">{}</text>\n", ml + pw / 2, escape(spec.title));
+  svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", ml, mt, pw, ph);
+  for (double t : ticks(y0, y1)) {
+    const std::string label = spec.log_y ? fmt::format("1e{:g}", t) : fmt::format("{:g}", t);
+    svg += fmt::format("<line x1=\"{1}\" y1=\"{0:.2f}\" x2=\"{2}\" y2=\"{0:.2f}\" stroke=\"#ddd\"/>"
+                       "<text x=\"{3}\" y=\"{4:.2f}\" text-anchor=\"end\">{5}</text>\n",
+                       pyt(t), ml, ml + pw, ml - 6, pyt(t) + 4, label);
+  }
+  const double base = spec.log_y ? y0 : 0.0;
+  const std::size_t nc = std::max<std::size_t>(1, categories.size()), ns = std::max<std::size_t>(1, series.size());
+  const double group = pw / static_cast<double>(nc), bar = 0.8 * group / static_cast<double>(ns);
+  for (std::size_t i = 0; i < categories.size(); ++i) {
+    const double gx = ml + group * static_cast<double>(i) + 0.1 * group;
+    for (std::size_t k = 0; k < series.size(); ++k) {
+      if (i >= series[k].y.size() || !usable(series[k].y[i])) continue;
+      const double t = ty(series[k].y[i]);
+      const double top = pyt(std::max(t, base)), bottom = pyt(std::min(t, base));
+      svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"/>\n",
+                         gx + bar * static_cast<double>(k), top, bar, std::max(0.5, bottom - top), series[k].color);
+    }
+    const double cx = ml + group * (static_cast<double>(i) + 0.5);
+    svg += fmt::format("<text x=\"{0:.2f}\" y=\"{1}\" text-anchor=\"end\" transform=\"rotate(-35 {0:.2f} {1})\">{2}</text>\n", cx,
+                       mt + ph + 14, escape(categories[i]));
+  }
+  if (!spec.log_y) svg += fmt::format("<line x1=\"{0}\" y1=\"{1:.2f}\" x2=\"{2}\" y2=\"{1:.2f}\" stroke=\"#444\"/>\n", ml, pyt(0), ml + pw);
+  svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", ml + pw / 2, spec.height - 8, escape(spec.x_label));
+  svg += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n", mt + ph / 2,
+                     escape(spec.y_label));
+  for (std::size_t k = 0; k < series.size(); ++k) {
+    const double ly = mt + 14 + 18 * static_cast<double>(k);
+    svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"20\" height=\"10\" fill=\"{}\"/><text x=\"{}\" y=\"{}\">{}</text>\n", ml + pw + 10,
+                       ly - 5, series[k].color, ml + pw + 36, ly + 4, escape(series[k].label));
   }
   svg += "</svg>\n";
   return svg;

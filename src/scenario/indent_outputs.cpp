@@ -15,6 +15,8 @@
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/io/run_json.hpp"
 #include "erythro/io/svg_plot.hpp"
+#include "erythro/report/report_shapes.hpp"
+#include "erythro/report/run_report.hpp"
 #include "erythro/scenario/loading_records.hpp"
 
 namespace erythro {
@@ -38,6 +40,30 @@ double force_at(const IndentResult& r, double depth_um) {
 }
 
 }  // namespace
+
+ordered_json indent_settings_json(const IndentRecord& rec) {
+  ordered_json j;
+  j["scenario"] = "indent";
+  j["preset"] = rec.preset;
+  j["dim"] = rec.params.dim;
+  j["n"] = rec.cell.membrane.num_particles();
+  ordered_json probe;
+  probe["shape"] = to_string(rec.options.probe.shape);
+  probe["radius_um"] = rec.options.probe.radius_um;
+  if (rec.options.probe.shape != ProbeShape::Sphere) probe["half_angle_deg"] = rec.options.probe.half_angle_deg;
+  probe["position_um"] = rec.options.position_um;
+  j["probe"] = probe;
+  ordered_json depths = ordered_json::array();
+  for (double d : rec.options.depths_um) depths.push_back(d * 1e3);
+  j["depths_nm"] = depths;
+  j["contact_stiffness_pN_per_um"] = rec.options.contact_stiffness;
+  j["contact_factor"] = rec.options.contact_factor;
+  j["adhesion"] = {{"mode", to_string(rec.adhesion.mode)}, {"value", rec.adhesion.value}};
+  j["minimizer"] = to_string(rec.options.minimizer);
+  j["force_tolerance_relative"] = rec.options.minimizer_options.force_tolerance;
+  j["model"] = model_parameters_json(rec.params);
+  return j;
+}
 
 double reference_indentation_force(double depth_um) {
   HertzGeometry g;
@@ -178,6 +204,7 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
   const int dim = rec.params.dim;
   std::filesystem::create_directories(dir / "shapes");
   std::filesystem::remove(dir / "summary.json");  // a stale summary must not vouch for new files
+  RunReport report;
   {
     std::vector<std::string> cols = {"depth_nm", "tip_height_um", "vertical_force_nN", "horizontal_force_nN"};
     if (dim == 3) cols.push_back("force_y_nN");
@@ -228,8 +255,8 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
     PlotSeries sub{"substrate", {s.x.empty() ? -5.0 : -6.0, 6.0}, {0.0, 0.0}, "#7f7f7f", true};
     const std::string title = fmt::format("{} adhered: height {:.2f} um, contact {:.2f} um, {}", rec.preset, c.height_um,
                                           c.contact_diameter_um, c.upper_surface);
-    write_file_atomic(dir / "adhered_section.svg",
-                      render_line_plot_svg({title, "x (um)", "z (um)", false, true}, {s, sub}));
+    report.figures.push_back(write_figure(dir, {"adhered_section", {title, "x (um)", "z (um)", false, true}, {s, sub}, {},
+                                                "Cross-section (x-z plane) of the adhered cell before indentation.", {}}));
   }
   {
     PlotSeries res{"resultant", {}, {}, "#1f77b4"}, ver{"vertical", {}, {}, "#ff7f0e", true};
@@ -255,7 +282,25 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
     }
     const std::string title = fmt::format("{} (N={}): {} probe at x = {:.2f} um", rec.preset, c.membrane.num_particles(),
                                           to_string(rec.options.probe.shape), rec.options.position_um);
-    write_file_atomic(dir / "force_depth.svg", render_line_plot_svg({title, "depth (nm)", "force (nN)"}, series));
+    report.figures.push_back(write_figure(
+        dir, {"force_depth", {title, "depth (nm)", "force (nN)"}, series, {},
+              "Resultant and vertical force on the probe against depth, the experiment's reference curve (thesis "
+              "Eq. 4.1: Dimitriadis bonded, E = 7.57 kPa, R = 2.5 um, h = 2.1 um; Barns et al. 2017, n = 26 cells) and "
+              "the Hertz-family fits of erythro's curve (moduli in the legend).",
+              {}}));
+    std::vector<PlotSeries> energy;
+    const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2"};
+    for (std::size_t k = 0; k < r.term_names.size(); ++k) {
+      PlotSeries es{r.term_symbols.size() > k ? r.term_symbols[k] : r.term_names[k], {}, {}, palette[k % 7]};
+      for (const IndentStep& st : r.steps) {
+        es.x.push_back(st.depth_um * 1e3);
+        es.y.push_back(units::to_joule(st.term_energy[k]));
+      }
+      energy.push_back(std::move(es));
+    }
+    report.figures.push_back(write_figure(dir, {"energy_depth", {rec.preset + ": energy per term at each depth", "depth (nm)", "energy (J)", true},
+                                                energy, {}, "Stored energy of each term at the end of each depth step.", {}}));
+    for (ReportFigure& f : write_rest_figures(rec.rest, rec.preset, dir, "rest_")) report.figures.push_back(std::move(f));
   }
   auto displacement = [&](const Eigen::VectorXd& x) {
     VtkField f{"displacement_um", 3, {}};
@@ -275,7 +320,44 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
     entries.push_back({s.depth_um * 1e3, name});
   }
   write_pvd(dir / "shapes.pvd", entries);
-  write_file_atomic(dir / "summary.json", indent_summary_json(rec));
+  const std::string summary = indent_summary_json(rec);
+  {
+    std::vector<ShapeFrameInput> frames = {{"adhered (depth 0)", c.membrane.surface, c.membrane.positions, {}}};
+    for (const IndentStep& s : r.steps) {
+      if (s.positions.size() == 0) continue;
+      ReportSphere probe;
+      const bool sphere = rec.options.probe.shape == ProbeShape::Sphere;
+      probe.radius = sphere ? rec.options.probe.radius_um : 0.08;
+      const double up = s.tip_height_um + (sphere ? probe.radius : 0.0);
+      probe.center[0] = rec.options.position_um;
+      probe.center[dim == 3 ? 2 : 1] = up;
+      probe.label = sphere ? "probe" : "probe tip";
+      frames.push_back({fmt::format("depth {:.0f} nm, force {:.3f} nN", s.depth_um * 1e3, units::to_nanonewton(s.resultant_pN)),
+                        c.membrane.surface, s.positions, {probe}});
+    }
+    report.shapes = report_shapes(dim, frames, &c.membrane.positions,
+                                  "The cell at each depth with the probe (drag to rotate, scroll to zoom); fields relative to the adhered cell");
+    ReportTable t{"Key results", "erythro's values beside the experiment's (thesis Sec. 4.2)", {"quantity", "erythro", "experiment", "unit"}, {}, -1};
+    t.rows.push_back({"adhered height", c.height_um, kReferenceHeight_um, "um"});
+    if (dim == 3) t.rows.push_back({"contact area", c.contact_area_um2, 54.7, "um^2"});
+    t.rows.push_back({"force at 100 nm", number_or_null(units::to_nanonewton(force_at(r, 0.1))),
+                      units::to_nanonewton(reference_indentation_force(0.1)), "nN"});
+    t.rows.push_back({"force at 200 nm", number_or_null(units::to_nanonewton(force_at(r, 0.2))),
+                      units::to_nanonewton(reference_indentation_force(0.2)), "nN"});
+    for (const IndentFit& f : r.fits)
+      if (f.key == "dimitriadis" || f.key == "hertz")
+        t.rows.push_back({"E from the " + f.key + " fit", units::to_kilopascal(f.fit.youngs_modulus),
+                          f.key == "dimitriadis" ? ordered_json(kReferenceE_kPa) : ordered_json(nullptr), "kPa"});
+    t.rows.push_back({"converged", r.converged && c.summary.converged() && rec.rest.converged ? "yes" : "no", nullptr, ""});
+    report.tables.push_back(std::move(t));
+    report.title = fmt::format("erythro indent: {} {}D, N = {}, {} probe at x = {:.2f} um", rec.preset, dim, c.membrane.num_particles(),
+                               to_string(rec.options.probe.shape), rec.options.position_um);
+    report.subtitle = r.converged ? "every depth step converged" : "NOT every depth step converged: see the summary";
+    report.summary = ordered_json::parse(summary);
+    report.settings = indent_settings_json(rec);
+    write_report_html(dir / "report.html", report);
+  }
+  write_file_atomic(dir / "summary.json", summary);
 }
 
 }  // namespace erythro

@@ -13,6 +13,8 @@
 #include "erythro/io/run_json.hpp"
 #include "erythro/io/svg_plot.hpp"
 #include "erythro/mesh/generators.hpp"
+#include "erythro/report/report_shapes.hpp"
+#include "erythro/report/run_report.hpp"
 #include "erythro/scenario/rest.hpp"
 
 namespace erythro {
@@ -21,6 +23,78 @@ namespace {
 using nlohmann::ordered_json;
 
 }  // namespace
+
+std::vector<ReportFigure> write_rest_figures(const RestResult& r, const std::string& preset, const std::filesystem::path& dir,
+                                             const std::string& prefix) {
+  const int dim = r.membrane.dim;
+  std::vector<ReportFigure> figures;
+  PlotSeries ours{"erythro", {}, {}, "#1f77b4"};
+  for (const auto& q : r.metrics.section) {
+    ours.x.push_back(q.x());
+    ours.y.push_back(q.y());
+  }
+  if (!ours.x.empty()) {
+    ours.x.push_back(ours.x.front());
+    ours.y.push_back(ours.y.front());
+  }
+  std::vector<PlotSeries> curves = {ours};
+  const char* colors[] = {"#d62728", "#2ca02c"};
+  int c = 0;
+  for (const DiscocyteProfile* ref : {&evans_fung_1972(), &ponder_fit()}) {
+    PlotSeries s{ref->name == "evans_fung" ? "Evans-Fung 1972" : "Ponder fit", {}, {}, colors[c++], true};
+    for (const auto& q : ref->outline(400)) {
+      s.x.push_back(q.x());
+      s.y.push_back(q.y());
+    }
+    s.x.push_back(s.x.front());
+    s.y.push_back(s.y.front());
+    curves.push_back(std::move(s));
+  }
+  const std::string title = fmt::format("{} {}D N={}: cross-section (EF rms {:.3f} um)", preset, dim,
+                                        r.membrane.num_particles(), r.evans_fung.rms_um);
+  figures.push_back(write_figure(
+      dir, {prefix + "profile", {title, "x (um)", "z (um)", false, true}, curves, {},
+            "Cross-section through the axis of symmetry (x-z plane) against the Evans-Fung 1972 fit of the measured "
+            "discocyte (thesis Eq. 3.28) and Ponder's fit; erythro's outline in its principal frame.", {}}));
+  std::vector<PlotSeries> energy;
+  const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"};
+  for (std::size_t k = 0; k < r.term_symbols.size(); ++k) {
+    PlotSeries s{r.term_symbols[k], {}, {}, palette[k % 5]};
+    for (const EnergyRecord& e : r.energy_history) {
+      s.x.push_back(static_cast<double>(e.iteration));
+      s.y.push_back(units::to_joule(e.terms[k]));
+    }
+    energy.push_back(std::move(s));
+  }
+  PlotSeries total{"total", {}, {}, "#000000", true};
+  for (const EnergyRecord& e : r.energy_history) {
+    total.x.push_back(static_cast<double>(e.iteration));
+    total.y.push_back(units::to_joule(e.total));
+  }
+  energy.push_back(std::move(total));
+  figures.push_back(write_figure(
+      dir, {prefix + "energy", {preset + ": energy per term", "iteration", "energy (J)", true}, energy, {},
+            "Energy of each term and the total against the minimiser's iteration (cumulative over refinement stages).",
+            {}}));
+  return figures;
+}
+
+ordered_json rest_settings_json(const RestOptions& o) {
+  ordered_json j;
+  j["scenario"] = "rest";
+  j["preset"] = o.preset;
+  j["dim"] = o.params.dim;
+  j["n_initial"] = o.params.n;
+  j["refine"] = o.refine;
+  if (o.start_params) j["start_preset"] = o.start_preset;
+  if (o.start_shape) j["start_shape"] = o.start_shape_source;
+  j["minimizer"] = to_string(o.minimizer);
+  j["force_tolerance_relative"] = o.minimizer_options.force_tolerance;
+  j["perturbation_um"] = o.perturbation_um;
+  j["seed"] = o.seed;
+  j["model"] = model_parameters_json(o.params);
+  return j;
+}
 
 std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   const ShapeMetrics& mt = r.metrics;
@@ -76,6 +150,10 @@ void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::fi
   std::filesystem::create_directories(dir);
   std::filesystem::remove(dir / "summary.json");  // a stale summary must not vouch for new files
   const int dim = o.params.dim;
+  RunReport report;
+  report.title = fmt::format("erythro rest: {} {}D, N = {}", o.preset, dim, r.membrane.num_particles());
+  report.subtitle = fmt::format("{}; {} after {} iterations, {:.1f} s", r.converged ? "converged" : "NOT CONVERGED", r.termination,
+                                r.iterations, r.wall_s);
   {
     CsvTable t({"x_um", "z_um"});
     for (const auto& q : r.metrics.section) t.add_row({q.x(), q.y()});
@@ -98,52 +176,7 @@ void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::fi
     }
     t.write(dir / "energy.csv");
   }
-  {
-    // Plots: cross-section against the references, and energy per term against iteration.
-    PlotSeries ours{"erythro", {}, {}, "#1f77b4"};
-    for (const auto& q : r.metrics.section) {
-      ours.x.push_back(q.x());
-      ours.y.push_back(q.y());
-    }
-    if (!ours.x.empty()) {
-      ours.x.push_back(ours.x.front());
-      ours.y.push_back(ours.y.front());
-    }
-    std::vector<PlotSeries> curves = {ours};
-    const char* colors[] = {"#d62728", "#2ca02c"};
-    int c = 0;
-    for (const DiscocyteProfile* ref : {&evans_fung_1972(), &ponder_fit()}) {
-      PlotSeries s{ref->name == "evans_fung" ? "Evans-Fung 1972" : "Ponder fit", {}, {}, colors[c++], true};
-      for (const auto& q : ref->outline(400)) {
-        s.x.push_back(q.x());
-        s.y.push_back(q.y());
-      }
-      s.x.push_back(s.x.front());
-      s.y.push_back(s.y.front());
-      curves.push_back(std::move(s));
-    }
-    const std::string title = fmt::format("{} {}D N={}: cross-section (EF rms {:.3f} um)", o.preset, dim,
-                                          r.membrane.num_particles(), r.evans_fung.rms_um);
-    write_file_atomic(dir / "profile.svg", render_line_plot_svg({title, "x (um)", "z (um)", false, true}, curves));
-    std::vector<PlotSeries> energy;
-    const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"};
-    for (std::size_t k = 0; k < r.term_symbols.size(); ++k) {
-      PlotSeries s{r.term_symbols[k], {}, {}, palette[k % 5]};
-      for (const EnergyRecord& e : r.energy_history) {
-        s.x.push_back(static_cast<double>(e.iteration));
-        s.y.push_back(units::to_joule(e.terms[k]));
-      }
-      energy.push_back(std::move(s));
-    }
-    PlotSeries total{"total", {}, {}, "#000000", true};
-    for (const EnergyRecord& e : r.energy_history) {
-      total.x.push_back(static_cast<double>(e.iteration));
-      total.y.push_back(units::to_joule(e.total));
-    }
-    energy.push_back(std::move(total));
-    write_file_atomic(dir / "energy.svg",
-                      render_line_plot_svg({o.preset + ": energy per term", "iteration", "energy (J)", true}, energy));
-  }
+  for (ReportFigure& f : write_rest_figures(r, o.preset, dir)) report.figures.push_back(std::move(f));
   auto displacement_field = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& ref) {
     VtkField f{"displacement_um", 3, {}};
     const int n = static_cast<int>(x.size()) / dim;
@@ -163,7 +196,30 @@ void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::fi
     entries.push_back({static_cast<double>(s.iteration), name});
   }
   write_pvd(dir / "shapes.pvd", entries);
-  write_file_atomic(dir / "summary.json", summary_json.empty() ? rest_summary_json(r, o) : summary_json);
+  const std::string summary = summary_json.empty() ? rest_summary_json(r, o) : summary_json;
+  {
+    // The 3D view: the minimisation's snapshots (each stage's mesh), then the final shape.
+    std::vector<ShapeFrameInput> frames;
+    for (const Snapshot& s : r.snapshots)
+      frames.push_back({fmt::format("stage {}, iteration {}", s.stage, s.iteration), s.surface, s.positions, {}});
+    frames.push_back({"final shape", r.membrane.surface, r.membrane.positions, {}});
+    report.shapes = report_shapes(dim, frames, nullptr, "Shapes during the minimisation (drag to rotate, scroll to zoom)");
+    const ShapeMetrics& m = r.metrics;
+    ReportTable t{"Key results", "erythro's resting shape beside the measured discocyte (Evans & Fung 1972, thesis Eq. 2.1: its formula's own dimensions)",
+                  {"quantity", "erythro", "Evans-Fung 1972", "unit"}, {}, -1};
+    const DiscocyteProfile& ef = evans_fung_1972();
+    t.rows.push_back({"diameter", m.diameter_um, ef.diameter_um(), "um"});
+    t.rows.push_back({"maximum thickness", m.thickness_max_um, ef.thickness_max_um(), "um"});
+    t.rows.push_back({"thickness at the centre", m.thickness_min_um, ef.thickness_at_centre_um(), "um"});
+    t.rows.push_back({"profile rms distance to Evans-Fung", r.evans_fung.rms_um, nullptr, "um"});
+    t.rows.push_back({"shape", m.branch + ", " + m.concavity, "biconcave", ""});
+    t.rows.push_back({"converged", r.converged ? "yes" : "no", nullptr, ""});
+    report.tables.push_back(std::move(t));
+    report.summary = ordered_json::parse(summary);
+    report.settings = rest_settings_json(o);
+    write_report_html(dir / "report.html", report);
+  }
+  write_file_atomic(dir / "summary.json", summary);
 }
 
 }  // namespace erythro

@@ -14,6 +14,8 @@
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/io/run_json.hpp"
 #include "erythro/io/svg_plot.hpp"
+#include "erythro/report/report_shapes.hpp"
+#include "erythro/report/run_report.hpp"
 #include "erythro/scenario/loading_records.hpp"
 #include "erythro/mesh/generators.hpp"
 
@@ -65,6 +67,27 @@ ordered_json patch_json(const BeadPatch& p) {
 std::string stretch_name(double s) { return fmt::format("stretch_{:07.3f}um.vtp", s); }
 
 }  // namespace
+
+ordered_json stretch_settings_json(const StretchRecord& rec) {
+  const StretchOptions& o = rec.options;
+  ordered_json j;
+  j["scenario"] = "stretch";
+  j["preset"] = rec.preset;
+  if (!rec.start_preset.empty()) j["start_preset"] = rec.start_preset;
+  j["n"] = rec.result.cell.num_particles();
+  j["bead_diameter_um"] = o.bead_diameter_um;
+  j["contact_diameter_min_um"] = o.contact_diameter_min_um;
+  j["contact_diameter_max_um"] = o.contact_diameter_max_um;
+  j["stretches_um"] = o.stretches_um;
+  j["contact_stiffness_pN_per_um"] = o.contact_stiffness;
+  j["contact_factor"] = o.contact_factor;
+  j["minimizer"] = to_string(o.minimizer);
+  j["force_tolerance_relative"] = o.minimizer_options.force_tolerance;
+  j["rest_scan_step_um"] = o.rest_scan_step_um;
+  j["rest_load_tolerance_pN"] = o.rest_load_tolerance_pN;
+  j["model"] = model_parameters_json(rec.params);
+  return j;
+}
 
 std::string stretch_summary_json(const StretchRecord& rec) {
   const StretchResult& r = rec.result;
@@ -170,6 +193,7 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
   std::filesystem::create_directories(dir / "shapes");
   std::filesystem::create_directories(dir / "beads");
   std::filesystem::remove(dir / "summary.json");  // a stale summary must not vouch for new files
+  RunReport report;
   {
     std::vector<std::string> cols = {"stretch_um", "separation_um", "force_pN", "force_plus_pN", "force_minus_pN",
                                      "net_force_pN", "axial_um", "transverse_um", "thickness_um", "width_max_um", "width_min_um",
@@ -207,10 +231,13 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
     // The unloaded state as a vertical marker across the curve's energy range.
     double lo = e.y.empty() ? 0 : *std::min_element(e.y.begin(), e.y.end()), hi = e.y.empty() ? 0 : *std::max_element(e.y.begin(), e.y.end());
     PlotSeries m{fmt::format("unloaded, axial {:.3f} um", r.rest.axial_um), {r.rest.axial_um, r.rest.axial_um}, {lo, hi}, "#d62728", true};
-    write_file_atomic(dir / "rest_with_beads.svg",
-                      render_line_plot_svg({fmt::format("{}: stored energy against axial diameter with beads attached", rec.preset),
-                                            "axial diameter (um)", "energy (J)"},
-                                           {e, m}));
+    report.figures.push_back(write_figure(
+        dir, {"rest_with_beads",
+              {fmt::format("{}: stored energy against axial diameter with beads attached", rec.preset), "axial diameter (um)", "energy (J)"},
+              {e, m}, {},
+              "Rest with beads (thesis Fig. 6.3): the stored energy against the axial diameter as the bead separation is "
+              "varied; the unloaded state is its minimum.",
+              {}}));
   }
   {
     PlotSeries ax{"axial (erythro)", {}, {}, "#1f77b4"}, tr{"transverse (erythro)", {}, {}, "#ff7f0e"};
@@ -227,8 +254,12 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
                    {dao_transverse_diameter(0), dao_transverse_diameter(kDaoMaxForce_pN)}, "#ff7f0e", true};
     const std::string title = fmt::format("{} (N={}): {:.2f} um beads, contact {:.2f} um", rec.preset, r.cell.num_particles(),
                                           2 * r.bead_radius_um, 0.5 * (r.plus.contact_diameter_um + r.minus.contact_diameter_um));
-    write_file_atomic(dir / "force_diameter.svg",
-                      render_line_plot_svg({title, "force per bead (pN)", "diameter (um)"}, {ax, tr, dax, dtr}));
+    ax.points = tr.points = true;
+    report.figures.push_back(write_figure(
+        dir, {"force_diameter", {title, "force per bead (pN)", "diameter (um)"}, {ax, tr, dax, dtr}, {},
+              "Axial and transverse diameters against the force per bead (thesis Fig. 6.7) beside the linear fits of "
+              "Dao et al. 2003's optical-tweezer measurements (thesis Eqs. 6.1, 6.2; drawn over the range of their data).",
+              {}}));
   }
   {
     const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
@@ -243,7 +274,9 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
     }
     PlotSpec spec{fmt::format("{}: energy per term through the stretch", rec.preset), "stretch (um)", "energy (J)"};
     spec.log_y = true;
-    write_file_atomic(dir / "energy_terms.svg", render_line_plot_svg(spec, series));
+    report.figures.push_back(write_figure(dir, {"energy_terms", spec, series, {},
+                                                "Stored energy of each term at each stretch (thesis Fig. 6.8).", {}}));
+    for (ReportFigure& f : write_rest_figures(rec.rest, rec.preset, dir, "rest_")) report.figures.push_back(std::move(f));
   }
   VtkField bead{"bead", 1, {}};
   for (int b : r.bead_of) bead.values.push_back(b == 0 ? 1.0 : b == 1 ? -1.0 : 0.0);
@@ -271,7 +304,41 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
     shapes.push_back({s.stretch_um, "beads/minus_" + name, 2});
   }
   write_pvd(dir / "shapes.pvd", shapes);
-  write_file_atomic(dir / "summary.json", stretch_summary_json(rec));
+  const std::string summary = stretch_summary_json(rec);
+  {
+    auto beads = [&](double separation) {
+      std::vector<ReportSphere> b(2);
+      for (int k = 0; k < 2; ++k) {
+        b[static_cast<std::size_t>(k)].center[0] = (k == 0 ? 0.5 : -0.5) * separation;
+        b[static_cast<std::size_t>(k)].radius = r.bead_radius_um;
+        b[static_cast<std::size_t>(k)].color = "#5b8bd0";
+        b[static_cast<std::size_t>(k)].label = k == 0 ? "bead +" : "bead -";
+      }
+      return b;
+    };
+    std::vector<ShapeFrameInput> frames = {{"rest with beads (stretch 0)", r.cell.surface, r.rest_positions, beads(r.rest_separation_um)}};
+    for (const StretchStep& st : r.steps) {
+      if (st.positions.size() == 0 || st.stretch_um == 0) continue;
+      frames.push_back({fmt::format("stretch {:.2f} um, force {:.1f} pN", st.stretch_um, st.force_pN), r.cell.surface, st.positions,
+                        beads(st.separation_um)});
+    }
+    report.shapes = report_shapes(3, frames, &r.rest_positions,
+                                  "The cell at each stretch with its beads (drag to rotate, scroll to zoom); fields relative to the rest with beads");
+    ReportTable t{"Key results", "erythro's diameters beside Dao et al. 2003's fits (thesis Eqs. 6.1, 6.2) at the same force",
+                  {"stretch (um)", "force per bead (pN)", "axial (um)", "axial, Dao (um)", "transverse (um)", "transverse, Dao (um)"}, {}, -1};
+    for (const StretchStep& st : r.steps)
+      t.rows.push_back({st.stretch_um, st.force_pN, st.axial_um, dao_axial_diameter(st.force_pN), st.transverse_um,
+                        dao_transverse_diameter(st.force_pN)});
+    report.tables.push_back(std::move(t));
+    report.title = fmt::format("erythro stretch: {} 3D, N = {}, {:.2f} um beads", rec.preset, r.cell.num_particles(), 2 * r.bead_radius_um);
+    bool converged = true;
+    for (const StretchStep& st : r.steps) converged = converged && st.summary.converged();
+    report.subtitle = converged ? "every stretch step converged" : "NOT every stretch step converged: see the summary";
+    report.summary = ordered_json::parse(summary);
+    report.settings = stretch_settings_json(rec);
+    write_report_html(dir / "report.html", report);
+  }
+  write_file_atomic(dir / "summary.json", summary);
 }
 
 }  // namespace erythro

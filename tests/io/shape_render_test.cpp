@@ -1,4 +1,5 @@
 #include "erythro/io/shape_render.hpp"
+#include "erythro/io/svg_to_png.hpp"
 
 #include <algorithm>
 #include <array>
@@ -99,8 +100,14 @@ TEST(ShapeRender, SphereDrawsItsFrontFacingTriangles) {
     EXPECT_LE(expected, 0.6 * total);
     EXPECT_TRUE(test::contains(svg, ">sphere</text>"));
   }
-  // Written atomically: nothing but the target is left in the directory.
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
+  // Written atomically: nothing but the picture (SVG, and its PNG copy) is left in the directory.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 2);
+  std::filesystem::path png = dir / "sphere.svg";
+  const std::string svg = test::read_raw(dir / "sphere.svg");
+  const double w = std::stod(svg.substr(svg.find(" width=\"") + 8)), h = std::stod(svg.substr(svg.find(" height=\"") + 9));
+  EXPECT_EQ(png_size(test::read_raw(png.replace_extension(".png"))),
+            std::make_pair(static_cast<int>(std::lround(1.5 * w)), static_cast<int>(std::lround(1.5 * h))))
+      << "the PNG: the SVG at 1.5 px per SVG px";
 }
 
 // scale = (width_px - 2 margin_px) / W, W the projected width of the shape (header): the bar is

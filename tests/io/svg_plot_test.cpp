@@ -1,5 +1,7 @@
 #include "erythro/io/svg_plot.hpp"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 
 namespace erythro {
@@ -25,6 +27,41 @@ TEST(SvgPlot, LogAxisSkipsNonPositiveValues) {
   const auto q = svg.find('"', p + 8);
   const std::string pts = svg.substr(p + 8, q - p - 8);
   EXPECT_EQ(std::count(pts.begin(), pts.end(), ','), 2);
+}
+
+}  // namespace
+}  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// Bars: one <rect> per finite value with the series' colour; a NaN leaves a gap.
+TEST(SvgPlot, BarChartDrawsOneBarPerFiniteValue) {
+  PlotSpec spec{"F7", "case", "force (pN)"};
+  const std::string svg = render_bar_chart_svg(spec, {"base", "k_L=0.1", "k_L=10"},
+                                               {{"F", {}, {247.4, std::nan(""), 1886}, "#123456"}, {"G", {}, {1, 2, 3}, "#654321"}});
+  auto count = [&](const std::string& needle) {
+    size_t n = 0;
+    for (size_t p = svg.find(needle); p != std::string::npos; p = svg.find(needle, p + 1)) ++n;
+    return n;
+  };
+  // Each series also has one legend swatch.
+  EXPECT_EQ(count("fill=\"#123456\""), 2u + 1u);
+  EXPECT_EQ(count("fill=\"#654321\""), 3u + 1u);
+  EXPECT_NE(svg.find(">k_L=0.1</text>"), std::string::npos);
+}
+
+// The taller value gets the taller bar (heights proportional to the values on a linear axis from 0).
+TEST(SvgPlot, BarHeightsAreProportionalToValues) {
+  const std::string svg = render_bar_chart_svg({"t", "x", "y"}, {"a", "b"}, {{"s", {}, {1.0, 3.0}, "#aa0000"}});
+  std::vector<double> heights;
+  for (size_t p = svg.find("fill=\"#aa0000\""); p != std::string::npos; p = svg.find("fill=\"#aa0000\"", p + 1)) {
+    const size_t r = svg.rfind("<rect", p);
+    const size_t h = svg.find("height=\"", r) + 8;
+    heights.push_back(std::stod(svg.substr(h)));
+  }
+  ASSERT_EQ(heights.size(), 3u);  // two bars, one legend swatch (height 10)
+  EXPECT_NEAR(heights[1] / heights[0], 3.0, 1e-3);
 }
 
 }  // namespace

@@ -47,6 +47,7 @@ namespace erythro {
 // - Scale bar: a <line class="scale-bar"> of length scale px (1 um; coordinates written to 3
 //   decimals), bottom left, starting at x = margin_px, labelled "1 um".
 // - Files are written atomically (write_file_atomic): a reader never sees a half-written picture.
+//   Beside the SVG, the same picture as PNG (librsvg, 1.5 px per SVG px; same name, .png).
 struct ShapeRenderOptions {
   double azimuth_deg = 30;    // deg, finite: rotation of the view about +z, from +x
   double elevation_deg = 20;  // deg, in [-90, 90]: height of the viewer above the x-y plane

@@ -11,6 +11,8 @@ struct PlotSeries {
   std::vector<double> x, y;  // same length; non-finite points are skipped
   std::string color = "#1f77b4";
   bool dashed = false;
+  bool points = false;  // a marker at each point (measured data)
+  bool line = true;     // join the points (false: markers only)
 };
 
 struct PlotSpec {
@@ -21,5 +23,10 @@ struct PlotSpec {
 };
 
 std::string render_line_plot_svg(const PlotSpec& spec, const std::vector<PlotSeries>& series);
+
+// Grouped bar chart: one group per category, one bar per series (series[k].y[i] is category i's
+// value; x is unused). Non-finite values leave a gap. log_y: bars from the axis' lower end.
+std::string render_bar_chart_svg(const PlotSpec& spec, const std::vector<std::string>& categories,
+                                 const std::vector<PlotSeries>& series);
 
 }  // namespace erythro

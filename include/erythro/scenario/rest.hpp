@@ -6,11 +6,14 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "erythro/analysis/shape_metrics.hpp"
 #include "erythro/config/model_parameters.hpp"
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/minimize/minimizer.hpp"
 #include "erythro/mesh/membrane.hpp"
+#include "erythro/report/run_report.hpp"
 
 namespace erythro {
 
@@ -106,5 +109,13 @@ void write_rest_outputs(const RestResult& result, const RestOptions& options, co
 
 // The summary as JSON (what summary.json holds).
 std::string rest_summary_json(const RestResult& result, const RestOptions& options);
+
+// The rest's figures, written as SVG + PNG into dir: <prefix>profile (cross-section against
+// Evans-Fung and Ponder) and <prefix>energy (energy per term against iteration).
+std::vector<ReportFigure> write_rest_figures(const RestResult& result, const std::string& preset, const std::filesystem::path& dir,
+                                             const std::string& prefix = "");
+
+// The run's inputs (report.html's settings table).
+nlohmann::ordered_json rest_settings_json(const RestOptions& options);
 
 }  // namespace erythro

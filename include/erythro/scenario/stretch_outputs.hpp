@@ -2,6 +2,8 @@
 #include <filesystem>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "erythro/scenario/rest.hpp"
 #include "erythro/scenario/stretch.hpp"
 
@@ -17,11 +19,15 @@ struct StretchRecord {
   const StretchResult& result;
 };
 
+// The run's inputs (report.html's settings table).
+nlohmann::ordered_json stretch_settings_json(const StretchRecord& record);
+
 // The summary as JSON (what summary.json holds).
 std::string stretch_summary_json(const StretchRecord& record);
 
-// Writes curve.csv, rest_with_beads.csv, summary.json, force_diameter.svg (thesis Fig. 6.7),
-// energy_terms.svg (Fig. 6.8), rest_with_beads.svg (Fig. 6.3), free.vtp, rest_with_beads.vtp,
+// Writes curve.csv, rest_with_beads.csv, summary.json, the figures (.svg and .png) force_diameter
+// (thesis Fig. 6.7), energy_terms (Fig. 6.8), rest_with_beads (Fig. 6.3), rest_profile and
+// rest_energy, report.html, free.vtp, rest_with_beads.vtp,
 // shapes/stretch_<um>.vtp, beads/{plus,minus}_stretch_<um>.vtp and shapes.pvd (cell and beads) into dir
 // (created); atomically, summary.json last.
 void write_stretch_outputs(const StretchRecord& record, const std::filesystem::path& dir);

@@ -1,0 +1,75 @@
+#pragma once
+// erythro validate: the thesis's validation cases, run as erythro's own scenarios, each quantity
+// set beside the experiment's value (and the thesis's, where it gives one) with a stated
+// tolerance and its basis. Implementation: src/study/validation.cpp; the cases and checks are
+// listed there, with the provenance of every reference value.
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "erythro/study/study_spec.hpp"
+
+namespace erythro {
+
+// One run of an erythro scenario (e.g. "indent" with --preset T4.1-3D --n 482 --refine 1).
+struct ValidationCase {
+  std::string name;      // e.g. "indent-3d"; also its output directory under cases/
+  std::string title;     // e.g. "AFM indentation, 3D (thesis Ch. 4, Fig. 4.6)"
+  std::string scenario;  // rest, indent, stretch, shape
+  std::vector<std::pair<std::string, StudyValue>> parameters;  // options, as in a study file
+};
+
+// The cases erythro validate runs, in order.
+const std::vector<ValidationCase>& validation_cases();
+
+// One row of the table. Tolerance: |erythro - experiment| <= tolerance_abs.
+struct ValidationRow {
+  std::string case_name, quantity, unit;
+  double experiment = 0;           // in unit
+  std::string experiment_source;   // where the value comes from
+  std::string thesis;              // the thesis's own result, as it states it ("-" if none)
+  double erythro = 0;              // in unit; NaN when the case failed to run or lacks it
+  double tolerance_abs = 0;        // in unit
+  std::string tolerance;           // e.g. "10%", "43% (E spread, n = 26)"
+  std::string tolerance_basis;     // why that tolerance (measured spread, or "assumed: ...")
+  std::string status;              // "pass", "fail", "not run"
+  double deviation() const { return erythro - experiment; }          // unit
+  double relative_deviation() const { return experiment != 0 ? deviation() / experiment : 0.0; }
+  double deviation_in_tolerances() const { return tolerance_abs > 0 ? deviation() / tolerance_abs : 0.0; }
+};
+
+struct ValidationCaseOutcome {
+  std::string name, title, status, message;  // status: the case's (ok, failed, error, timeout)
+  int exit_code = 0;
+  double wall_s = 0;
+  std::filesystem::path directory;  // its outputs (report.html, summary.json, ...)
+};
+
+struct ValidationOptions {
+  std::filesystem::path executable;  // the erythro binary that runs each case (required)
+  std::filesystem::path out = "out/validate";
+  int jobs = 0;                      // cases at once; 0 = the machine's cores
+  std::vector<std::string> cases;    // names to run (empty = all)
+  double timeout_s = 900;            // per case
+  std::function<void(const ValidationCaseOutcome&, int done, int total)> progress;
+  void validate() const;             // throws InputError naming the field
+};
+
+struct ValidationResult {
+  std::vector<ValidationCaseOutcome> cases;
+  std::vector<ValidationRow> rows;
+  double wall_s = 0;
+  int passed() const;
+  int failed() const;  // "fail" and "not run"
+  bool all_passed() const { return failed() == 0 && !rows.empty(); }
+};
+
+// Runs the cases (child processes, `jobs` at once) into options.out/cases/<name> and checks them.
+ValidationResult run_validation(const ValidationOptions& options);
+
+// Writes validation.csv, summary.json, the figures (.svg, .png) and report.html into options.out
+// (atomically, summary.json last).
+void write_validation_outputs(const ValidationResult& result, const ValidationOptions& options);
+
+}  // namespace erythro

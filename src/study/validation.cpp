@@ -1,0 +1,431 @@
+// erythro validate (see study/validation.hpp). Every reference value below carries its source;
+// every tolerance its basis. Where the thesis or the experiment gives no spread, the tolerance
+// is an assumption and says so.
+#include "erythro/study/validation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <thread>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "erythro/analysis/discocyte_reference.hpp"
+#include "erythro/core/error.hpp"
+#include "erythro/core/units.hpp"
+#include "erythro/io/atomic_file.hpp"
+#include "erythro/io/csv_table.hpp"
+#include "erythro/report/run_report.hpp"
+#include "erythro/scenario/indent_outputs.hpp"
+#include "erythro/scenario/stretch.hpp"
+#include "erythro/study/case_pool.hpp"
+
+namespace erythro {
+namespace {
+
+using nlohmann::json;
+using nlohmann::ordered_json;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::pair<std::string, StudyValue> opt(std::string key, std::vector<std::string> args) { return {std::move(key), StudyValue{std::move(args)}}; }
+
+// Experimental references.
+// Evans & Fung 1972 (thesis Table 2.1, Eq. 2.1): the formula's own dimensions (evans_fung_1972()).
+// Indentation (thesis Sec. 4.2.1): n = 26 cells, E = 7.57 +- 3.25 kPa (Dimitriadis fit), mean
+// adhered height 2.1 um, contact area 54.7 um^2; reference curve Eq. 4.1.
+constexpr double kIndentE_kPa = 7.57, kIndentE_sd_kPa = 3.25;
+constexpr double kAdheredHeight_um = 2.1, kContactArea_um2 = 54.7;
+// Dao et al. 2003 (thesis Eqs. 6.1, 6.2): linear fits of axial/transverse diameter against force.
+// Table 7.2 (thesis p. 130, from confocal images): mean spicule number (3D) and tip radius.
+struct StageReference {
+  const char* stage;
+  double count, radius_um;
+};
+constexpr StageReference kStages[] = {{"echinocyte-I", 12, 0.55}, {"echinocyte-II", 17, 0.25}, {"echinocyte-III", 30, 0.16}};
+
+// The tolerances' bases.
+const char* const kAssumedShape = "assumed: the thesis gives no spread for Evans-Fung's dimensions; 10% is a typical cell-to-cell spread";
+const char* const kAssumedAdhered = "assumed (as in calibrations/indentation-3d.toml): the thesis gives no spread";
+const char* const kForceSpread = "the spread of E over the 26 cells (3.25 / 7.57 kPa = 43%); F is proportional to E";
+const char* const kAssumedDao = "assumed (as in calibrations/stretching-3d.toml): Dao et al.'s scatter, read off their figure, ~0.5 um";
+const char* const kAssumedCount = "assumed: Table 7.2 gives means only; +-2 spicules";
+const char* const kAssumedRadius = "assumed: Table 7.2 gives means only; 50%";
+
+double at(const json& j, const std::string& pointer) {
+  const json::json_pointer p(pointer);
+  if (!j.contains(p) || !j.at(p).is_number()) return kNaN;
+  return j.at(p).get<double>();
+}
+
+struct CheckSpec {
+  std::string case_name, quantity, unit;
+  std::function<double(const json&)> erythro;     // from the case's summary.json
+  std::function<double(const json&)> experiment;  // usually a constant
+  std::string experiment_source, thesis;
+  double tolerance_rel = 0, tolerance_abs = 0;    // one of them
+  std::string tolerance_basis;
+};
+
+std::function<double(const json&)> value_at(std::string pointer) {
+  return [p = std::move(pointer)](const json& j) { return at(j, p); };
+}
+std::function<double(const json&)> constant(double v) {
+  return [v](const json&) { return v; };
+}
+
+std::vector<CheckSpec> checks() {
+  std::vector<CheckSpec> c;
+  const DiscocyteProfile& ef = evans_fung_1972();
+  const std::string ef_source = "Evans & Fung 1972 (thesis Eq. 2.1, Table 2.1)";
+  for (const std::string name : {"rest-2d", "rest-3d"}) {
+    const std::string thesis = name == "rest-2d" ? "biconcave, close to Evans-Fung (Fig. 3.4)" : "biconcave, close to Evans-Fung (Fig. 3.7)";
+    c.push_back({name, "diameter", "um", value_at("/diameter_um"), constant(ef.diameter_um()), ef_source, thesis, 0.10, 0, kAssumedShape});
+    c.push_back({name, "maximum thickness", "um", value_at("/thickness_max_um"), constant(ef.thickness_max_um()), ef_source, "-", 0.10, 0,
+                 kAssumedShape});
+    c.push_back({name, "thickness at the centre", "um", value_at("/thickness_min_um"), constant(ef.thickness_at_centre_um()), ef_source,
+                 "-", 0.10, 0, kAssumedShape});
+  }
+  const std::string indent_source = "thesis Sec. 4.2.1 (Barns et al. 2017, n = 26 cells)";
+  const std::string eq41 = "thesis Eq. 4.1 (E 7.57 kPa, R 2.5 um, h 2.1 um)";
+  for (const std::string name : {"indent-3d", "indent-2d"}) {
+    c.push_back({name, "adhered height", "um", value_at("/height_um"), constant(kAdheredHeight_um), indent_source, "within 5%", 0.10, 0,
+                 kAssumedAdhered});
+    if (name == "indent-3d")
+      c.push_back({name, "contact area", "um^2", value_at("/contact_area_um2"), constant(kContactArea_um2), indent_source, "within 5%", 0.10,
+                   0, kAssumedAdhered});
+    c.push_back({name, "force at 100 nm", "nN", value_at("/force_100nm_nN"),
+                 constant(units::to_nanonewton(reference_indentation_force(0.1))), eq41, "good agreement (Fig. 4.6)",
+                 kIndentE_sd_kPa / kIndentE_kPa, 0, kForceSpread});
+    c.push_back({name, "force at 200 nm", "nN", value_at("/force_200nm_nN"),
+                 constant(units::to_nanonewton(reference_indentation_force(0.2))), eq41, "good agreement (Fig. 4.6)",
+                 kIndentE_sd_kPa / kIndentE_kPa, 0, kForceSpread});
+    c.push_back({name, "E, Dimitriadis fit 0-200 nm", "kPa", value_at("/hertz/dimitriadis/E_kPa"), constant(kIndentE_kPa), indent_source, "-",
+                 0, kIndentE_sd_kPa, "the measured standard deviation over the 26 cells (3.25 kPa)"});
+  }
+  const std::string dao = "Dao et al. 2003 (thesis Eqs. 6.1, 6.2)";
+  c.push_back({"stretch-3d", "axial diameter, rest with beads", "um", value_at("/rest_axial_um"), constant(dao_axial_diameter(0)),
+               dao + " at 0 pN", "7.6", 0, 0.5, kAssumedDao});
+  c.push_back({"stretch-3d", "transverse diameter, rest with beads", "um", value_at("/rest_transverse_um"), constant(dao_transverse_diameter(0)),
+               dao + " at 0 pN", "-", 0, 0.5, kAssumedDao});
+  c.push_back({"stretch-3d", "axial diameter at the 7 um stretch", "um", value_at("/axial_at_max_um"),
+               [](const json& j) { return dao_axial_diameter(at(j, "/force_at_max_pN")); }, dao + " at erythro's force there", "14.6 (Fig. 6.5)",
+               0, 0.5, kAssumedDao});
+  c.push_back({"stretch-3d", "transverse diameter at the 7 um stretch", "um", value_at("/transverse_at_max_um"),
+               [](const json& j) { return dao_transverse_diameter(at(j, "/force_at_max_pN")); }, dao + " at erythro's force there", "-", 0,
+               0.5, kAssumedDao});
+  for (const StageReference& s : kStages) {
+    const std::string name = std::string(s.stage) + "-3d";
+    c.push_back({name, "spicules", "1", value_at("/morphology/spicules_detected"), constant(s.count), "thesis Table 7.2 (3D, mean)",
+                 "Fig. 7.4", 0, 2, kAssumedCount});
+    c.push_back({name, "spicule tip radius (mean)", "um", value_at("/morphology/spicule_tip_radius_um/mean"), constant(s.radius_um),
+                 "thesis Table 7.2 (r_spic, mean)", "-", 0.5, 0, kAssumedRadius});
+  }
+  return c;
+}
+
+std::string tolerance_text(const CheckSpec& s, const std::string& unit) {
+  if (s.tolerance_rel > 0) return fmt::format("{:.0f}%", 100 * s.tolerance_rel);
+  return unit == "1" ? fmt::format("{:g}", s.tolerance_abs) : fmt::format("{:g} {}", s.tolerance_abs, unit);
+}
+
+}  // namespace
+
+const std::vector<ValidationCase>& validation_cases() {
+  static const std::vector<ValidationCase> cases = [] {
+    std::vector<ValidationCase> v = {
+        {"rest-2d", "Resting shape, 2D (thesis Ch. 3, T3.2)", "rest", {opt("preset", {"T3.2"})}},
+        {"rest-3d", "Resting shape, 3D (thesis Ch. 3, T3.3, N 482 refined once)", "rest",
+         {opt("preset", {"T3.3"}), opt("n", {"482"}), opt("refine", {"1"})}},
+        {"indent-3d", "Adhesion and AFM indentation, 3D (thesis Ch. 4, T4.1-3D, N 482 refined once)", "indent",
+         {opt("preset", {"T4.1-3D"}), opt("n", {"482"}), opt("refine", {"1"})}},
+        {"indent-2d", "Adhesion and AFM indentation, 2D (thesis Ch. 4, T4.1-2D)", "indent", {opt("preset", {"T4.1-2D"})}},
+        {"stretch-3d", "Optical-tweezer stretching, 3D (thesis Ch. 6, T6.1 from T3.3's discocyte, N 482)", "stretch",
+         {opt("preset", {"T6.1"}), opt("start-preset", {"T3.3"}), opt("n", {"482"})}},
+    };
+    for (const StageReference& s : kStages)
+      v.push_back({std::string(s.stage) + "-3d", fmt::format("{}, 3D (thesis Ch. 7, T7.1-3D, Table 7.2)", s.stage), "shape",
+                   {opt("preset", {"T7.1-3D"}), opt("stage", {s.stage})}});
+    return v;
+  }();
+  return cases;
+}
+
+void ValidationOptions::validate() const {
+  if (executable.empty()) throw InputError("executable", "(empty)", "the erythro binary that runs the cases");
+  if (jobs < 0) throw InputError("--jobs", std::to_string(jobs), "0 (the machine's cores) or more");
+  if (!(timeout_s > 0)) throw InputError("--timeout", fmt::format("{:g}", timeout_s), "seconds > 0");
+  for (const std::string& name : cases) {
+    bool known = false;
+    std::string names;
+    for (const ValidationCase& c : validation_cases()) {
+      known = known || c.name == name;
+      names += (names.empty() ? "" : ", ") + c.name;
+    }
+    if (!known) throw InputError("--cases", name, "one of " + names);
+  }
+}
+
+int ValidationResult::passed() const {
+  int n = 0;
+  for (const ValidationRow& r : rows) n += r.status == "pass";
+  return n;
+}
+
+int ValidationResult::failed() const { return static_cast<int>(rows.size()) - passed(); }
+
+ValidationResult run_validation(const ValidationOptions& o) {
+  o.validate();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<const ValidationCase*> todo;
+  for (const ValidationCase& c : validation_cases())
+    if (o.cases.empty() || std::find(o.cases.begin(), o.cases.end(), c.name) != o.cases.end()) todo.push_back(&c);
+  std::filesystem::create_directories(o.out / "cases");
+  std::vector<StudySpec> specs(todo.size());
+  std::vector<StudyCase> study_cases(todo.size());
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    specs[i].name = "validate-" + todo[i]->name;
+    specs[i].scenario = todo[i]->scenario;
+    specs[i].directory = o.out;
+    specs[i].timeout_s = o.timeout_s;
+    specs[i].keep_outputs = true;
+    study_cases[i].parameters = todo[i]->parameters;
+    study_cases[i].args = case_arguments(todo[i]->scenario, todo[i]->parameters);
+    study_cases[i].hash = case_hash(todo[i]->scenario, todo[i]->parameters);
+    study_cases[i].label = todo[i]->name;
+  }
+  const int slots = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  CasePool pool(o.executable, slots, "local");
+  std::map<std::string, CaseRecord> records;
+  std::size_t next = 0;
+  ValidationResult result;
+  while (records.size() < todo.size()) {
+    while (next < todo.size() && pool.has_free_slot()) {
+      const std::filesystem::path dir = o.out / "cases" / todo[next]->name;
+      std::filesystem::remove_all(dir);  // a stale case must not be read as this run's
+      pool.start(specs[next], study_cases[next], static_cast<long>(next), dir);
+      ++next;
+    }
+    for (CaseRecord& r : pool.collect(500)) {
+      const ValidationCase& c = *todo[static_cast<std::size_t>(r.position)];
+      ValidationCaseOutcome out{c.name, c.title, to_string(r.status), r.message, r.exit_code, r.wall_s, o.out / "cases" / c.name};
+      result.cases.push_back(out);
+      if (o.progress) o.progress(out, static_cast<int>(records.size()) + 1, static_cast<int>(todo.size()));
+      records.emplace(c.name, std::move(r));
+    }
+  }
+  // Cases in the table's order.
+  std::vector<ValidationCaseOutcome> ordered;
+  for (const ValidationCase* c : todo)
+    for (const ValidationCaseOutcome& oc : result.cases)
+      if (oc.name == c->name) ordered.push_back(oc);
+  result.cases = std::move(ordered);
+  for (const CheckSpec& s : checks()) {
+    const auto it = records.find(s.case_name);
+    if (it == records.end()) continue;  // not asked for
+    ValidationRow row;
+    row.case_name = s.case_name;
+    row.quantity = s.quantity;
+    row.unit = s.unit;
+    row.experiment_source = s.experiment_source;
+    row.thesis = s.thesis;
+    row.tolerance = tolerance_text(s, s.unit);
+    row.tolerance_basis = s.tolerance_basis;
+    json summary;
+    const bool have = !it->second.summary_json.empty();
+    if (have) summary = json::parse(it->second.summary_json);
+    row.erythro = have ? s.erythro(summary) : kNaN;
+    row.experiment = s.experiment(have ? summary : json::object());
+    row.tolerance_abs = s.tolerance_rel > 0 ? s.tolerance_rel * std::abs(row.experiment) : s.tolerance_abs;
+    const CaseStatus st = it->second.status;
+    if (!have || !std::isfinite(row.erythro) || !std::isfinite(row.experiment))
+      row.status = "not run";
+    else if (st != CaseStatus::Ok)
+      row.status = "fail (" + to_string(st) + ")";  // an unconverged run does not validate anything
+    else
+      row.status = std::abs(row.deviation()) <= row.tolerance_abs ? "pass" : "fail";
+    result.rows.push_back(std::move(row));
+  }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+namespace {
+
+ordered_json number_or_null(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
+
+// A closed outline from a case's x/z CSV (e.g. profile.csv), or empty when the file is missing.
+PlotSeries outline(const std::filesystem::path& file, std::string label, std::string color, bool dashed) {
+  PlotSeries s{std::move(label), {}, {}, std::move(color), dashed};
+  if (!std::filesystem::exists(file)) return s;
+  const CsvTable t = read_csv(file);
+  for (std::size_t i = 0; i < t.num_rows(); ++i) {
+    s.x.push_back(t.row(i)[0]);
+    s.y.push_back(t.row(i)[1]);
+  }
+  if (!s.x.empty()) {
+    s.x.push_back(s.x.front());
+    s.y.push_back(s.y.front());
+  }
+  return s;
+}
+
+// Columns of a case's curve.csv by name (empty series when missing).
+PlotSeries curve(const std::filesystem::path& file, const std::string& xcol, const std::string& ycol, std::string label, std::string color,
+                 bool dashed = false) {
+  PlotSeries s{std::move(label), {}, {}, std::move(color), dashed};
+  if (!std::filesystem::exists(file)) return s;
+  const CsvTable t = read_csv(file);
+  const auto& cols = t.columns();
+  const auto xi = std::find(cols.begin(), cols.end(), xcol), yi = std::find(cols.begin(), cols.end(), ycol);
+  if (xi == cols.end() || yi == cols.end()) return s;
+  for (std::size_t i = 0; i < t.num_rows(); ++i) {
+    s.x.push_back(t.row(i)[static_cast<std::size_t>(xi - cols.begin())]);
+    s.y.push_back(t.row(i)[static_cast<std::size_t>(yi - cols.begin())]);
+  }
+  return s;
+}
+
+}  // namespace
+
+void write_validation_outputs(const ValidationResult& r, const ValidationOptions& o) {
+  const std::filesystem::path& dir = o.out;
+  std::filesystem::create_directories(dir);
+  std::filesystem::remove(dir / "summary.json");
+  // validation.csv: one row per check (text columns quoted).
+  {
+    std::string csv = "case,quantity,unit,experiment,experiment_source,thesis,erythro,deviation,relative_deviation,tolerance,"
+                      "tolerance_abs,tolerance_basis,status\n";
+    auto q = [](const std::string& s) {
+      std::string out = "\"";
+      for (char ch : s) out += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+      return out + "\"";
+    };
+    for (const ValidationRow& v : r.rows)
+      csv += fmt::format("{},{},{},{:.10g},{},{},{:.10g},{:.6g},{:.6g},{},{:.6g},{},{}\n", q(v.case_name), q(v.quantity), q(v.unit), v.experiment,
+                         q(v.experiment_source), q(v.thesis), v.erythro, v.deviation(), v.relative_deviation(), q(v.tolerance),
+                         v.tolerance_abs, q(v.tolerance_basis), q(v.status));
+    write_file_atomic(dir / "validation.csv", csv);
+  }
+  RunReport report;
+  report.title = "erythro validate: the thesis's validation cases against the experiments";
+  report.subtitle = fmt::format("{} of {} checks pass, {} fail; {} cases in {:.1f} s. Tolerances and their bases are in the table; "
+                                "'assumed' marks a tolerance the experiment gives no spread for.",
+                                r.passed(), r.rows.size(), r.failed(), r.cases.size(), r.wall_s);
+  ReportTable t{"Validation", "deviation = erythro - experiment; pass when |deviation| <= tolerance (and the run converged)",
+                {"case", "quantity", "unit", "experiment", "source", "thesis", "erythro", "deviation", "deviation (%)", "tolerance",
+                 "basis", "result"},
+                {},
+                11};
+  for (const ValidationRow& v : r.rows)
+    t.rows.push_back({v.case_name, v.quantity, v.unit, number_or_null(v.experiment), v.experiment_source, v.thesis, number_or_null(v.erythro),
+                      number_or_null(v.deviation()), number_or_null(100 * v.relative_deviation()), v.tolerance, v.tolerance_basis,
+                      v.status});
+  report.tables.push_back(std::move(t));
+  ReportTable ct{"Cases", "each case's own report: cases/<case>/report.html", {"case", "what", "status", "exit code", "wall (s)", "message"}, {}, -1};
+  for (const ValidationCaseOutcome& c : r.cases)
+    ct.rows.push_back({c.name, c.title, c.status, c.exit_code, c.wall_s, c.message});
+  report.tables.push_back(std::move(ct));
+
+  // Figures: each against its reference, with the thesis figure to compare named in the caption.
+  {
+    PlotSeries dev{"deviation / tolerance", {}, {}, "#1f77b4"};
+    std::vector<std::string> cats;
+    for (const ValidationRow& v : r.rows) {
+      cats.push_back(v.case_name + ": " + v.quantity);
+      dev.y.push_back(v.deviation_in_tolerances());
+    }
+    if (!cats.empty())
+      report.figures.push_back(write_figure(
+          dir, {"deviations", {"Deviation from the experiment in units of the tolerance", "check", "deviation / tolerance", false, false, 980, 560},
+                {dev}, cats, "A check passes when its bar lies within -1 .. +1.", {}}));
+  }
+  const std::filesystem::path cases = dir / "cases";
+  if (std::filesystem::exists(cases / "rest-3d" / "profile.csv") || std::filesystem::exists(cases / "rest-2d" / "profile.csv")) {
+    std::vector<PlotSeries> s = {outline(cases / "rest-3d" / "profile.csv", "erythro 3D (T3.3)", "#1f77b4", false),
+                                 outline(cases / "rest-2d" / "profile.csv", "erythro 2D (T3.2)", "#ff7f0e", false),
+                                 outline(cases / "rest-3d" / "evans_fung.csv", "Evans-Fung 1972", "#d62728", true)};
+    report.figures.push_back(write_figure(dir, {"rest_sections", {"Resting cross-sections against Evans-Fung", "x (um)", "z (um)", false, true},
+                                                s, {}, "Compare with the thesis's Figs. 3.4 (2D) and 3.7 (3D).", {}}));
+  }
+  if (std::filesystem::exists(cases / "indent-3d" / "curve.csv") || std::filesystem::exists(cases / "indent-2d" / "curve.csv")) {
+    std::vector<PlotSeries> s = {curve(cases / "indent-3d" / "curve.csv", "depth_nm", "resultant_force_nN", "erythro 3D (T4.1-3D)", "#1f77b4"),
+                                 curve(cases / "indent-2d" / "curve.csv", "depth_nm", "resultant_force_nN", "erythro 2D (T4.1-2D)", "#ff7f0e")};
+    PlotSeries ref{"Eq. 4.1, 7.57 kPa", {}, {}, "#d62728", true}, lo{"Eq. 4.1, 7.57 - 3.25 kPa", {}, {}, "#d62728", true},
+        hi{"Eq. 4.1, 7.57 + 3.25 kPa", {}, {}, "#d62728", true};
+    for (int k = 0; k <= 20; ++k) {
+      const double d = 0.01 * k, f = units::to_nanonewton(reference_indentation_force(d));
+      for (PlotSeries* p : {&ref, &lo, &hi}) p->x.push_back(10.0 * k);
+      ref.y.push_back(f);
+      lo.y.push_back(f * (kIndentE_kPa - kIndentE_sd_kPa) / kIndentE_kPa);
+      hi.y.push_back(f * (kIndentE_kPa + kIndentE_sd_kPa) / kIndentE_kPa);
+    }
+    lo.color = hi.color = "#f4a3a3";
+    s.insert(s.end(), {ref, lo, hi});
+    report.figures.push_back(write_figure(dir, {"indentation", {"Force against depth, 5 um bead at the centre", "depth (nm)", "force (nN)"}, s,
+                                                {}, "The band is the experiment's spread of E (n = 26). Compare with the thesis's Fig. 4.6.", {}}));
+  }
+  if (std::filesystem::exists(cases / "stretch-3d" / "curve.csv")) {
+    const std::filesystem::path f = cases / "stretch-3d" / "curve.csv";
+    PlotSeries ax = curve(f, "force_pN", "axial_um", "axial (erythro)", "#1f77b4"), tr = curve(f, "force_pN", "transverse_um", "transverse (erythro)", "#ff7f0e");
+    ax.points = tr.points = true;
+    PlotSeries dax{"axial, Dao et al.", {0, kDaoMaxForce_pN}, {dao_axial_diameter(0), dao_axial_diameter(kDaoMaxForce_pN)}, "#1f77b4", true};
+    PlotSeries dtr{"transverse, Dao et al.", {0, kDaoMaxForce_pN}, {dao_transverse_diameter(0), dao_transverse_diameter(kDaoMaxForce_pN)},
+                   "#ff7f0e", true};
+    report.figures.push_back(write_figure(dir, {"stretching", {"Diameters against the force per bead (T6.1)", "force per bead (pN)", "diameter (um)"},
+                                                {ax, tr, dax, dtr}, {}, "Compare with the thesis's Fig. 6.7.", {}}));
+  }
+  {
+    std::vector<std::string> cats;
+    PlotSeries ours{"erythro (detected)", {}, {}, "#1f77b4"}, table{"Table 7.2", {}, {}, "#d62728"};
+    for (const ValidationRow& v : r.rows)
+      if (v.quantity == "spicules") {
+        cats.push_back(v.case_name);
+        ours.y.push_back(v.erythro);
+        table.y.push_back(v.experiment);
+      }
+    if (!cats.empty())
+      report.figures.push_back(write_figure(dir, {"spicules", {"Spicules per cell, echinocyte stages (3D)", "stage", "spicules"}, {ours, table}, cats,
+                                                  "Compare with the thesis's Fig. 7.4.", {}}));
+  }
+  ordered_json summary;
+  summary["erythro_version"] = ERYTHRO_VERSION;
+  summary["command"] = "validate";
+  summary["checks"] = r.rows.size();
+  summary["passed"] = r.passed();
+  summary["failed"] = r.failed();
+  summary["all_passed"] = r.all_passed();
+  summary["wall_s"] = r.wall_s;
+  ordered_json cj = ordered_json::array();
+  for (const ValidationCaseOutcome& c : r.cases)
+    cj.push_back({{"name", c.name}, {"title", c.title}, {"status", c.status}, {"exit_code", c.exit_code}, {"wall_s", c.wall_s}, {"message", c.message}});
+  summary["cases"] = cj;
+  ordered_json rows = ordered_json::array();
+  for (const ValidationRow& v : r.rows)
+    rows.push_back({{"case", v.case_name}, {"quantity", v.quantity}, {"unit", v.unit}, {"experiment", number_or_null(v.experiment)},
+                    {"experiment_source", v.experiment_source}, {"thesis", v.thesis}, {"erythro", number_or_null(v.erythro)},
+                    {"deviation", number_or_null(v.deviation())}, {"tolerance", v.tolerance}, {"tolerance_abs", v.tolerance_abs},
+                    {"tolerance_basis", v.tolerance_basis}, {"status", v.status}});
+  summary["rows"] = rows;
+  report.summary = summary;
+  ordered_json settings;
+  settings["cases"] = ordered_json::array();
+  for (const ValidationCaseOutcome& c : r.cases) {
+    for (const ValidationCase& vc : validation_cases())
+      if (vc.name == c.name) {
+        std::string line = "erythro";
+        for (const std::string& a : case_arguments(vc.scenario, vc.parameters)) line += " " + a;
+        settings["cases"].push_back(c.name + ": " + line);
+      }
+  }
+  settings["jobs"] = o.jobs;
+  settings["timeout_s"] = o.timeout_s;
+  report.settings = settings;
+  write_report_html(dir / "report.html", report);
+  write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
+}
+
+}  // namespace erythro

@@ -1,0 +1,93 @@
+#include "erythro/report/run_report.hpp"
+
+#include <gtest/gtest.h>
+
+#include "erythro/core/error.hpp"
+#include "erythro/io/svg_to_png.hpp"
+#include "erythro/report/report_assets.hpp"
+#include "io/io_test_util.hpp"
+
+namespace erythro {
+namespace {
+
+RunReport small_report() {
+  RunReport r;
+  r.title = "a run";
+  r.figures.push_back({"f", {"force", "depth (nm)", "force (nN)"}, {{"erythro", {0, 100, 200}, {0, 1, 2.5}}}, {}, "", {}});
+  ReportShapes& s = r.shapes;
+  s.dim = 3;
+  s.triangles = {0, 1, 2, 0, 2, 3, 0, 3, 1, 1, 3, 2};
+  s.frames.push_back({"rest", {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1}, {}, {}});
+  s.fields.push_back({"displacement", "um", {{0, 0, 0, 0}}});
+  return r;
+}
+
+// The data block between the page's JSON <script> tags.
+std::string data_block(const std::string& html) {
+  const std::string open = "<script type=\"application/json\" id=\"erythro-report-data\">";
+  const size_t a = html.find(open) + open.size();
+  return html.substr(a, html.find("</script>", a) - a);
+}
+
+TEST(RunReport, PageHoldsTheDataTheScriptAndTheStyle) {
+  const std::string html = report_html(small_report());
+  const auto j = nlohmann::json::parse(data_block(html));
+  EXPECT_EQ(j["title"], "a run");
+  EXPECT_EQ(j["figures"][0]["series"][0]["y"][2], 2.5);
+  EXPECT_EQ(j["shapes"]["frames"][0]["positions"].size(), 12u);
+  EXPECT_NE(html.find(std::string(report_script().substr(0, 200))), std::string::npos);
+  EXPECT_NE(html.find(std::string(report_style().substr(0, 80))), std::string::npos);
+  EXPECT_GT(report_script().size(), 100000u);  // Chart.js and three.js are in it
+  // Self-contained: nothing is fetched from the network.
+  EXPECT_EQ(html.find("<script src="), std::string::npos);
+  EXPECT_EQ(html.find("<link "), std::string::npos);
+}
+
+TEST(RunReport, TextThatLooksLikeAClosingTagCannotEndTheDataEarly) {
+  RunReport r = small_report();
+  r.title = "</script><script>alert(1)</script>";
+  const std::string html = report_html(r);
+  const auto j = nlohmann::json::parse(data_block(html));  // parses: the block was not cut short
+  EXPECT_EQ(j["title"], r.title);
+}
+
+TEST(RunReport, NonFiniteNumbersBecomeNull) {
+  RunReport r = small_report();
+  r.figures[0].series[0].y[1] = std::nan("");
+  const auto j = report_json(r);
+  EXPECT_TRUE(j["figures"][0]["series"][0]["y"][1].is_null());
+}
+
+TEST(RunReport, RefusesInconsistentData) {
+  RunReport r = small_report();
+  r.figures[0].series[0].y.pop_back();
+  EXPECT_THROW(report_json(r), Error);
+  r = small_report();
+  r.shapes.triangles[4] = 7;  // a particle that does not exist
+  EXPECT_THROW(report_json(r), Error);
+  r = small_report();
+  r.shapes.fields[0].values[0].pop_back();
+  EXPECT_THROW(report_json(r), Error);
+  r = small_report();
+  r.shapes.frames.push_back({"second", {0, 0, 0}, {}, {}});  // another particle count, shared mesh
+  EXPECT_THROW(report_json(r), Error);
+  r = small_report();
+  r.tables.push_back({"t", "", {"a", "b"}, {{1}}, -1});
+  EXPECT_THROW(report_json(r), Error);
+  r = small_report();
+  r.figures[0].categories = {"a", "b"};  // a bar chart needs one value per category
+  EXPECT_THROW(report_json(r), Error);
+}
+
+TEST(RunReport, WriteFigureWritesSvgAndPngOfTheSameSize) {
+  const auto dir = test::scratch_dir();
+  ReportFigure f = write_figure(dir, small_report().figures[0]);
+  ASSERT_EQ(f.files, (std::vector<std::string>{"f.svg", "f.png"}));
+  EXPECT_EQ(test::read_raw(dir / "f.svg").rfind("<svg", 0), 0u);
+  EXPECT_EQ(png_size(test::read_raw(dir / "f.png")), std::make_pair(1080, 720));  // 720 x 480 px at 1.5
+  write_report_html(dir / "report.html", small_report());
+  EXPECT_EQ(test::read_raw(dir / "report.html"), report_html(small_report()));
+}
+
+}  // namespace
+}  // namespace erythro

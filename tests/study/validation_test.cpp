@@ -1,0 +1,104 @@
+#include "erythro/study/validation.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "erythro/core/error.hpp"
+
+namespace erythro {
+namespace {
+
+std::filesystem::path fresh_dir(const std::string& name) {
+  const auto dir = std::filesystem::path(testing::TempDir()) / ("erythro_validation_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+nlohmann::json read_json(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return nlohmann::json::parse(ss.str());
+}
+
+TEST(Validation, CasesHaveUniqueNamesAndKnownScenarios) {
+  std::set<std::string> names;
+  for (const ValidationCase& c : validation_cases()) {
+    EXPECT_TRUE(names.insert(c.name).second) << c.name;
+    EXPECT_TRUE(c.scenario == "rest" || c.scenario == "indent" || c.scenario == "stretch" || c.scenario == "shape") << c.scenario;
+  }
+  for (const char* needed : {"rest-2d", "rest-3d", "indent-3d", "indent-2d", "stretch-3d", "echinocyte-I-3d"}) EXPECT_TRUE(names.count(needed)) << needed;
+}
+
+TEST(Validation, RefusesUnknownCasesAndBadOptions) {
+  ValidationOptions o;
+  o.executable = ERYTHRO_CLI_PATH;
+  o.cases = {"rest-4d"};
+  try {
+    o.validate();
+    FAIL() << "accepted an unknown case";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--cases");
+    EXPECT_NE(std::string(e.what()).find("rest-2d"), std::string::npos);  // says what is allowed
+  }
+  o.cases = {};
+  o.timeout_s = 0;
+  EXPECT_THROW(o.validate(), InputError);
+  o.timeout_s = 10;
+  o.executable.clear();
+  EXPECT_THROW(o.validate(), InputError);
+}
+
+// The 2D resting shape, run for real: each row's erythro value is the case's summary.json value,
+// the experiment value is Evans & Fung's (thesis Table 2.1: D 7.82 um, centre 0.81 um), and pass
+// means |deviation| <= 10% of it.
+TEST(Validation, RestTwoDRowsComeFromTheCaseAndFollowTheTolerance) {
+  ValidationOptions o;
+  o.executable = ERYTHRO_CLI_PATH;
+  o.out = fresh_dir("rest2d");
+  o.cases = {"rest-2d"};
+  o.jobs = 1;
+  const ValidationResult r = run_validation(o);
+  write_validation_outputs(r, o);
+  ASSERT_EQ(r.cases.size(), 1u);
+  EXPECT_EQ(r.cases[0].status, "ok");
+  ASSERT_EQ(r.rows.size(), 3u);
+  const auto summary = read_json(o.out / "cases" / "rest-2d" / "summary.json");
+  EXPECT_DOUBLE_EQ(r.rows[0].erythro, summary["diameter_um"].get<double>());
+  EXPECT_DOUBLE_EQ(r.rows[2].erythro, summary["thickness_min_um"].get<double>());
+  EXPECT_NEAR(r.rows[0].experiment, 7.82, 0.01);
+  EXPECT_NEAR(r.rows[2].experiment, 0.81, 1e-9);
+  for (const ValidationRow& v : r.rows) {
+    EXPECT_NEAR(v.tolerance_abs, 0.10 * v.experiment, 1e-12);
+    EXPECT_EQ(v.status, std::abs(v.erythro - v.experiment) <= v.tolerance_abs ? "pass" : "fail") << v.quantity;
+    EXPECT_FALSE(v.tolerance_basis.empty());
+  }
+  const auto out = read_json(o.out / "summary.json");
+  EXPECT_EQ(out["passed"].get<int>(), r.passed());
+  EXPECT_EQ(out["all_passed"].get<bool>(), r.all_passed());
+  EXPECT_TRUE(std::filesystem::exists(o.out / "report.html"));
+  EXPECT_TRUE(std::filesystem::exists(o.out / "validation.csv"));
+  EXPECT_TRUE(std::filesystem::exists(o.out / "rest_sections.png"));
+  EXPECT_TRUE(std::filesystem::exists(o.out / "cases" / "rest-2d" / "report.html"));
+}
+
+// A case that cannot run gives "not run" rows, never a pass.
+TEST(Validation, ACaseThatCannotRunFailsItsRows) {
+  ValidationOptions o;
+  o.executable = "/bin/false";
+  o.out = fresh_dir("broken");
+  o.cases = {"rest-2d"};
+  const ValidationResult r = run_validation(o);
+  ASSERT_EQ(r.rows.size(), 3u);
+  for (const ValidationRow& v : r.rows) EXPECT_EQ(v.status, "not run");
+  EXPECT_FALSE(r.all_passed());
+}
+
+}  // namespace
+}  // namespace erythro
