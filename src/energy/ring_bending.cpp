@@ -20,7 +20,8 @@ double RingBending::internal_angle(std::span<const double> x, int i) {
   return M_PI - std::atan2(ax * by - ay * bx, ax * bx + ay * by);
 }
 
-double RingBending::evaluate(std::span<const double> x, std::span<double> grad) const {
+template <class OnInteraction>
+double RingBending::sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const {
   const int n = static_cast<int>(k_.size());
   double e = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -31,7 +32,9 @@ double RingBending::evaluate(std::span<const double> x, std::span<double> grad) 
     const double phi = std::atan2(ax * by - ay * bx, ax * bx + ay * by);  // turning angle
     const double alpha = M_PI - phi;
     const double t = std::tan(0.5 * (alpha - alpha0_[i]));
-    e += 0.5 * k_[i] * t * t;
+    const double ei = 0.5 * k_[i] * t * t;
+    e += ei;
+    on_interaction(i, ei);
     if (!grad.empty()) {
       // dE/dalpha = k t (1 + t^2) / 2; dalpha = -dphi.
       const double de_dphi = -0.5 * k_[i] * t * (1.0 + t * t);
@@ -48,6 +51,15 @@ double RingBending::evaluate(std::span<const double> x, std::span<double> grad) 
     }
   }
   return e;
+}
+
+double RingBending::evaluate(std::span<const double> x, std::span<double> grad) const {
+  return sum(x, grad, [](auto, double) {});
+}
+
+bool RingBending::energy_per_particle(std::span<const double> x, std::span<double> e) const {
+  sum(x, {}, [&](int i, double ei) { e[i] += ei; });
+  return true;
 }
 
 double RingBending::characteristic_force() const {

@@ -10,7 +10,8 @@ RingStretch::RingStretch(std::vector<double> k, std::vector<double> l0) : k_(std
   if (k_.size() != l0_.size() || k_.size() < 3) throw Error("RingStretch: k and l0 need one entry per link (N >= 3)");
 }
 
-double RingStretch::evaluate(std::span<const double> x, std::span<double> grad) const {
+template <class OnInteraction>
+double RingStretch::sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const {
   const int n = static_cast<int>(k_.size());
   double e = 0.0;
   for (int i = 0; i < n; ++i) {
@@ -19,7 +20,9 @@ double RingStretch::evaluate(std::span<const double> x, std::span<double> grad) 
     const double dx = x[2 * j] - x[2 * i], dy = x[2 * j + 1] - x[2 * i + 1];
     const double l = std::sqrt(dx * dx + dy * dy);
     const double dl = l - l0_[i];
-    e += 0.5 * k_[i] * dl * dl;
+    const double ei = 0.5 * k_[i] * dl * dl;
+    e += ei;
+    on_interaction(i, ei);
     if (!grad.empty()) {
       const double c = k_[i] * dl / l;
       grad[2 * j] += c * dx;
@@ -29,6 +32,19 @@ double RingStretch::evaluate(std::span<const double> x, std::span<double> grad) 
     }
   }
   return e;
+}
+
+double RingStretch::evaluate(std::span<const double> x, std::span<double> grad) const {
+  return sum(x, grad, [](auto, double) {});
+}
+
+bool RingStretch::energy_per_particle(std::span<const double> x, std::span<double> e) const {
+  const int n = static_cast<int>(k_.size());
+  sum(x, {}, [&](int i, double ei) {
+    e[i] += 0.5 * ei;
+    e[i + 1 == n ? 0 : i + 1] += 0.5 * ei;
+  });
+  return true;
 }
 
 double RingStretch::characteristic_force() const {

@@ -28,7 +28,8 @@ double SurfaceBending::internal_angle(std::span<const double> x, const Hinge& h)
   return M_PI - std::atan2(n0.cross(n1).dot(e) / e.norm(), n0.dot(n1));
 }
 
-double SurfaceBending::evaluate(std::span<const double> x, std::span<double> grad) const {
+template <class OnInteraction>
+double SurfaceBending::sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const {
   const auto& hinges = topo_->hinges();
   double energy = 0.0;
   for (std::size_t i = 0; i < hinges.size(); ++i) {
@@ -50,7 +51,9 @@ double SurfaceBending::evaluate(std::span<const double> x, std::span<double> gra
     const double tau = (c > -0.5) ? sn / (1.0 + c) : (1.0 - c) / sn;
     const double t0 = cot_half_alpha0_[i];
     const double t = (t0 - tau) / (1.0 + t0 * tau);
-    energy += 0.5 * k_[i] * t * t;
+    const double ei = 0.5 * k_[i] * t * t;
+    energy += ei;
+    on_interaction(i, ei);
     if (!grad.empty()) {
       const double de_dalpha = 0.5 * k_[i] * t * (1.0 + t * t);
       // Gradient of the dihedral angle (Bridson et al. 2003), in terms of alpha.
@@ -66,6 +69,19 @@ double SurfaceBending::evaluate(std::span<const double> x, std::span<double> gra
     }
   }
   return energy;
+}
+
+double SurfaceBending::evaluate(std::span<const double> x, std::span<double> grad) const {
+  return sum(x, grad, [](auto, double) {});
+}
+
+bool SurfaceBending::energy_per_particle(std::span<const double> x, std::span<double> e) const {
+  const auto& hinges = topo_->hinges();
+  sum(x, {}, [&](std::size_t i, double ei) {
+    e[hinges[i].v0] += 0.5 * ei;
+    e[hinges[i].v1] += 0.5 * ei;
+  });
+  return true;
 }
 
 double SurfaceBending::characteristic_force() const { return *std::max_element(k_.begin(), k_.end()) / l0_mean_; }

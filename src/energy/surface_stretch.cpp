@@ -14,7 +14,8 @@ SurfaceStretch::SurfaceStretch(std::shared_ptr<const SurfaceTopology> topo, std:
     throw Error("SurfaceStretch: k and l0 need one entry per edge");
 }
 
-double SurfaceStretch::evaluate(std::span<const double> x, std::span<double> grad) const {
+template <class OnInteraction>
+double SurfaceStretch::sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const {
   const auto& edges = topo_->edges();
   double e = 0.0;
   for (std::size_t i = 0; i < edges.size(); ++i) {
@@ -23,7 +24,9 @@ double SurfaceStretch::evaluate(std::span<const double> x, std::span<double> gra
     const V3 d = detail::load3(x, b) - detail::load3(x, a);
     const double l = d.norm();
     const double dl = l - l0_[i];
-    e += 0.5 * k_[i] * dl * dl;
+    const double ei = 0.5 * k_[i] * dl * dl;
+    e += ei;
+    on_interaction(i, ei);
     if (!grad.empty()) {
       const V3 f = (k_[i] * dl / l) * d;
       detail::add3(grad, b, f);
@@ -31,6 +34,19 @@ double SurfaceStretch::evaluate(std::span<const double> x, std::span<double> gra
     }
   }
   return e;
+}
+
+double SurfaceStretch::evaluate(std::span<const double> x, std::span<double> grad) const {
+  return sum(x, grad, [](auto, double) {});
+}
+
+bool SurfaceStretch::energy_per_particle(std::span<const double> x, std::span<double> e) const {
+  const auto& edges = topo_->edges();
+  sum(x, {}, [&](std::size_t i, double ei) {
+    e[edges[i][0]] += 0.5 * ei;
+    e[edges[i][1]] += 0.5 * ei;
+  });
+  return true;
 }
 
 double SurfaceStretch::characteristic_force() const {

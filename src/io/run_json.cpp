@@ -63,4 +63,8 @@ nlohmann::ordered_json minimizer_summary_json(const MinimizerSummary& s) {
   return j;
 }
 
+nlohmann::ordered_json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
 }  // namespace erythro

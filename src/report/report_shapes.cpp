@@ -5,6 +5,8 @@
 
 #include "erythro/analysis/spicule_metrics.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/core/units.hpp"
+#include "erythro/energy/build_energy_model.hpp"
 
 namespace erythro {
 namespace {
@@ -47,7 +49,8 @@ std::vector<double> particle_measure(int dim, const SurfaceTopology* surface, co
 
 }  // namespace
 
-ReportShapes report_shapes(int dim, const std::vector<ShapeFrameInput>& frames, const Eigen::VectorXd* base, std::string title) {
+ReportShapes report_shapes(int dim, const std::vector<ShapeFrameInput>& frames, const Eigen::VectorXd* base, std::string title,
+                           const EnergyModel* model, int model_particles) {
   if (dim != 2 && dim != 3) throw Error("report_shapes: dim must be 2 or 3");
   ReportShapes out;
   out.dim = dim;
@@ -96,8 +99,35 @@ ReportShapes report_shapes(int dim, const std::vector<ShapeFrameInput>& frames, 
     out.fields.push_back(std::move(strain));
   }
   out.fields.push_back(std::move(curvature));
+  if (model != nullptr) {
+    for (std::size_t t = 0; t < model->num_terms(); ++t) {
+      const EnergyTerm& term = model->term(t);
+      ReportField f{std::string(term.name()) + " energy", "J", {}};
+      bool attributed = false;
+      for (const ShapeFrameInput& fr : frames) {
+        const auto n = static_cast<std::size_t>(fr.positions.size() / dim);
+        std::vector<double> e(n, std::nan(""));
+        if (static_cast<int>(n) == model_particles) {
+          std::fill(e.begin(), e.end(), 0.0);
+          attributed = term.energy_per_particle({fr.positions.data(), static_cast<std::size_t>(fr.positions.size())}, e);
+          if (!attributed) break;
+          for (double& v : e) v = units::to_joule(v);
+        }
+        f.values.push_back(std::move(e));
+      }
+      if (attributed) out.fields.push_back(std::move(f));
+    }
+  }
   out.fields.push_back(std::move(axis));
   return out;
+}
+
+ReportShapes report_shapes(int dim, const std::vector<ShapeFrameInput>& frames, const Eigen::VectorXd* base, std::string title,
+                           const Membrane& membrane, const ModelParameters& params) {
+  ModelParameters p = params;
+  p.n = membrane.num_particles();
+  const EnergyModel model = build_energy_model(membrane, p);
+  return report_shapes(dim, frames, base, std::move(title), &model, membrane.num_particles());
 }
 
 }  // namespace erythro

@@ -7,6 +7,7 @@
 
 #include "erythro/core/error.hpp"
 #include "erythro/io/atomic_file.hpp"
+#include "erythro/io/run_json.hpp"
 #include "erythro/report/report_assets.hpp"
 #include "erythro/io/svg_to_png.hpp"
 
@@ -15,11 +16,24 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json number_or_null(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
-
 ordered_json numbers(const std::vector<double>& v) {
   ordered_json a = ordered_json::array();
   for (double x : v) a.push_back(number_or_null(x));
+  return a;
+}
+
+// Per-particle field values to 6 significant digits: what a colour map can show, at a third of
+// the text of full precision.
+ordered_json field_numbers(const std::vector<double>& v) {
+  ordered_json a = ordered_json::array();
+  for (double x : v) {
+    if (!std::isfinite(x) || x == 0) {
+      a.push_back(number_or_null(x));
+      continue;
+    }
+    const double scale = std::pow(10.0, 5 - std::floor(std::log10(std::abs(x))));
+    a.push_back(std::round(x * scale) / scale);
+  }
   return a;
 }
 
@@ -127,7 +141,7 @@ ordered_json shapes_json(const ReportShapes& s) {
     for (std::size_t k = 0; k < f.values.size(); ++k) {
       if (f.values[k].size() != counts[k])
         throw Error(fmt::format("report field '{}', frame {}: {} values for {} particles", f.name, k, f.values[k].size(), counts[k]));
-      v.push_back(numbers(f.values[k]));
+      v.push_back(field_numbers(f.values[k]));
     }
     fields.push_back({{"name", f.name}, {"unit", f.unit}, {"values", v}});
   }
@@ -162,6 +176,7 @@ ordered_json report_json(const RunReport& r) {
     tj["columns"] = t.columns;
     tj["rows"] = t.rows;
     if (t.status_column >= 0) tj["status_column"] = t.status_column;
+    if (t.note_columns > 0) tj["note_columns"] = t.note_columns;
     tables.push_back(tj);
   }
   j["tables"] = tables;

@@ -30,8 +30,6 @@ constexpr double kReferenceE_kPa = 7.57;
 constexpr double kReferenceRadius_um = 2.5;
 constexpr double kReferenceHeight_um = 2.1;
 
-ordered_json number_or_null(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
-
 // Resultant force at a depth, if the curve has it (before any slip) - else NaN.
 double force_at(const IndentResult& r, double depth_um) {
   for (std::size_t k = 0; k < r.steps.size(); ++k)
@@ -336,7 +334,8 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
                         c.membrane.surface, s.positions, {probe}});
     }
     report.shapes = report_shapes(dim, frames, &c.membrane.positions,
-                                  "The cell at each depth with the probe (drag to rotate, scroll to zoom); fields relative to the adhered cell");
+                                  "The cell at each depth with the probe (drag to rotate, scroll to zoom); fields relative to the adhered cell",
+                                  c.membrane, rec.params);
     ReportTable t{"Key results", "erythro's values beside the experiment's (thesis Sec. 4.2)", {"quantity", "erythro", "experiment", "unit"}, {}, -1};
     t.rows.push_back({"adhered height", c.height_um, kReferenceHeight_um, "um"});
     if (dim == 3) t.rows.push_back({"contact area", c.contact_area_um2, 54.7, "um^2"});

@@ -198,12 +198,21 @@ void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::fi
   write_pvd(dir / "shapes.pvd", entries);
   const std::string summary = summary_json.empty() ? rest_summary_json(r, o) : summary_json;
   {
-    // The 3D view: the minimisation's snapshots (each stage's mesh), then the final shape.
+    // The 3D view: the minimisation's snapshots (each stage's mesh), then the final shape, each in
+    // its principal frame (symmetry axis along z: a rigid motion, so every field is unchanged).
     std::vector<ShapeFrameInput> frames;
-    for (const Snapshot& s : r.snapshots)
-      frames.push_back({fmt::format("stage {}, iteration {}", s.stage, s.iteration), s.surface, s.positions, {}});
-    frames.push_back({"final shape", r.membrane.surface, r.membrane.positions, {}});
-    report.shapes = report_shapes(dim, frames, nullptr, "Shapes during the minimisation (drag to rotate, scroll to zoom)");
+    for (const Snapshot& s : r.snapshots) {
+      Membrane sm;
+      sm.dim = dim;
+      sm.surface = s.surface;
+      sm.positions = s.positions;
+      sm.reference = s.positions;
+      frames.push_back({fmt::format("stage {}, iteration {}", s.stage, s.iteration), s.surface,
+                        to_principal_frame(sm, measure_shape(sm)).positions, {}});
+    }
+    frames.push_back({"final shape", r.membrane.surface, to_principal_frame(r.membrane, r.metrics).positions, {}});
+    report.shapes = report_shapes(dim, frames, nullptr, "Shapes during the minimisation (drag to rotate, scroll to zoom)", r.membrane,
+                                  o.params);
     const ShapeMetrics& m = r.metrics;
     ReportTable t{"Key results", "erythro's resting shape beside the measured discocyte (Evans & Fung 1972, thesis Eq. 2.1: its formula's own dimensions)",
                   {"quantity", "erythro", "Evans-Fung 1972", "unit"}, {}, -1};
@@ -214,9 +223,20 @@ void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::fi
     t.rows.push_back({"profile rms distance to Evans-Fung", r.evans_fung.rms_um, nullptr, "um"});
     t.rows.push_back({"shape", m.branch + ", " + m.concavity, "biconcave", ""});
     t.rows.push_back({"converged", r.converged ? "yes" : "no", nullptr, ""});
-    report.tables.push_back(std::move(t));
     report.summary = ordered_json::parse(summary);
+    if (const auto& mj = report.summary.value("morphology", ordered_json::object()); report.summary.value("scenario", "") == "shape") {
+      // erythro shape (a rest with a morphology): its stage and spicules beside Table 7.2's inputs.
+      report.title = fmt::format("erythro shape: {} {}, {}D, N = {}", o.preset, mj.value("stage", std::string("(explicit morphology)")), dim,
+                                 r.membrane.num_particles());
+      t.rows.push_back({"spicules detected", mj.value("spicules_detected", ordered_json(nullptr)), mj.value("N_spic", ordered_json(nullptr)),
+                        "1 (Table 7.2: N_spic)"});
+      const ordered_json tip = mj.value("spicule_tip_radius_um", ordered_json::object());
+      t.rows.push_back({"spicule tip radius (mean)", tip.value("mean", ordered_json(nullptr)), tip.value("r_spic", ordered_json(nullptr)),
+                        "um (Table 7.2: r_spic)"});
+    }
+    report.tables.push_back(std::move(t));
     report.settings = rest_settings_json(o);
+    report.settings["scenario"] = report.summary.value("scenario", "rest");
     write_report_html(dir / "report.html", report);
   }
   write_file_atomic(dir / "summary.json", summary);

@@ -323,7 +323,8 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
                         beads(st.separation_um)});
     }
     report.shapes = report_shapes(3, frames, &r.rest_positions,
-                                  "The cell at each stretch with its beads (drag to rotate, scroll to zoom); fields relative to the rest with beads");
+                                  "The cell at each stretch with its beads (drag to rotate, scroll to zoom); fields relative to the rest with beads",
+                                  r.cell, rec.params);
     ReportTable t{"Key results", "erythro's diameters beside Dao et al. 2003's fits (thesis Eqs. 6.1, 6.2) at the same force",
                   {"stretch (um)", "force per bead (pN)", "axial (um)", "axial, Dao (um)", "transverse (um)", "transverse, Dao (um)"}, {}, -1};
     for (const StretchStep& st : r.steps)

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "erythro/io/run_json.hpp"
 #include "erythro/report/run_report.hpp"
 #include "erythro/study/results_export.hpp"
 
@@ -80,7 +81,7 @@ std::filesystem::path write_study_report(const ResultsDatabase& db, const std::f
                                      cases[i].wall_s};
     for (const std::string& col : cols) {
       const double v = value(cases[i], col);
-      row.push_back(std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr));
+      row.push_back(number_or_null(v));
     }
     row.push_back(cases[i].message);
     t.rows.push_back(std::move(row));

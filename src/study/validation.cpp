@@ -17,6 +17,7 @@
 #include "erythro/core/error.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
+#include "erythro/io/run_json.hpp"
 #include "erythro/io/csv_table.hpp"
 #include "erythro/report/run_report.hpp"
 #include "erythro/scenario/indent_outputs.hpp"
@@ -255,8 +256,6 @@ ValidationResult run_validation(const ValidationOptions& o) {
 
 namespace {
 
-ordered_json number_or_null(double v) { return std::isfinite(v) ? ordered_json(v) : ordered_json(nullptr); }
-
 // A closed outline from a case's x/z CSV (e.g. profile.csv), or empty when the file is missing.
 PlotSeries outline(const std::filesystem::path& file, std::string label, std::string color, bool dashed) {
   PlotSeries s{std::move(label), {}, {}, std::move(color), dashed};
@@ -316,14 +315,15 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
                                 "'assumed' marks a tolerance the experiment gives no spread for.",
                                 r.passed(), r.rows.size(), r.failed(), r.cases.size(), r.wall_s);
   ReportTable t{"Validation", "deviation = erythro - experiment; pass when |deviation| <= tolerance (and the run converged)",
-                {"case", "quantity", "unit", "experiment", "source", "thesis", "erythro", "deviation", "deviation (%)", "tolerance",
-                 "basis", "result"},
+                {"case", "quantity", "unit", "experiment", "thesis", "erythro", "deviation", "deviation (%)", "tolerance", "result",
+                 "experiment's source", "tolerance's basis"},
                 {},
-                11};
+                9,
+                2};
   for (const ValidationRow& v : r.rows)
-    t.rows.push_back({v.case_name, v.quantity, v.unit, number_or_null(v.experiment), v.experiment_source, v.thesis, number_or_null(v.erythro),
-                      number_or_null(v.deviation()), number_or_null(100 * v.relative_deviation()), v.tolerance, v.tolerance_basis,
-                      v.status});
+    t.rows.push_back({v.case_name, v.quantity, v.unit, number_or_null(v.experiment), v.thesis, number_or_null(v.erythro),
+                      number_or_null(v.deviation()), number_or_null(100 * v.relative_deviation()), v.tolerance, v.status,
+                      v.experiment_source, v.tolerance_basis});
   report.tables.push_back(std::move(t));
   ReportTable ct{"Cases", "each case's own report: cases/<case>/report.html", {"case", "what", "status", "exit code", "wall (s)", "message"}, {}, -1};
   for (const ValidationCaseOutcome& c : r.cases)

@@ -193,3 +193,51 @@ TEST(BuildEnergyModel, MorphologyAddsItsTerms) {
 
 }  // namespace
 }  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// Each particle's share of a term's energy sums to the term's energy on perturbed shapes, is
+// non-negative for these squared penalties, and is given by the local terms (stretch, bending);
+// the global penalties (area, volume) do not attribute theirs.
+TEST(BuildEnergyModel, PerParticleEnergiesSumToEachTermsEnergy) {
+  for (const char* name : {"T3.2", "T3.3"}) {
+    ModelParameters p = find_preset(name).params;
+    Membrane m = p.dim == 2 ? make_ring(p.n, p.radius_um) : make_sphere_with_count(p.n, p.radius_um);
+    for (Eigen::Index i = 0; i < m.positions.size(); ++i) m.positions[i] *= 1.0 + 0.03 * std::sin(1.7 * static_cast<double>(i));
+    const EnergyModel model = build_energy_model(m, p);
+    for (std::size_t t = 0; t < model.num_terms(); ++t) {
+      const EnergyTerm& term = model.term(t);
+      std::vector<double> e(static_cast<std::size_t>(m.num_particles()), 0.0);
+      const bool local = term.name() == "stretch" || term.name() == "bending";
+      EXPECT_EQ(term.energy_per_particle(cs(m.positions), e), local) << name << " " << term.name();
+      if (!local) continue;
+      double total = 0;
+      for (double v : e) {
+        EXPECT_GE(v, 0.0);
+        total += v;
+      }
+      const double expected = term.evaluate(cs(m.positions), {});
+      EXPECT_GT(expected, 0.0);
+      EXPECT_NEAR(total, expected, 1e-12 * expected) << name << " " << term.name();
+    }
+  }
+}
+
+// A regular N-gon: every internal angle is pi - 2 pi / N, so with alpha0 = pi each particle holds
+// k/2 tan^2(pi / N) of bending energy, and each link's energy is shared by its two ends.
+TEST(BuildEnergyModel, PerParticleEnergiesOfARegularRing) {
+  const int n = 12;
+  std::vector<double> k(n, 2.0), alpha0(n, M_PI), l0(n, 0.5);
+  const Membrane m = make_ring(n, 1.0);
+  std::vector<double> e(n, 0.0);
+  ASSERT_TRUE(RingBending(k, alpha0, 0.5).energy_per_particle(cs(m.positions), e));
+  for (double v : e) EXPECT_NEAR(v, 0.5 * 2.0 * std::pow(std::tan(M_PI / n), 2), 1e-14);
+  std::fill(e.begin(), e.end(), 0.0);
+  ASSERT_TRUE(RingStretch(k, l0).energy_per_particle(cs(m.positions), e));
+  const double side = 2 * std::sin(M_PI / n);  // link length of a regular 12-gon of radius 1
+  for (double v : e) EXPECT_NEAR(v, 0.5 * 2.0 * std::pow(side - 0.5, 2), 1e-14);  // two half links
+}
+
+}  // namespace
+}  // namespace erythro

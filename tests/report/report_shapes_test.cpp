@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "erythro/config/presets.hpp"
+#include "erythro/core/units.hpp"
+#include "erythro/energy/build_energy_model.hpp"
 #include "erythro/mesh/generators.hpp"
 
 namespace erythro {
@@ -59,6 +62,34 @@ TEST(ReportShapes, FramesOfDifferentMeshesCarryTheirOwnTriangles) {
   EXPECT_EQ(r.frames[0].triangles.size(), 3 * a.surface->triangles().size());
   EXPECT_EQ(r.frames[1].triangles.size(), 3 * b.surface->triangles().size());
   for (const ReportField& f : r.fields) EXPECT_TRUE(f.name == "mean curvature" || f.name == "height z") << f.name;
+}
+
+}  // namespace
+}  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// With the model, each attributing term's per-particle energies (J) sum to the term's energy; a
+// frame of another particle count has none (NaN).
+TEST(ReportShapes, EnergyFieldsFromTheModel) {
+  ModelParameters p = find_preset("T3.3").params;
+  const Membrane m = make_sphere_with_count(p.n, p.radius_um), other = make_sphere_with_count(122, p.radius_um);
+  const EnergyModel model = build_energy_model(m, p);
+  const ReportShapes r = report_shapes(3, {{"other mesh", other.surface, other.positions, {}}, {"sphere", m.surface, m.positions, {}}},
+                                       nullptr, "", &model, m.num_particles());
+  const ReportField& bending = field(r, "bending energy");
+  EXPECT_EQ(bending.unit, "J");
+  for (double v : bending.values[0]) EXPECT_TRUE(std::isnan(v));
+  double total = 0;
+  for (double v : bending.values[1]) total += v;
+  for (std::size_t t = 0; t < model.num_terms(); ++t)
+    if (model.term(t).name() == "bending") {
+      const double e = units::to_joule(model.term(t).evaluate({m.positions.data(), static_cast<std::size_t>(m.positions.size())}, {}));
+      EXPECT_NEAR(total, e, 1e-12 * e);
+    }
+  EXPECT_NO_THROW(field(r, "stretch energy"));
+  for (const ReportField& f : r.fields) EXPECT_NE(f.name, "volume energy");  // a global penalty: not attributed
 }
 
 }  // namespace

@@ -58,6 +58,17 @@ TEST(RunReport, NonFiniteNumbersBecomeNull) {
   EXPECT_TRUE(j["figures"][0]["series"][0]["y"][1].is_null());
 }
 
+TEST(RunReport, FieldValuesKeepSixSignificantDigits) {
+  RunReport r = small_report();
+  r.shapes.fields[0].values[0] = {0.123456789, -2.5e-17 * 1.23456789, 0.0, std::nan("")};
+  const auto j = report_json(r);
+  const auto& v = j["shapes"]["fields"][0]["values"][0];
+  EXPECT_DOUBLE_EQ(v[0].get<double>(), 0.123457);
+  EXPECT_NEAR(v[1].get<double>(), -3.08642e-17, 1e-28);
+  EXPECT_EQ(v[2].get<double>(), 0.0);
+  EXPECT_TRUE(v[3].is_null());
+}
+
 TEST(RunReport, RefusesInconsistentData) {
   RunReport r = small_report();
   r.figures[0].series[0].y.pop_back();

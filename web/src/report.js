@@ -4,7 +4,8 @@
 // by src/report/run_report.cpp; every label already names its unit):
 //   title, subtitle: strings
 //   settings, summary: JSON objects (shown as nested tables)
-//   tables: [{title, caption, columns: [string], rows: [[string|number|null]], status_column?: int}]
+//   tables: [{title, caption, columns: [string], rows: [[string|number|null]], status_column?: int,
+//             note_columns?: int (the last columns hold long notes: drawn small)}]
 //   figures: [{name, title, x_label, y_label, log_y, equal_aspect, kind: "line"|"bar", caption,
 //              categories?: [string] (bar), files?: [string] (the static SVG/PNG of the figure),
 //              series: [{label, x: [number], y: [number], color, dashed, points}]}]
@@ -89,6 +90,7 @@ function dataTable(t) {
     r.forEach((v, i) => {
       const td = el('td', { text: formatValue(v) });
       if (i === t.status_column) td.className = /^(pass|ok)\b/i.test(String(v)) ? 'pass' : 'fail';
+      if (t.note_columns && i >= t.columns.length - t.note_columns) td.className = 'note';
       tr.append(td);
     });
     table.append(tr);

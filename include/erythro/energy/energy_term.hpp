@@ -20,6 +20,17 @@ class EnergyTerm {
   // gradient dE/dx in pN is ADDED to it (so terms accumulate into one buffer).
   virtual double evaluate(std::span<const double> x, std::span<double> grad) const = 0;
 
+  // Each particle's share of this term's energy (pN*um), ADDED to e (size N): every interaction's
+  // energy split equally between the particles that define it (a link's two ends, a bending
+  // hinge's edge ends, a ring angle's vertex), so the shares sum to evaluate(x). For pictures of
+  // where the energy sits (report.html). Returns false, e untouched, for a term that does not
+  // attribute its energy to particles (the default; global penalties). Not in the hot loop.
+  virtual bool energy_per_particle(std::span<const double> x, std::span<double> e) const {
+    (void)x;
+    (void)e;
+    return false;
+  }
+
   // A force magnitude (pN) characteristic of this term at the reference state, used to make
   // convergence tolerances relative: e.g. k_L * l0 for springs, k_B / l0 for bending. Global
   // penalties (volume, section area) return 0: they are stiff by design and do not set the scale.

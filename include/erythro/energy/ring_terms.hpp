@@ -16,9 +16,14 @@ class RingStretch final : public EnergyTerm {
   std::string_view name() const override { return "stretch"; }
   std::string_view symbol() const override { return "E_l"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool energy_per_particle(std::span<const double> x, std::span<double> e) const override;
   double characteristic_force() const override;
 
  private:
+  // The loop of evaluate(), calling on_interaction(i, energy_i) for every interaction.
+  template <class OnInteraction>
+  double sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const;
+
   std::vector<double> k_, l0_;
 };
 
@@ -33,12 +38,17 @@ class RingBending final : public EnergyTerm {
   std::string_view name() const override { return "bending"; }
   std::string_view symbol() const override { return "E_b"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool energy_per_particle(std::span<const double> x, std::span<double> e) const override;
   double characteristic_force() const override;
 
   // Internal angle (radians) at particle i of positions x.
   static double internal_angle(std::span<const double> x, int i);
 
  private:
+  // The loop of evaluate(), calling on_interaction(i, energy_i) for every interaction.
+  template <class OnInteraction>
+  double sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const;
+
   std::vector<double> k_, alpha0_;
   double l0_mean_;
 };

@@ -17,9 +17,14 @@ class SurfaceStretch final : public EnergyTerm {
   std::string_view name() const override { return "stretch"; }
   std::string_view symbol() const override { return "E_L"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool energy_per_particle(std::span<const double> x, std::span<double> e) const override;
   double characteristic_force() const override;
 
  private:
+  // The loop of evaluate(), calling on_interaction(i, energy_i) for every interaction.
+  template <class OnInteraction>
+  double sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const;
+
   std::shared_ptr<const SurfaceTopology> topo_;
   std::vector<double> k_, l0_;
 };
@@ -53,12 +58,17 @@ class SurfaceBending final : public EnergyTerm {
   std::string_view name() const override { return "bending"; }
   std::string_view symbol() const override { return "E_B"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool energy_per_particle(std::span<const double> x, std::span<double> e) const override;
   double characteristic_force() const override;
 
   // Internal angle (radians) across hinge h of positions x.
   static double internal_angle(std::span<const double> x, const Hinge& h);
 
  private:
+  // The loop of evaluate(), calling on_interaction(i, energy_i) for every interaction.
+  template <class OnInteraction>
+  double sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const;
+
   std::shared_ptr<const SurfaceTopology> topo_;
   std::vector<double> k_, alpha0_;
   std::vector<double> cot_half_alpha0_;  // tan((pi - alpha0)/2), precomputed

@@ -11,5 +11,7 @@ namespace erythro {
 nlohmann::ordered_json model_parameters_json(const ModelParameters& params);
 // termination, message, iterations, evaluations, energy_J, max_force_pN, force_tolerance_pN, wall_s.
 nlohmann::ordered_json minimizer_summary_json(const MinimizerSummary& summary);
+// v, or null when v is not finite (JSON has no NaN or infinity).
+nlohmann::ordered_json number_or_null(double v);
 
 }  // namespace erythro

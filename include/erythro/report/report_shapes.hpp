@@ -5,6 +5,9 @@
 
 #include <Eigen/Dense>
 
+#include "erythro/config/model_parameters.hpp"
+#include "erythro/energy/energy_model.hpp"
+#include "erythro/mesh/membrane.hpp"
 #include "erythro/mesh/surface_topology.hpp"
 #include "erythro/report/run_report.hpp"
 
@@ -27,8 +30,20 @@ struct ShapeFrameInput {
 // - "area strain" (3D, dimensionless): A_i / A_i(base) - 1, A_i = one third of the area of the
 //   triangles around particle i; "link strain" (2D): L_i / L_i(base) - 1, L_i = half the length of
 //   particle i's two links.
-// Frames with different meshes (rest refinement) carry their own triangles.
+// When `model` is given (the membrane's energy, built for `model_particles` particles), also, for
+// each of its terms that attributes its energy to particles (EnergyTerm::energy_per_particle:
+// stretch, bending), "<term> energy" (J): each particle's share; NaN (shown grey) in frames of
+// another particle count.
+// The view lists them in this order (the first is shown first): displacement, strain, mean
+// curvature, the energies, height. Frames with different meshes (rest refinement) carry their own
+// triangles.
 ReportShapes report_shapes(int dim, const std::vector<ShapeFrameInput>& frames, const Eigen::VectorXd* base = nullptr,
-                           std::string title = {});
+                           std::string title = {}, const EnergyModel* model = nullptr, int model_particles = 0);
+
+// The same with the membrane's own energy: build_energy_model(membrane, params) with params.n set
+// to the membrane's particle count (as the scenarios minimise it: the k/N switch follows it).
+// membrane: the shape with its reference (any frame of its mesh; its positions are not used).
+ReportShapes report_shapes(int dim, const std::vector<ShapeFrameInput>& frames, const Eigen::VectorXd* base, std::string title,
+                           const Membrane& membrane, const ModelParameters& params);
 
 }  // namespace erythro

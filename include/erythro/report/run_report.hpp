@@ -27,6 +27,7 @@ struct ReportTable {
   std::vector<std::string> columns;
   std::vector<std::vector<nlohmann::ordered_json>> rows;  // rows[i].size() == columns.size()
   int status_column = -1;
+  int note_columns = 0;  // the last columns hold long notes (sources, bases): drawn small
 };
 
 // The shapes of a run for the 3D view: frames (rest, each loading step) of one mesh (3D: its
