@@ -55,7 +55,7 @@ std::vector<ReportFigure> write_rest_figures(const RestResult& r, const std::str
   figures.push_back(write_figure(
       dir, {prefix + "profile", {title, "x (um)", "z (um)", false, true}, curves, {},
             "Cross-section through the axis of symmetry (x-z plane) against the Evans-Fung 1972 fit of the measured "
-            "discocyte (thesis Eq. 3.28) and Ponder's fit; erythro's outline in its principal frame.", {}}));
+            "discocyte (thesis Eq. 2.1) and Ponder's fit; erythro's outline in its principal frame.", {}}));
   std::vector<PlotSeries> energy;
   const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"};
   for (std::size_t k = 0; k < r.term_symbols.size(); ++k) {

@@ -83,7 +83,8 @@ std::vector<CheckSpec> checks() {
   const DiscocyteProfile& ef = evans_fung_1972();
   const std::string ef_source = "Evans & Fung 1972 (thesis Eq. 2.1, Table 2.1)";
   for (const std::string name : {"rest-2d", "rest-3d"}) {
-    const std::string thesis = name == "rest-2d" ? "biconcave, close to Evans-Fung (Fig. 3.4)" : "biconcave, close to Evans-Fung (Fig. 3.7)";
+    // The thesis compares the shapes by eye: "compares well with both Ponder and Evans and Fung" (3D).
+    const std::string thesis = name == "rest-2d" ? "compared by eye (Fig. 3.7c)" : "\"compares well\" (Fig. 3.9a)";
     c.push_back({name, "diameter", "um", value_at("/diameter_um"), constant(ef.diameter_um()), ef_source, thesis, 0.10, 0, kAssumedShape});
     c.push_back({name, "maximum thickness", "um", value_at("/thickness_max_um"), constant(ef.thickness_max_um()), ef_source, "-", 0.10, 0,
                  kAssumedShape});
@@ -349,7 +350,7 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
                                  outline(cases / "rest-2d" / "profile.csv", "erythro 2D (T3.2)", "#ff7f0e", false),
                                  outline(cases / "rest-3d" / "evans_fung.csv", "Evans-Fung 1972", "#d62728", true)};
     report.figures.push_back(write_figure(dir, {"rest_sections", {"Resting cross-sections against Evans-Fung", "x (um)", "z (um)", false, true},
-                                                s, {}, "Compare with the thesis's Figs. 3.4 (2D) and 3.7 (3D).", {}}));
+                                                s, {}, "Compare with the thesis's Figs. 3.7c (2D) and 3.9a (3D).", {}}));
   }
   if (std::filesystem::exists(cases / "indent-3d" / "curve.csv") || std::filesystem::exists(cases / "indent-2d" / "curve.csv")) {
     std::vector<PlotSeries> s = {curve(cases / "indent-3d" / "curve.csv", "depth_nm", "resultant_force_nN", "erythro 3D (T4.1-3D)", "#1f77b4"),
