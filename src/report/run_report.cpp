@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "erythro/core/error.hpp"
+#include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/run_json.hpp"
 #include "erythro/report/report_assets.hpp"
@@ -150,6 +151,25 @@ ordered_json shapes_json(const ReportShapes& s) {
 }
 
 }  // namespace
+
+const char* series_colour(std::size_t k) {
+  static constexpr const char* kTab10[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                           "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+  return kTab10[k % 10];
+}
+
+std::vector<PlotSeries> energy_term_series(const std::vector<std::string>& labels, const std::vector<double>& x,
+                                           const std::vector<std::vector<double>>& energies_pN_um) {
+  if (energies_pN_um.size() != x.size())
+    throw Error(fmt::format("energy_term_series: {} x values and {} energy rows", x.size(), energies_pN_um.size()));
+  std::vector<PlotSeries> series;
+  for (std::size_t t = 0; t < labels.size(); ++t) {
+    PlotSeries s{labels[t], x, {}, series_colour(t)};
+    for (const std::vector<double>& row : energies_pN_um) s.y.push_back(t < row.size() ? units::to_joule(row[t]) : std::nan(""));
+    series.push_back(std::move(s));
+  }
+  return series;
+}
 
 ReportFigure write_figure(const std::filesystem::path& dir, ReportFigure f) {
   const std::string svg =

@@ -286,18 +286,15 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
               "Eq. 4.1: Dimitriadis bonded, E = 7.57 kPa, R = 2.5 um, h = 2.1 um; Barns et al. 2017, n = 26 cells) and "
               "the Hertz-family fits of erythro's curve (moduli in the legend).",
               {}}));
-    std::vector<PlotSeries> energy;
-    const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2"};
-    for (std::size_t k = 0; k < r.term_names.size(); ++k) {
-      PlotSeries es{r.term_symbols.size() > k ? r.term_symbols[k] : r.term_names[k], {}, {}, palette[k % 7]};
-      for (const IndentStep& st : r.steps) {
-        es.x.push_back(st.depth_um * 1e3);
-        es.y.push_back(units::to_joule(st.term_energy[k]));
-      }
-      energy.push_back(std::move(es));
+    std::vector<double> depth_nm;
+    std::vector<std::vector<double>> energies;
+    for (const IndentStep& st : r.steps) {
+      depth_nm.push_back(st.depth_um * 1e3);
+      energies.push_back(st.term_energy);
     }
     report.figures.push_back(write_figure(dir, {"energy_depth", {rec.preset + ": energy per term at each depth", "depth (nm)", "energy (J)", true},
-                                                energy, {}, "Stored energy of each term at the end of each depth step.", {}}));
+                                                energy_term_series(r.term_symbols, depth_nm, energies), {},
+                                                "Stored energy of each term at the end of each depth step.", {}}));
     for (ReportFigure& f : write_rest_figures(rec.rest, rec.preset, dir, "rest_")) report.figures.push_back(std::move(f));
   }
   auto displacement = [&](const Eigen::VectorXd& x) {

@@ -56,21 +56,16 @@ std::vector<ReportFigure> write_rest_figures(const RestResult& r, const std::str
       dir, {prefix + "profile", {title, "x (um)", "z (um)", false, true}, curves, {},
             "Cross-section through the axis of symmetry (x-z plane) against the Evans-Fung 1972 fit of the measured "
             "discocyte (thesis Eq. 2.1) and Ponder's fit; erythro's outline in its principal frame.", {}}));
-  std::vector<PlotSeries> energy;
-  const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd"};
-  for (std::size_t k = 0; k < r.term_symbols.size(); ++k) {
-    PlotSeries s{r.term_symbols[k], {}, {}, palette[k % 5]};
-    for (const EnergyRecord& e : r.energy_history) {
-      s.x.push_back(static_cast<double>(e.iteration));
-      s.y.push_back(units::to_joule(e.terms[k]));
-    }
-    energy.push_back(std::move(s));
-  }
+  std::vector<double> iteration;
+  std::vector<std::vector<double>> energies;
   PlotSeries total{"total", {}, {}, "#000000", true};
   for (const EnergyRecord& e : r.energy_history) {
-    total.x.push_back(static_cast<double>(e.iteration));
+    iteration.push_back(static_cast<double>(e.iteration));
+    energies.push_back(e.terms);
     total.y.push_back(units::to_joule(e.total));
   }
+  total.x = iteration;
+  std::vector<PlotSeries> energy = energy_term_series(r.term_symbols, iteration, energies);
   energy.push_back(std::move(total));
   figures.push_back(write_figure(
       dir, {prefix + "energy", {preset + ": energy per term", "iteration", "energy (J)", true}, energy, {},

@@ -262,16 +262,15 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
               {}}));
   }
   {
-    const char* colors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
-    std::vector<PlotSeries> series;
-    for (std::size_t t = 0; t < r.term_names.size(); ++t) {
-      PlotSeries s{r.term_names[t] + " (" + r.term_symbols[t] + ")", {}, {}, colors[t % 6]};
-      for (const StretchStep& st : r.steps) {
-        s.x.push_back(st.stretch_um);
-        s.y.push_back(units::to_joule(st.term_energy[t]));
-      }
-      series.push_back(std::move(s));
+    std::vector<std::string> labels;
+    for (std::size_t t = 0; t < r.term_names.size(); ++t) labels.push_back(r.term_names[t] + " (" + r.term_symbols[t] + ")");
+    std::vector<double> stretch_um;
+    std::vector<std::vector<double>> energies;
+    for (const StretchStep& st : r.steps) {
+      stretch_um.push_back(st.stretch_um);
+      energies.push_back(st.term_energy);
     }
+    const std::vector<PlotSeries> series = energy_term_series(labels, stretch_um, energies);
     PlotSpec spec{fmt::format("{}: energy per term through the stretch", rec.preset), "stretch (um)", "energy (J)"};
     spec.log_y = true;
     report.figures.push_back(write_figure(dir, {"energy_terms", spec, series, {},

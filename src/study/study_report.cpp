@@ -53,10 +53,9 @@ std::filesystem::path write_study_report(const ResultsDatabase& db, const std::f
     const auto v = it->second.find(col);
     return v == it->second.end() ? std::nan("") : v->second;
   };
-  const char* palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b"};
-  int k = 0;
+  std::size_t k = 0;
   for (const std::string& col : cols) {
-    PlotSeries s{col, {}, {}, palette[k++ % 6]};
+    PlotSeries s{col, {}, {}, series_colour(k++)};
     for (const CaseRecord& c : cases) s.y.push_back(value(c, col));
     const int w = std::max(720, 60 + 34 * static_cast<int>(cases.size()) + 250);
     report.figures.push_back(write_figure(

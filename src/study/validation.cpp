@@ -186,6 +186,7 @@ ValidationResult run_validation(const ValidationOptions& o) {
   for (const ValidationCase& c : validation_cases())
     if (o.cases.empty() || std::find(o.cases.begin(), o.cases.end(), c.name) != o.cases.end()) todo.push_back(&c);
   std::filesystem::create_directories(o.out / "cases");
+  std::filesystem::remove(o.out / "summary.json");  // a stale summary must not vouch for this run's cases
   std::vector<StudySpec> specs(todo.size());
   std::vector<StudyCase> study_cases(todo.size());
   for (std::size_t i = 0; i < todo.size(); ++i) {

@@ -90,6 +90,18 @@ TEST(RunReport, RefusesInconsistentData) {
   EXPECT_THROW(report_json(r), Error);
 }
 
+// One series per term, energies converted from pN*um to J (1 pN*um = 1e-18 J), colours in order.
+TEST(RunReport, EnergyTermSeries) {
+  const auto s = energy_term_series({"E_L", "E_B"}, {0, 10}, {{1.0, 2.0}, {3.0, 4.0}});
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[1].label, "E_B");
+  EXPECT_EQ(s[1].x, (std::vector<double>{0, 10}));
+  EXPECT_DOUBLE_EQ(s[1].y[1], 4e-18);
+  EXPECT_EQ(s[0].color, std::string(series_colour(0)));
+  EXPECT_NE(s[0].color, s[1].color);
+  EXPECT_THROW(energy_term_series({"E_L"}, {0, 10}, {{1.0}}), Error);
+}
+
 TEST(RunReport, WriteFigureWritesSvgAndPngOfTheSameSize) {
   const auto dir = test::scratch_dir();
   ReportFigure f = write_figure(dir, small_report().figures[0]);

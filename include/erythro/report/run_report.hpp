@@ -67,6 +67,14 @@ struct RunReport {
   ReportShapes shapes;  // shown when it has frames
 };
 
+// The colour of the k-th series of a figure (matplotlib's "tab10" order, cycled).
+const char* series_colour(std::size_t k);
+
+// One series per energy term against x, for a log-axis figure: series t is labels[t] with the
+// points (x[k], energies_pN_um[k][t] converted to J), coloured series_colour(t).
+std::vector<PlotSeries> energy_term_series(const std::vector<std::string>& labels, const std::vector<double>& x,
+                                           const std::vector<std::vector<double>>& energies_pN_um);
+
 // Writes figure.name.svg and figure.name.png into dir, and returns the figure with `files` set to
 // those names (relative to dir), ready for RunReport::figures. Bar charts when categories is set.
 ReportFigure write_figure(const std::filesystem::path& dir, ReportFigure figure);
