@@ -126,7 +126,7 @@ int run_indent_command(const IndentArgs& a) {
                res.steps.size(), res.wall_s, res.evaluations, io.depths_um.back() * 1e3, units::to_nanonewton(f200),
                units::to_nanonewton(reference_indentation_force(io.depths_um.back())),
                res.slip_detected ? "; SLIP detected" : "", res.tip_through_membrane ? "; TIP THROUGH MEMBRANE" : "");
-  std::fprintf(stderr, "erythro indent: files in %s (summary.json, curve.csv, force_depth.svg, adhered.vtp, shapes.pvd)\n", a.out.c_str());
+  std::fprintf(stderr, "erythro indent: files in %s (report.html, summary.json, curve.csv, force_depth.svg/.png, adhered.vtp, shapes.pvd)\n", a.out.c_str());
   if (res.diverged || cell.summary.termination == Termination::Diverged) return kExitDiverged;
   if (!res.converged || !cell.summary.converged() || !r.converged) return kExitNotConverged;
   return kExitOk;

@@ -32,7 +32,7 @@ int run_rest_command(const RestArgs& a) {
   std::fprintf(stderr, "erythro rest: %s after %ld iterations in %.2f s; D = %.3f um, thickness %.3f / %.3f um (max / centre), %s %s\n",
                r.termination.c_str(), r.iterations, r.wall_s, r.metrics.diameter_um, r.metrics.thickness_max_um,
                r.metrics.thickness_min_um, r.metrics.branch.c_str(), r.metrics.concavity.c_str());
-  std::fprintf(stderr, "erythro rest: files in %s (summary.json, profile.csv, energy.csv, shape.vtp, shapes.pvd)\n", a.out.c_str());
+  std::fprintf(stderr, "erythro rest: files in %s (report.html, summary.json, profile.csv/.svg/.png, energy.csv, shape.vtp, shapes.pvd)\n", a.out.c_str());
   if (r.converged) return kExitOk;
   for (const RestStage& s : r.stages)
     if (s.summary.termination == Termination::Diverged) return kExitDiverged;

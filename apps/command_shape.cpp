@@ -41,7 +41,7 @@ int run_shape_command(const ShapeArgs& a) {
                r.rest.termination.c_str(), r.rest.iterations, r.rest.wall_s, r.spicules.count(), mo.spicules.count,
                r.spicules.tip_radius_mean_um, r.spicules.tip_radius_sd_um, mo.spicules.tip_radius_um, r.spicules.height_mean_um,
                r.spicules.sphericity, r.rest.metrics.branch.c_str(), r.rest.metrics.concavity.c_str());
-  std::fprintf(stderr, "erythro shape: files in %s (summary.json, shape.svg, spicules.csv, profile.csv, shape.vtp, shapes.pvd)\n",
+  std::fprintf(stderr, "erythro shape: files in %s (report.html, summary.json, shape.svg/.png, spicules.csv, profile.csv, shape.vtp, shapes.pvd)\n",
                a.out.c_str());
   if (r.rest.converged) return kExitOk;
   for (const RestStage& s : r.rest.stages)

@@ -103,7 +103,7 @@ int run_stretch_command(const StretchArgs& a) {
                  res.steps.size(), res.stretch_wall_s, s.stretch_um, s.force_pN, s.axial_um, s.transverse_um,
                  dao_axial_diameter(s.force_pN), dao_transverse_diameter(s.force_pN));
   }
-  std::fprintf(stderr, "erythro stretch: files in %s (summary.json, curve.csv, force_diameter.svg, shapes.pvd)\n", a.out.c_str());
+  std::fprintf(stderr, "erythro stretch: files in %s (report.html, summary.json, curve.csv, force_diameter.svg/.png, shapes.pvd)\n", a.out.c_str());
   if (res.diverged) return kExitDiverged;
   if (!res.converged || !r.converged) return kExitNotConverged;
   return kExitOk;
