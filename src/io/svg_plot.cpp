@@ -38,6 +38,44 @@ std::vector<double> ticks(double lo, double hi) {
   return t;
 }
 
+// The plot area: left and top margins, width and height, px.
+struct PlotBox {
+  double ml, mt, pw, ph;
+};
+
+// The picture's opening: size, white background, the title above the plot area and its frame.
+std::string open_plot(const PlotSpec& spec, const PlotBox& b) {
+  std::string svg = fmt::format(
+      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
+      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+      spec.width, spec.height, spec.width, spec.height);
+  svg += fmt::format("<text x=\"{}\" y=\"22\" font-size=\"15\" text-anchor=\"middle\">{}</text>\n", b.ml + b.pw / 2, escape(spec.title));
+  svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", b.ml, b.mt, b.pw, b.ph);
+  return svg;
+}
+
+// Horizontal grid lines with their labels at the ticks of [y0, y1] (axis units: log10 on a log
+// axis); pyt maps an axis value to its px row.
+template <class ToPx>
+std::string y_ticks(const PlotSpec& spec, const PlotBox& b, double y0, double y1, ToPx pyt) {
+  std::string svg;
+  for (double t : ticks(y0, y1)) {
+    const std::string label = spec.log_y ? fmt::format("1e{:g}", t) : fmt::format("{:g}", t);
+    svg += fmt::format("<line x1=\"{1}\" y1=\"{0:.2f}\" x2=\"{2}\" y2=\"{0:.2f}\" stroke=\"#ddd\"/>"
+                       "<text x=\"{3}\" y=\"{4:.2f}\" text-anchor=\"end\">{5}</text>\n",
+                       pyt(t), b.ml, b.ml + b.pw, b.ml - 6, pyt(t) + 4, label);
+  }
+  return svg;
+}
+
+// The axis titles: x centred below the plot at row x_label_y, y rotated at the left.
+std::string axis_titles(const PlotSpec& spec, const PlotBox& b, double x_label_y) {
+  std::string svg = fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", b.ml + b.pw / 2, x_label_y, escape(spec.x_label));
+  svg += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n", b.mt + b.ph / 2,
+                     escape(spec.y_label));
+  return svg;
+}
+
 }  // namespace
 
 std::string render_line_plot_svg(const PlotSpec& spec, const std::vector<PlotSeries>& series) {
@@ -69,26 +107,15 @@ std::string render_line_plot_svg(const PlotSpec& spec, const std::vector<PlotSer
   auto px = [&](double x) { return ml + (x - x0) * sx; };
   auto py = [&](double y) { return mt + ph - (ty(y) - y0) * sy; };
   auto pyt = [&](double t) { return mt + ph - (t - y0) * sy; };
-  std::string svg = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
-      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
-      spec.width, spec.height, spec.width, spec.height);
-  svg += fmt::format("<text x=\"{}\" y=\"22\" font-size=\"15\" text-anchor=\"middle\">{}</text>\n", ml + pw / 2, escape(spec.title));
-  svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", ml, mt, pw, ph);
+  const PlotBox box{ml, mt, pw, ph};
+  std::string svg = open_plot(spec, box);
   for (double t : ticks(x0, x1)) {
     svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1}\" x2=\"{0:.2f}\" y2=\"{2}\" stroke=\"#ddd\"/>"
                        "<text x=\"{0:.2f}\" y=\"{3}\" text-anchor=\"middle\">{4:g}</text>\n",
                        px(t), mt, mt + ph, mt + ph + 16, t);
   }
-  for (double t : ticks(y0, y1)) {
-    const std::string label = spec.log_y ? fmt::format("1e{:g}", t) : fmt::format("{:g}", t);
-    svg += fmt::format("<line x1=\"{1}\" y1=\"{0:.2f}\" x2=\"{2}\" y2=\"{0:.2f}\" stroke=\"#ddd\"/>"
-                       "<text x=\"{3}\" y=\"{4:.2f}\" text-anchor=\"end\">{5}</text>\n",
-                       pyt(t), ml, ml + pw, ml - 6, pyt(t) + 4, label);
-  }
-  svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", ml + pw / 2, spec.height - 12, escape(spec.x_label));
-  svg += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n", mt + ph / 2,
-                     escape(spec.y_label));
+  svg += y_ticks(spec, box, y0, y1, pyt);
+  svg += axis_titles(spec, box, spec.height - 12);
   svg += fmt::format("<clipPath id=\"plot\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", ml, mt, pw, ph);
   int legend = 0;
   for (const auto& s : series) {
@@ -137,18 +164,9 @@ std::string render_bar_chart_svg(const PlotSpec& spec, const std::vector<std::st
   y1 += pad;
   const double sy = ph / (y1 - y0);
   auto pyt = [&](double t) { return mt + ph - (t - y0) * sy; };
-  std::string svg = fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
-      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
-      spec.width, spec.height, spec.width, spec.height);
-  svg += fmt::format("<text x=\"{}\" y=\"22\" font-size=\"15\" text-anchor=\"middle\">{}</text>\n", ml + pw / 2, escape(spec.title));
-  svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\" fill=\"none\" stroke=\"#444\"/>\n", ml, mt, pw, ph);
-  for (double t : ticks(y0, y1)) {
-    const std::string label = spec.log_y ? fmt::format("1e{:g}", t) : fmt::format("{:g}", t);
-    svg += fmt::format("<line x1=\"{1}\" y1=\"{0:.2f}\" x2=\"{2}\" y2=\"{0:.2f}\" stroke=\"#ddd\"/>"
-                       "<text x=\"{3}\" y=\"{4:.2f}\" text-anchor=\"end\">{5}</text>\n",
-                       pyt(t), ml, ml + pw, ml - 6, pyt(t) + 4, label);
-  }
+  const PlotBox box{ml, mt, pw, ph};
+  std::string svg = open_plot(spec, box);
+  svg += y_ticks(spec, box, y0, y1, pyt);
   const double base = spec.log_y ? y0 : 0.0;
   const std::size_t nc = std::max<std::size_t>(1, categories.size()), ns = std::max<std::size_t>(1, series.size());
   const double group = pw / static_cast<double>(nc), bar = 0.8 * group / static_cast<double>(ns);
@@ -166,9 +184,7 @@ std::string render_bar_chart_svg(const PlotSpec& spec, const std::vector<std::st
                        mt + ph + 14, escape(categories[i]));
   }
   if (!spec.log_y) svg += fmt::format("<line x1=\"{0}\" y1=\"{1:.2f}\" x2=\"{2}\" y2=\"{1:.2f}\" stroke=\"#444\"/>\n", ml, pyt(0), ml + pw);
-  svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", ml + pw / 2, spec.height - 8, escape(spec.x_label));
-  svg += fmt::format("<text x=\"18\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 18 {0})\">{1}</text>\n", mt + ph / 2,
-                     escape(spec.y_label));
+  svg += axis_titles(spec, box, spec.height - 8);
   for (std::size_t k = 0; k < series.size(); ++k) {
     const double ly = mt + 14 + 18 * static_cast<double>(k);
     svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"20\" height=\"10\" fill=\"{}\"/><text x=\"{}\" y=\"{}\">{}</text>\n", ml + pw + 10,

@@ -1,5 +1,6 @@
 #pragma once
-// Private to the io module: escaping text for XML attribute values.
+// Private to the library (the io writers, report.html's title): escaping text for XML/HTML
+// attribute values and text.
 #include <string>
 #include <string_view>
 

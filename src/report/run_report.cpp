@@ -9,8 +9,9 @@
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/run_json.hpp"
-#include "erythro/report/report_assets.hpp"
 #include "erythro/io/svg_to_png.hpp"
+#include "erythro/report/report_assets.hpp"
+#include "../io/xml_escape.hpp"
 
 namespace erythro {
 namespace {
@@ -36,20 +37,6 @@ ordered_json field_numbers(const std::vector<double>& v) {
     a.push_back(std::round(x * scale) / scale);
   }
   return a;
-}
-
-std::string html_escape(std::string_view s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 // JSON inside <script type="application/json">: "</" would end the element early.
@@ -216,7 +203,7 @@ std::string report_html(const RunReport& r) {
   html += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   html += "<meta name=\"generator\" content=\"erythro " ERYTHRO_VERSION "\">\n";
-  html += "<title>" + html_escape(r.title) + "</title>\n<style>\n";
+  html += "<title>" + io_detail::xml_escape(r.title) + "</title>\n<style>\n";
   html += report_style();
   html += "</style>\n</head>\n<body>\n<main id=\"report\"><noscript>This report draws its plots and 3D view with JavaScript; "
           "the same plots are beside it as SVG and PNG files.</noscript></main>\n";

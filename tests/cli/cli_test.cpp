@@ -40,6 +40,10 @@ void expect_refused(const std::string& args, const std::string& fragment) {
 TEST(Cli, RefusesUnrealisableParticleCount) { expect_refused("rest --preset T3.3 --n 500 --out " + temp("x").string(), "invalid n = 500"); }
 TEST(Cli, RefusesUnknownPreset) { expect_refused("rest --preset T9.9 --out " + temp("x").string(), "T3.3"); }
 TEST(Cli, RefusesUnknownMinimizer) { expect_refused("rest --preset T3.3 --minimizer simplex --out " + temp("x").string(), "--minimizer"); }
+TEST(Cli, ValidateRefusesUnknownCasesAndBadTimeout) {
+  expect_refused("validate --cases rest-4d --out " + temp("v").string(), "invalid --cases = rest-4d");
+  expect_refused("validate --timeout 0 --out " + temp("v").string(), "invalid --timeout = 0");
+}
 TEST(Cli, RefusesLengthWithoutUnit) { expect_refused("mesh --n 482 --radius 3.3 --out " + temp("m.off").string(), "--radius"); }
 TEST(Cli, RefusesWrongUnitKind) { expect_refused("mesh --n 482 --radius 3.3N/m --out " + temp("m.off").string(), "--radius"); }
 
