@@ -90,6 +90,8 @@ if(ERYTHRO_BUILD_TESTS)
   add_test(NAME ShippedFiles.EveryStudyAndCalibrationFileIsValid
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/study/shipped_files_test.sh $<TARGET_FILE:erythro> ${CMAKE_SOURCE_DIR})
   set_tests_properties(ShippedFiles.EveryStudyAndCalibrationFileIsValid PROPERTIES TIMEOUT 300)
+  add_test(NAME Architecture.IncludesGoDownTheLayers
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/architecture/layers_test.sh ${CMAKE_SOURCE_DIR})
   # The reports in a real browser (headless Chromium); skipped (77) without Chromium or
   # web/node_modules unless ERYTHRO_REQUIRE_BROWSER=1 (CI).
   add_test(NAME Report.RendersInHeadlessChromiumAndBrokenReportsFail

@@ -12,6 +12,7 @@
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include "erythro/analysis/particle_measure.hpp"
 #include "erythro/core/error.hpp"
 #include "membrane_check.hpp"
 
@@ -89,10 +90,15 @@ struct DiscreteCurvature {
   }
 };
 
+std::vector<double> measure_of(const Membrane& m) {
+  Eigen::VectorXd a;
+  particle_measure(m, m.positions, a);
+  return {a.data(), a.data() + a.size()};
+}
+
 DiscreteCurvature discrete_curvature_3d(const Membrane& m) {
   const SurfaceTopology& topo = *m.surface;
-  const auto n = static_cast<std::size_t>(m.num_particles());
-  DiscreteCurvature d{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0)};
+  DiscreteCurvature d{std::vector<double>(static_cast<std::size_t>(m.num_particles()), 0.0), {}};
   for (const Hinge& h : topo.hinges()) {
     const Vector3d x0 = p3(m, h.v0), x1 = p3(m, h.v1), xa = p3(m, h.a), xb = p3(m, h.b);
     const Vector3d e = x1 - x0;
@@ -103,23 +109,20 @@ DiscreteCurvature discrete_curvature_3d(const Membrane& m) {
     d.integrated[static_cast<std::size_t>(h.v0)] += 0.25 * le * beta;
     d.integrated[static_cast<std::size_t>(h.v1)] += 0.25 * le * beta;
   }
-  for (const auto& t : topo.triangles()) {
-    const double area = 0.5 * (p3(m, t[1]) - p3(m, t[0])).cross(p3(m, t[2]) - p3(m, t[0])).norm();
-    for (int v : t) d.measure[static_cast<std::size_t>(v)] += area / 3.0;
-  }
+  d.measure = measure_of(m);
   return d;
 }
 
 DiscreteCurvature discrete_curvature_2d(const Membrane& m) {
   const int n = m.num_particles();
-  DiscreteCurvature d{std::vector<double>(static_cast<std::size_t>(n)), std::vector<double>(static_cast<std::size_t>(n))};
+  DiscreteCurvature d{std::vector<double>(static_cast<std::size_t>(n)), {}};
   for (int i = 0; i < n; ++i) {
     const Vector2d prev = p2(m, (i + n - 1) % n), here = p2(m, i), next = p2(m, (i + 1) % n);
     const Vector2d d0 = here - prev, d1 = next - here;
     const double cross = d0.x() * d1.y() - d0.y() * d1.x();
     d.integrated[static_cast<std::size_t>(i)] = std::atan2(cross, d0.dot(d1));
-    d.measure[static_cast<std::size_t>(i)] = 0.5 * (d0.norm() + d1.norm());
   }
+  d.measure = measure_of(m);
   return d;
 }
 

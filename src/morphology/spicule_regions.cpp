@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 
 #include <fmt/format.h>
 
 #include "erythro/core/error.hpp"
+#include "erythro/mesh/hop_distance.hpp"
 
 namespace erythro {
 namespace {
@@ -28,27 +28,6 @@ double mean_reference_length(const Membrane& m) {
     }
   }
   return sum / count;
-}
-
-// Hop distances from `source` over the mesh's vertex graph.
-std::vector<int> hop_distances(const SurfaceTopology& topo, int source) {
-  std::vector<int> d(static_cast<std::size_t>(topo.num_vertices()), -1);
-  std::deque<int> queue{source};
-  d[static_cast<std::size_t>(source)] = 0;
-  const auto& off = topo.neighbor_offset();
-  const auto& idx = topo.neighbor_index();
-  while (!queue.empty()) {
-    const int v = queue.front();
-    queue.pop_front();
-    for (int k = off[static_cast<std::size_t>(v)]; k < off[static_cast<std::size_t>(v) + 1]; ++k) {
-      const int w = idx[static_cast<std::size_t>(k)];
-      if (d[static_cast<std::size_t>(w)] < 0) {
-        d[static_cast<std::size_t>(w)] = d[static_cast<std::size_t>(v)] + 1;
-        queue.push_back(w);
-      }
-    }
-  }
-  return d;
 }
 
 }  // namespace

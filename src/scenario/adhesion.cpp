@@ -12,7 +12,7 @@
 #include "erythro/contact/contact_stiffness.hpp"
 #include "erythro/contact/substrate_contact.hpp"
 #include "erythro/core/error.hpp"
-#include "erythro/energy/build_energy_model.hpp"
+#include "erythro/scenario/loading_engine.hpp"
 
 namespace erythro {
 namespace {
@@ -154,22 +154,19 @@ AdheredState adhere(const Membrane& rest, const ModelParameters& params, const A
   centre[v] = 0;
   for (int i = 0; i < n; ++i) m.positions.segment(d * i, d) -= centre;
 
-  // Interactions among held particles are constant: minimise without them (round-off, speed),
-  // report energies of the full model.
-  EnergyModel model = build_energy_model(m, params, without_frozen_interactions(m, adhered));
+  // The held particles' interactions are left out of the minimised model and their constant
+  // energy added back to the reported energies (LoadingEngine).
+  LoadingEngine engine(m, params, adhered);
   AdheredState s;
-  s.substrate_stiffness = o.substrate_stiffness > 0 ? o.substrate_stiffness : default_contact_stiffness(params, m, o.contact_factor > 0 ? o.contact_factor : kDefaultContactFactor);
-  model.add(std::make_unique<SubstrateContact>(d, n, 0.0, s.substrate_stiffness));
-  model.set_fixed(adhered);
-  for (std::size_t t = 0; t < model.num_terms(); ++t) s.term_names.emplace_back(model.term(t).name());
+  s.substrate_stiffness = engine.contact_stiffness({o.substrate_stiffness, o.contact_factor}, kDefaultContactFactor);
+  engine.add(std::make_unique<SubstrateContact>(d, n, 0.0, s.substrate_stiffness));
+  s.term_names = engine.term_names();
+  engine.set_minimizer(o.minimizer, o.minimizer_options);
 
   Eigen::VectorXd x = m.positions;
-  s.summary = minimize_loading(o.minimizer, model, x, with_bending_force_scale(model, o.minimizer_options), true);
-  {
-    EnergyModel full = build_energy_model(m, params);
-    full.add(std::make_unique<SubstrateContact>(d, n, 0.0, s.substrate_stiffness));
-    s.summary.energy = full.evaluate({x.data(), static_cast<std::size_t>(x.size())}, {}, s.summary.term_energy);
-  }
+  s.summary = engine.minimize(x, true);
+  s.summary.energy = engine.cell_energy(s.summary);
+  s.summary.term_energy = engine.cell_term_energy(s.summary);
   m.positions = x;
   s.membrane = m;
   s.adhered = adhered;

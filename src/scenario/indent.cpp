@@ -7,13 +7,14 @@
 #include <fmt/format.h>
 
 #include "erythro/analysis/cross_section.hpp"
+#include "erythro/analysis/particle_measure.hpp"
 #include "erythro/contact/contact_stiffness.hpp"
 #include "erythro/contact/enclosure.hpp"
 #include "erythro/contact/probe_contact.hpp"
 #include "erythro/contact/substrate_contact.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/core/units.hpp"
-#include "erythro/energy/build_energy_model.hpp"
+#include "erythro/scenario/loading_engine.hpp"
 
 namespace erythro {
 namespace {
@@ -97,6 +98,73 @@ std::vector<IndentFit> fit_curve(const IndentResult& r, const AdheredState& cell
   return fits;
 }
 
+// Slip-out and tip-through: the first depth at which either shows; the fits use the depths before.
+void detect_slip_and_tip_through(const Membrane& mem, const IndentOptions& o, IndentResult& r) {
+  const double edge = mean_edge_length(mem);
+  r.fit_points_end = static_cast<int>(r.steps.size());
+  double fmax = 0, fmax_depth = 0;
+  for (std::size_t k = 0; k < r.steps.size(); ++k) {
+    const IndentStep& s = r.steps[k];
+    if (s.tip_inside_um > kTipThroughFraction * edge && !r.tip_through_membrane) {
+      r.tip_through_membrane = true;
+      r.tip_through_depth_um = s.depth_um;
+      r.fit_points_end = std::min(r.fit_points_end, static_cast<int>(k));
+    }
+    if (!r.slip_detected && fmax > 0 && s.resultant_pN < (1 - kSlipForceDrop) * fmax) {
+      r.slip_detected = true;
+      r.slip_depth_um = s.depth_um;
+      r.slip_reason = fmt::format("the resultant force fell from {:.4g} nN at {:.4g} nm to {:.4g} nN at {:.4g} nm",
+                                  units::to_nanonewton(fmax), fmax_depth * 1e3, units::to_nanonewton(s.resultant_pN),
+                                  s.depth_um * 1e3);
+    } else if (!r.slip_detected && std::abs(o.position_um) < 1e-9 && s.vertical_pN > 0 &&
+               s.contact_particles >= kSlipMinContact &&
+               std::hypot(s.force_x_pN, s.force_y_pN) > kSlipLateralRatio * s.vertical_pN) {
+      r.slip_detected = true;
+      r.slip_depth_um = s.depth_um;
+      r.slip_reason = fmt::format("at a central indentation the horizontal force reached {:.0f}% of the vertical at {:.4g} nm "
+                                  "(the contact became asymmetric)",
+                                  100 * std::hypot(s.force_x_pN, s.force_y_pN) / s.vertical_pN, s.depth_um * 1e3);
+    }
+    if (r.slip_detected && r.fit_points_end > static_cast<int>(k)) r.fit_points_end = static_cast<int>(k);
+    if (s.resultant_pN > fmax) {
+      fmax = s.resultant_pN;
+      fmax_depth = s.depth_um;
+    }
+  }
+}
+
+// The particle the probe's lower surface first touches as it comes down on the axis at
+// o.position_um, and the tip's height then (tip0, um above the substrate).
+int first_contact(const Membrane& mem, const IndentOptions& o, double& tip0) {
+  const int d = mem.dim, v = d - 1;
+  const Probe probe(d, o.probe);
+  tip0 = -std::numeric_limits<double>::infinity();
+  int first = -1;
+  for (int i = 0; i < mem.num_particles(); ++i) {
+    const double dx = mem.positions[d * i] - o.position_um;
+    const double dy = d == 3 ? mem.positions[d * i + 1] : 0.0;
+    const double h = mem.positions[d * i + v] - probe.lower_surface_height(dx, dy);
+    if (h > tip0) {
+      tip0 = h;
+      first = i;
+    }
+  }
+  if (first < 0) throw InputError("position", fmt::format("{} um", o.position_um), "a probe position above the cell");
+  return first;
+}
+
+// The cell's surface under the probe: height and local radius in the x-z section, and the
+// effective radius of the contact (Eq. 2.5).
+void surface_under_probe(const AdheredState& cell, const IndentOptions& o, int first, IndentResult& r) {
+  const auto& sec = cell.section;
+  const auto chords = vertical_chords(sec, {o.position_um});
+  const Membrane& mem = cell.membrane;
+  r.contact_height_um = chords.front().hit ? chords.front().top : mem.positions[mem.dim * first + mem.dim - 1];
+  r.surface_radius_um = section_radius(sec, o.position_um, r.contact_height_um);
+  r.effective_radius_um = o.probe.shape == ProbeShape::Pyramid ? std::numeric_limits<double>::infinity()
+                                                                : effective_radius(o.probe.radius_um, r.surface_radius_um);
+}
+
 }  // namespace
 
 std::vector<double> default_indent_depths() {
@@ -131,134 +199,66 @@ IndentResult run_indent(const AdheredState& cell, const ModelParameters& params,
   const std::vector<double> depths = o.depths_um.empty() ? default_indent_depths() : o.depths_um;
 
   // Probe footprint: where it first touches the cell.
-  Probe probe(d, o.probe);
-  double tip0 = -std::numeric_limits<double>::infinity();
-  int first = -1;
-  for (int i = 0; i < n; ++i) {
-    const double dx = mem.positions[d * i] - o.position_um;
-    const double dy = d == 3 ? mem.positions[d * i + 1] : 0.0;
-    const double h = mem.positions[d * i + v] - probe.lower_surface_height(dx, dy);
-    if (h > tip0) {
-      tip0 = h;
-      first = i;
-    }
-  }
-  if (first < 0) throw InputError("position", fmt::format("{} um", o.position_um), "a probe position above the cell");
+  double tip0 = 0;
+  const int first = first_contact(mem, o, tip0);
   if (tip0 - depths.back() < 0)
     throw InputError("depth", fmt::format("{} nm", depths.back() * 1e3),
                      fmt::format("a depth that keeps the probe tip above the substrate (first contact at {:.3f} um "
                                  "above it)", tip0));
 
-  // Interactions among adhered (fixed) particles are constant: the minimised model leaves them
-  // out (round-off, speed) and the reported energies add their constant back per term.
-  EnergyModel model = build_energy_model(mem, params, without_frozen_interactions(mem, cell.adhered));
-  std::vector<double> frozen_offset(model.num_terms() + 2, 0.0);
-  {
-    const EnergyModel full = build_energy_model(mem, params);
-    std::vector<double> e_full(full.num_terms()), e_model(model.num_terms());
-    const std::span<const double> x0{mem.positions.data(), static_cast<std::size_t>(mem.positions.size())};
-    full.evaluate(x0, {}, e_full);
-    model.evaluate(x0, {}, e_model);
-    for (std::size_t t = 0; t < e_full.size(); ++t) frozen_offset[t] = e_full[t] - e_model[t];
-  }
+  // The adhered particles stay fixed; the interactions among them are left out of the minimised
+  // model and their constant energy is added back per term (LoadingEngine).
+  LoadingEngine engine(mem, params, cell.adhered);
   IndentResult r;
-  r.contact_stiffness = o.contact_stiffness > 0 ? o.contact_stiffness : default_contact_stiffness(params, mem, o.contact_factor > 0 ? o.contact_factor : kDefaultContactFactor);
-  model.add(std::make_unique<SubstrateContact>(d, n, 0.0, cell.substrate_stiffness));
-  auto contact_owned = std::make_unique<ProbeContact>(d, n, o.probe, r.contact_stiffness);
-  ProbeContact* contact = contact_owned.get();
-  model.add(std::move(contact_owned));
-  model.set_fixed(cell.adhered);
-  for (std::size_t t = 0; t < model.num_terms(); ++t) {
-    r.term_names.emplace_back(model.term(t).name());
-    r.term_symbols.emplace_back(model.term(t).symbol());
-  }
+  r.contact_stiffness = engine.contact_stiffness({o.contact_stiffness, o.contact_factor}, kDefaultContactFactor);
+  engine.add(std::make_unique<SubstrateContact>(d, n, 0.0, cell.substrate_stiffness));
+  ProbeContact& contact = engine.add(std::make_unique<ProbeContact>(d, n, o.probe, r.contact_stiffness));
+  r.term_names = engine.term_names();
+  r.term_symbols = engine.term_symbols();
   // Force test of the loading steps: relative to the bending term's characteristic force (k_b / l)
   // unless the caller set a scale. The largest characteristic force is the stiff 2D spring's
   // (k_l l ~ 5.6e6 pN for T4.1-2D); 1e-6 of it (5.6 pN) left the 2D contact force ~2% off.
-  MinimizerOptions mo = with_bending_force_scale(model, o.minimizer_options);
-  if (!mo.newton_cache) mo.newton_cache = make_newton_cache();  // one preconditioner for the sweep
+  engine.set_minimizer(o.minimizer, o.minimizer_options);
   r.first_contact_tip_height_um = tip0;
   r.first_contact_particle = first;
 
-  // The cell's surface under the probe: height and local radius in the x-z section.
-  {
-    const auto& sec = cell.section;
-    const auto chords = vertical_chords(sec, {o.position_um});
-    r.contact_height_um = chords.front().hit ? chords.front().top : mem.positions[d * first + v];
-    r.surface_radius_um = section_radius(sec, o.position_um, r.contact_height_um);
-    r.effective_radius_um = o.probe.shape == ProbeShape::Pyramid
-                                ? std::numeric_limits<double>::infinity()
-                                : effective_radius(o.probe.radius_um, r.surface_radius_um);
-  }
+  surface_under_probe(cell, o, first, r);
 
-  // Per-particle areas (3D) or half-link lengths (2D) for the contact measure.
-  auto particle_measure = [&](const Vec& x, Vec& out) {
-    out.setZero(n);
-    if (d == 3) {
-      for (const auto& t : mem.surface->triangles()) {
-        const Eigen::Vector3d a = x.segment<3>(3 * t[0]), b = x.segment<3>(3 * t[1]), c = x.segment<3>(3 * t[2]);
-        const double area = 0.5 * (b - a).cross(c - a).norm() / 3.0;
-        for (int k = 0; k < 3; ++k) out[t[k]] += area;
-      }
-    } else {
-      for (int i = 0; i < n; ++i) {
-        const int j = (i + 1) % n;
-        const double len = 0.5 * (x.segment<2>(2 * j) - x.segment<2>(2 * i)).norm();
-        out[i] += len;
-        out[j] += len;
-      }
+  // The load: the probe's tip at each depth below first contact. A state is admitted under it
+  // with every free particle the probe overlaps moved onto its surface.
+  Vec tip = Vec::Zero(d), pen(n), measure(n);
+  LoadingEngine::Sweep sweep;
+  sweep.values = depths;
+  sweep.secant_predictor = o.secant_predictor;
+  sweep.place = [&](std::size_t k) {
+    tip.setZero();
+    tip[0] = o.position_um;
+    tip[v] = tip0 - depths[k];
+    contact.probe().set_tip(tip);
+  };
+  sweep.admit = [&](Vec& y) {
+    double gp[3];
+    for (int i = 0; i < n; ++i) {
+      if (cell.adhered[static_cast<std::size_t>(i)] != 0) continue;
+      const double dp = contact.probe().penetration(y.data() + d * i, gp);
+      if (dp > 0)
+        for (int c = 0; c < d; ++c) y[d * i + c] -= dp * gp[c];
     }
   };
-
-  Vec x = mem.positions, x_prev = x, g(x.size()), pen(n), measure(n), trial(x.size());
-  double prev_depth = 0, prev_step = 0;
-  bool all_converged = true;
-  for (std::size_t k = 0; k < depths.size(); ++k) {
-    const double depth = depths[k];
-    Vec tip = Vec::Zero(d);
-    tip[0] = o.position_um;
-    tip[v] = tip0 - depth;
-    contact->probe().set_tip(tip);
-    // Warm start: the previous shape, or its secant extrapolation when that is lower in energy;
-    // then particles the probe now overlaps are moved onto its surface.
-    auto project = [&](Vec& y) {
-      double gp[3];
-      for (int i = 0; i < n; ++i) {
-        if (cell.adhered[static_cast<std::size_t>(i)] != 0) continue;
-        const double dp = contact->probe().penetration(y.data() + d * i, gp);
-        if (dp > 0)
-          for (int c = 0; c < d; ++c) y[d * i + c] -= dp * gp[c];
-      }
-    };
-    const double step = depth - prev_depth;
-    project(x);
-    if (o.secant_predictor && k >= 2 && prev_step > 0) {
-      trial = x + (x - x_prev) * (step / prev_step);
-      project(trial);
-      const double e_plain = model.evaluate({x.data(), static_cast<std::size_t>(x.size())}, {});
-      const double e_trial = model.evaluate({trial.data(), static_cast<std::size_t>(trial.size())}, {});
-      if (std::isfinite(e_trial) && e_trial < e_plain) x_prev = x, x = trial;
-      else x_prev = x;
-    } else {
-      x_prev = x;
-    }
+  sweep.measure = [&](std::size_t k, const Vec& x, const MinimizerSummary& summary) {
     IndentStep s;
-    s.depth_um = depth;
+    s.depth_um = depths[k];
     s.tip_height_um = tip[v];
-    s.summary = minimize_loading(o.minimizer, model, x, mo);
-    r.evaluations += s.summary.evaluations;
-    if (!s.summary.converged()) all_converged = false;
-    if (s.summary.termination == Termination::Diverged) r.diverged = true;
-    s.term_energy = s.summary.term_energy;
-    for (std::size_t t = 0; t < s.term_energy.size(); ++t) s.term_energy[t] += frozen_offset[t];
-    const Vec f = contact->force_on_membrane({x.data(), static_cast<std::size_t>(x.size())});
+    s.summary = summary;
+    s.term_energy = engine.cell_term_energy(summary);
+    const Vec f = contact.force_on_membrane({x.data(), static_cast<std::size_t>(x.size())});
     s.force_x_pN = f[0];
     s.force_y_pN = d == 3 ? f[1] : 0.0;
     s.vertical_pN = -f[v];
     s.horizontal_pN = f[0];
     s.resultant_pN = f.norm();
-    contact->penetrations({x.data(), static_cast<std::size_t>(x.size())}, {pen.data(), static_cast<std::size_t>(n)});
-    particle_measure(x, measure);
+    contact.penetrations({x.data(), static_cast<std::size_t>(x.size())}, {pen.data(), static_cast<std::size_t>(n)});
+    particle_measure(mem, x, measure);
     double sum = 0;
     for (int i = 0; i < n; ++i) {
       if (pen[i] <= 0) continue;
@@ -273,45 +273,17 @@ IndentResult run_indent(const AdheredState& cell, const ModelParameters& params,
     now.positions = x;
     s.tip_inside_um = depth_inside(now, tip.data());
     if (o.keep_shapes) s.positions = x;
-    if (o.progress) o.progress({static_cast<int>(k) + 1, static_cast<int>(depths.size()), depth, s.vertical_pN, &s.summary});
+    if (o.progress) o.progress({static_cast<int>(k) + 1, static_cast<int>(depths.size()), depths[k], s.vertical_pN, &s.summary});
     r.steps.push_back(std::move(s));
-    prev_step = step;
-    prev_depth = depth;
-    if (r.diverged) break;
-  }
+    return true;  // a slip is found over the whole curve below, not by stopping the sweep
+  };
+  Vec x = mem.positions;
+  engine.run(sweep, x);
+  r.evaluations = engine.evaluations();
+  r.diverged = engine.diverged();
+  const bool all_converged = engine.all_converged();
 
-  // Slip-out and tip-through: the first depth at which either shows.
-  const double edge = mean_edge_length(mem);
-  r.fit_points_end = static_cast<int>(r.steps.size());
-  double fmax = 0, fmax_depth = 0;
-  for (std::size_t k = 0; k < r.steps.size(); ++k) {
-    const IndentStep& s = r.steps[k];
-    if (s.tip_inside_um > kTipThroughFraction * edge && !r.tip_through_membrane) {
-      r.tip_through_membrane = true;
-      r.tip_through_depth_um = s.depth_um;
-      r.fit_points_end = std::min(r.fit_points_end, static_cast<int>(k));
-    }
-    if (!r.slip_detected && fmax > 0 && s.resultant_pN < (1 - kSlipForceDrop) * fmax) {
-      r.slip_detected = true;
-      r.slip_depth_um = s.depth_um;
-      r.slip_reason = fmt::format("the resultant force fell from {:.4g} nN at {:.4g} nm to {:.4g} nN at {:.4g} nm",
-                                  units::to_nanonewton(fmax), fmax_depth * 1e3, units::to_nanonewton(s.resultant_pN),
-                                  s.depth_um * 1e3);
-    } else if (!r.slip_detected && std::abs(o.position_um) < 1e-9 && s.vertical_pN > 0 &&
-               s.contact_particles >= kSlipMinContact &&
-               std::hypot(s.force_x_pN, s.force_y_pN) > kSlipLateralRatio * s.vertical_pN) {
-      r.slip_detected = true;
-      r.slip_depth_um = s.depth_um;
-      r.slip_reason = fmt::format("at a central indentation the horizontal force reached {:.0f}% of the vertical at {:.4g} nm "
-                                  "(the contact became asymmetric)",
-                                  100 * std::hypot(s.force_x_pN, s.force_y_pN) / s.vertical_pN, s.depth_um * 1e3);
-    }
-    if (r.slip_detected && r.fit_points_end > static_cast<int>(k)) r.fit_points_end = static_cast<int>(k);
-    if (s.resultant_pN > fmax) {
-      fmax = s.resultant_pN;
-      fmax_depth = s.depth_um;
-    }
-  }
+  detect_slip_and_tip_through(mem, o, r);
   r.fits = fit_curve(r, cell, o);
   r.converged = all_converged && !r.diverged;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -54,12 +54,4 @@ MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, 
   return s;
 }
 
-MinimizerOptions with_bending_force_scale(const EnergyModel& model, MinimizerOptions o) {
-  if (o.force_scale_pN <= 0)
-    for (std::size_t t = 0; t < model.num_terms(); ++t)
-      if (model.term(t).name() == "bending" && model.term(t).characteristic_force() > 0)
-        o.force_scale_pN = model.term(t).characteristic_force();
-  return o;
-}
-
 }  // namespace erythro

@@ -1,5 +1,6 @@
 #pragma once
-// Minimiser settings shared by the loading scenarios (adhesion, indentation).
+// Minimiser settings shared by the loading scenarios (adhesion, indentation, stretching); the
+// loading engine (loading_engine.hpp) applies them.
 #include "erythro/energy/energy_model.hpp"
 #include "erythro/minimize/minimizer.hpp"
 
@@ -25,9 +26,5 @@ MinimizerOptions loading_minimizer_defaults(int dim);
 // message).
 MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x,
                                   const MinimizerOptions& options, bool start_with_lbfgs = false);
-
-// options with force_scale_pN set to the characteristic force of the model's bending term
-// (unless already set): the scale of the loading tolerances above.
-MinimizerOptions with_bending_force_scale(const EnergyModel& model, MinimizerOptions options);
 
 }  // namespace erythro

@@ -9,6 +9,7 @@
 #include "erythro/mesh/membrane.hpp"
 #include "erythro/minimize/minimizer.hpp"
 #include "erythro/scenario/loading.hpp"
+#include "erythro/scenario/rest_with_beads.hpp"
 
 namespace erythro {
 
@@ -59,6 +60,8 @@ struct StretchOptions {
                                            // rest_scan_step_um), for the energy curve
   bool keep_shapes = true;                 // store positions per step (for VTK)
   std::function<void(const StretchProgress&)> progress;
+  // The rest-with-beads search's settings above (rest_with_beads.hpp).
+  RestSearchOptions rest_search() const;
   // Throws InputError naming the field: bead diameter, contact diameters, stretches (non-finite
   // or not strictly increasing), stiffness, scan settings, minimiser options.
   void validate() const;
@@ -81,15 +84,6 @@ struct BeadPatch {
   double contact_diameter_um = 0;            // average, as above
   double contact_diameter_min_um = 0, contact_diameter_max_um = 0;  // over the outermost ring
   std::vector<double> ring_diameters_um;     // average diameter of rings 1, 2, ... considered
-};
-
-// A point of the rest-with-beads search: the state minimised at one bead separation.
-struct RestWithBeadsPoint {
-  double separation_um = 0;   // bead centre distance
-  double axial_um = 0, transverse_um = 0;
-  double energy = 0;          // pN*um, total (membrane + bead contact)
-  double load_pN = 0;         // axial force per bead the cell needs (> 0: the cell is stretched)
-  bool converged = false;
 };
 
 struct StretchStep {
