@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "erythro/config/coefficient_table.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/energy/ring_terms.hpp"
@@ -59,16 +60,16 @@ void surface(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem) {
   m.reference_area_um2 = a_sum;
   m.reference_volume_um3 = p.reduction * SurfaceVolume::enclosed_volume({x.data(), static_cast<std::size_t>(x.size())}, topo);
 
-  m.shear_modulus = kShearPerSpring * m.k_stretch;
-  m.area_modulus_stretch = kAreaPerSpring * m.k_stretch;
-  m.area_modulus_local = m.k_area * m.weighted_triangle_area_um2;
+  m.shear_modulus = kShearPerSpring * m.per_interaction.k_stretch;
+  m.area_modulus_stretch = kAreaPerSpring * m.per_interaction.k_stretch;
+  m.area_modulus_local = m.per_interaction.k_area * m.weighted_triangle_area_um2;
   m.area_modulus = m.area_modulus_stretch + m.area_modulus_local;
   const double k_plus_mu = m.area_modulus + m.shear_modulus;
   m.young_modulus_2d = k_plus_mu > 0 ? 4.0 * m.area_modulus * m.shear_modulus / k_plus_mu : 0.0;
   m.poisson_ratio = k_plus_mu > 0 ? (m.area_modulus - m.shear_modulus) / k_plus_mu : kNaN;
-  m.bending_modulus = kBendingPerHinge * m.k_bend;
+  m.bending_modulus = kBendingPerHinge * m.per_interaction.k_bend;
   m.gaussian_modulus = kGaussianPerBending * m.bending_modulus;
-  m.volume_stiffness = m.k_volume / m.reference_volume_um3;
+  m.volume_stiffness = m.per_interaction.k_volume / m.reference_volume_um3;
   m.fvk_number = m.bending_modulus > 0 ? m.young_modulus_2d * m.radius_um * m.radius_um / m.bending_modulus
                                        : std::numeric_limits<double>::infinity();
 
@@ -128,9 +129,9 @@ void ring(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem) {
   m.weighted_link_length_um = l2_sum / l_sum;
   m.reference_area_um2 = p.reduction * RingArea::signed_area({x.data(), static_cast<std::size_t>(x.size())});
 
-  m.line_stretch_modulus = m.k_stretch * m.weighted_link_length_um;
-  m.line_bending_modulus = m.k_bend * m.mean_link_length_um / 4.0;
-  m.section_area_stiffness = m.k_area / m.reference_area_um2;
+  m.line_stretch_modulus = m.per_interaction.k_stretch * m.weighted_link_length_um;
+  m.line_bending_modulus = m.per_interaction.k_bend * m.mean_link_length_um / 4.0;
+  m.section_area_stiffness = m.per_interaction.k_area / m.reference_area_um2;
 
   add(m, "line_stretch_modulus_N", "K_l", m.line_stretch_modulus / units::N,
       fmt::format("K_l = k_l <l0^2>/<l0>, <l0^2>/<l0> = {:.6g} um (E_l = sum k_l/2 (eps l0)^2 = K_l/2 eps^2 L; a rod's EA)",
@@ -160,10 +161,7 @@ PhysicalModuli physical_moduli(const ModelParameters& params, const Membrane& me
   ModelParameters counted = params;  // the k/N switch counts this membrane's particles, as build_energy_model
   counted.n = m.n;
   m.local_factor = counted.local_factor();
-  m.k_stretch = m.local_factor * params.k_stretch;
-  m.k_bend = m.local_factor * params.k_bend;
-  m.k_area = params.dim == 3 ? m.local_factor * params.k_area : params.k_area;
-  m.k_volume = params.dim == 3 ? params.k_volume : 0.0;
+  m.per_interaction = per_interaction_coefficients(counted);
   m.radius_um = membrane.reference_radius > 0 ? membrane.reference_radius : params.radius_um;
   if (params.dim == 3) surface(m, params, membrane);
   else ring(m, params, membrane);

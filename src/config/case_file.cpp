@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "erythro/config/coefficient_table.hpp"
 #include "erythro/config/presets.hpp"
 #include "erythro/core/error.hpp"
 #include "model_keys.hpp"
@@ -282,10 +283,7 @@ bool MorphologySettings::empty() const {
 std::vector<std::string_view> morphology_key_names() { return {std::begin(kMorphologyKeys), std::end(kMorphologyKeys)}; }
 std::string morphology_keys() { return join(kMorphologyKeys); }
 
-std::vector<std::string_view> stiffness_keys(int dim) {
-  if (dim == 2) return {"k_l", "k_b", "k_a"};
-  return {"k_L", "k_B", "k_A", "k_V"};
-}
+std::vector<std::string_view> stiffness_keys(int dim) { return coefficient_keys(dim); }
 
 void parse_morphology_setting(std::string_view assignment, MorphologySettings& out) {
   const auto [key, value] = split_assignment(assignment, "--morphology",
@@ -325,13 +323,9 @@ void scale_coefficient(ModelParameters& params, std::string_view assignment) {
   const double factor = std::strtod(value.c_str(), &end);
   if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(factor) || !(factor > 0))
     throw InputError("--scale " + key, value, "a finite factor > 0");
-  double* slot = nullptr;
-  if (key == (params.dim == 2 ? "k_l" : "k_L")) slot = &params.k_stretch;
-  else if (key == (params.dim == 2 ? "k_b" : "k_B")) slot = &params.k_bend;
-  else if (key == (params.dim == 2 ? "k_a" : "k_A")) slot = &params.k_area;
-  else if (params.dim == 3 && key == "k_V") slot = &params.k_volume;
-  if (slot == nullptr) throw InputError("--scale " + key, value, fmt::format("a {}D stiffness key: {}", params.dim, keys));
-  *slot *= factor;
+  const CoefficientRow* row = find_coefficient(key, params.dim);
+  if (row == nullptr) throw InputError("--scale " + key, value, fmt::format("a {}D stiffness key: {}", params.dim, keys));
+  params.*row->member *= factor;
   params.validate();
 }
 
@@ -339,10 +333,13 @@ ModelParameters apply_overrides(ModelParameters base, const ModelOverrides& over
   if (overrides.n) base.n = *overrides.n;
   if (overrides.radius_um) base.radius_um = *overrides.radius_um;
   if (overrides.reduction) base.reduction = *overrides.reduction;
-  if (overrides.k_stretch) base.k_stretch = *overrides.k_stretch;
-  if (overrides.k_bend) base.k_bend = *overrides.k_bend;
-  if (overrides.k_area) base.k_area = *overrides.k_area;
-  if (overrides.k_volume) base.k_volume = *overrides.k_volume;
+  for (const auto& [key, value] : overrides.coefficients) {
+    const CoefficientRow* row = find_coefficient(key, base.dim);
+    if (row == nullptr)
+      throw InputError(key, fmt::format("{:g}", value),
+                       fmt::format("a {}D coefficient key: {}", base.dim, config_detail::join(coefficient_keys(base.dim))));
+    base.*row->member = value;
+  }
   if (overrides.alpha0_deg) base.alpha0_deg = *overrides.alpha0_deg;
   if (overrides.scaling) base.scaling = *overrides.scaling;
   base.validate();

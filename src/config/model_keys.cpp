@@ -2,44 +2,44 @@
 
 #include <limits>
 
+#include "erythro/config/coefficient_table.hpp"
 #include "erythro/config/quantity.hpp"
 #include "erythro/core/error.hpp"
 
 namespace erythro::config_detail {
 namespace {
 
-enum class Slot { N, Radius, Alpha0, Scaling, Reduction, Stretch, Bend, Area, Volume };
+// The model keys that are not coefficients; Slot::Coefficients marks where the coefficient
+// table's rows of the dimension (config/coefficient_table.hpp) come in the documentation order.
+enum class Slot { N, Radius, Reduction, Coefficients, Alpha0, Scaling };
 
 struct ModelKey {
   std::string_view name;
   int dim;  // 0: both dimensions
   Slot slot;
-  QuantityKind kind;  // for dimensional values
 };
 
-// k_a (2D) is a global area penalty, an energy; k_A (3D) is a local area stiffness, J/m^4.
 constexpr ModelKey kModelKeys[] = {
-    {"n", 0, Slot::N, QuantityKind::Dimensionless},
-    {"radius", 0, Slot::Radius, QuantityKind::Length},
-    {"R_A", 2, Slot::Reduction, QuantityKind::Dimensionless},
-    {"R_V", 3, Slot::Reduction, QuantityKind::Dimensionless},
-    {"k_l", 2, Slot::Stretch, QuantityKind::StretchStiffness},
-    {"k_L", 3, Slot::Stretch, QuantityKind::StretchStiffness},
-    {"k_b", 2, Slot::Bend, QuantityKind::BendingStiffness},
-    {"k_B", 3, Slot::Bend, QuantityKind::BendingStiffness},
-    {"k_a", 2, Slot::Area, QuantityKind::Energy},
-    {"k_A", 3, Slot::Area, QuantityKind::AreaStiffness},
-    {"k_V", 3, Slot::Volume, QuantityKind::Energy},
-    {"alpha0", 0, Slot::Alpha0, QuantityKind::Angle},
-    {"scaling", 0, Slot::Scaling, QuantityKind::Dimensionless},
+    {"n", 0, Slot::N},
+    {"radius", 0, Slot::Radius},
+    {"R_A", 2, Slot::Reduction},
+    {"R_V", 3, Slot::Reduction},
+    {"", 0, Slot::Coefficients},
+    {"alpha0", 0, Slot::Alpha0},
+    {"scaling", 0, Slot::Scaling},
 };
 
 }  // namespace
 
 std::vector<std::string_view> model_keys(int dim) {
   std::vector<std::string_view> out;
-  for (const ModelKey& k : kModelKeys)
-    if (k.dim == 0 || k.dim == dim) out.push_back(k.name);
+  for (const ModelKey& k : kModelKeys) {
+    if (k.slot == Slot::Coefficients) {
+      for (std::string_view c : coefficient_keys(dim)) out.push_back(c);
+    } else if (k.dim == 0 || k.dim == dim) {
+      out.push_back(k.name);
+    }
+  }
   return out;
 }
 
@@ -53,9 +53,14 @@ std::string join(const std::vector<std::string_view>& names) {
 }
 
 ModelKeyStatus read_model_key(const TomlNode& node, int dim, const std::string& field, ModelOverrides& out) {
+  if (const CoefficientRow* row = find_coefficient(node.key)) {
+    if (row->dim != dim) return ModelKeyStatus::OtherDimension;
+    out.coefficients[std::string(row->key)] = read_quantity(node, row->kind, field);
+    return ModelKeyStatus::Stored;
+  }
   const ModelKey* key = nullptr;
   for (const ModelKey& k : kModelKeys)
-    if (k.name == node.key) key = &k;
+    if (k.slot != Slot::Coefficients && k.name == node.key) key = &k;
   if (key == nullptr) return ModelKeyStatus::Unknown;
   if (key->dim != 0 && key->dim != dim) return ModelKeyStatus::OtherDimension;
 
@@ -67,14 +72,11 @@ ModelKeyStatus read_model_key(const TomlNode& node, int dim, const std::string& 
       out.n = static_cast<int>(n);
       break;
     }
-    case Slot::Radius: out.radius_um = read_quantity(node, key->kind, field); break;
-    case Slot::Alpha0: out.alpha0_deg = read_quantity(node, key->kind, field); break;
-    case Slot::Scaling: out.scaling = parse_coefficient_scaling(read_string(node, field), field); break;
+    case Slot::Radius: out.radius_um = read_quantity(node, QuantityKind::Length, field); break;
     case Slot::Reduction: out.reduction = read_number(node, field); break;
-    case Slot::Stretch: out.k_stretch = read_quantity(node, key->kind, field); break;
-    case Slot::Bend: out.k_bend = read_quantity(node, key->kind, field); break;
-    case Slot::Area: out.k_area = read_quantity(node, key->kind, field); break;
-    case Slot::Volume: out.k_volume = read_quantity(node, key->kind, field); break;
+    case Slot::Coefficients: break;  // not reached: matched by the coefficient table above
+    case Slot::Alpha0: out.alpha0_deg = read_quantity(node, QuantityKind::Angle, field); break;
+    case Slot::Scaling: out.scaling = parse_coefficient_scaling(read_string(node, field), field); break;
   }
   return ModelKeyStatus::Stored;
 }

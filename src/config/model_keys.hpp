@@ -1,6 +1,7 @@
 #pragma once
 // Private to src/config. The model keys that presets and case files share ([model] table and
-// preset tables), by dimension, and how each is read into ModelOverrides.
+// preset tables), by dimension, and how each is read into ModelOverrides. The coefficients among
+// them come from the coefficient table (erythro/config/coefficient_table.hpp).
 #include <string>
 #include <string_view>
 #include <vector>

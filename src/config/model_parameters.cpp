@@ -5,25 +5,12 @@
 
 #include <fmt/format.h>
 
+#include "erythro/config/coefficient_table.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/mesh/generators.hpp"
 
 namespace erythro {
 namespace {
-
-// A coefficient as the user would write it: "<value in SI> <SI unit> (<internal value> <internal
-// unit>)", e.g. "-0.001 N/m (-1000 pN/um)". si_per_internal converts internal units to the SI unit.
-std::string describe_coefficient(double internal, double si_per_internal, std::string_view si_unit,
-                                 std::string_view internal_unit) {
-  return fmt::format("{:g} {} ({:g} {})", internal * si_per_internal, si_unit, internal, internal_unit);
-}
-
-void check_coefficient(double internal, const char* symbol, double si_per_internal, std::string_view si_unit,
-                       std::string_view internal_unit) {
-  if (std::isfinite(internal) && internal >= 0.0) return;
-  throw InputError(symbol, describe_coefficient(internal, si_per_internal, si_unit, internal_unit),
-                   fmt::format("a finite coefficient >= 0 (in {} or {})", si_unit, internal_unit));
-}
 
 // The nearest geodesic sphere counts below and above n (0 when there is none below).
 void nearest_sphere_counts(int n, int& below, int& above) {
@@ -84,17 +71,7 @@ void ModelParameters::validate(bool check_count) const {
                      fmt::format("a ratio in (0, 1] (target {} over the initial {}'s)", two_d ? "area" : "volume",
                                  two_d ? "circle" : "sphere"));
 
-  // Internal -> SI: pN/um -> N/m is 1e-6; pN*um -> J is 1e-18; pN/um^3 -> J/m^4 is 1e6.
-  if (two_d) {
-    check_coefficient(k_stretch, "k_l", 1e-6, "N/m", "pN/um");
-    check_coefficient(k_bend, "k_b", 1e-18, "J/rad", "pN*um/rad");
-    check_coefficient(k_area, "k_a", 1e-18, "J", "pN*um");
-  } else {
-    check_coefficient(k_stretch, "k_L", 1e-6, "N/m", "pN/um");
-    check_coefficient(k_bend, "k_B", 1e-18, "J/rad", "pN*um/rad");
-    check_coefficient(k_area, "k_A", 1e6, "J/m^4", "pN/um^3");
-    check_coefficient(k_volume, "k_V", 1e-18, "J", "pN*um");
-  }
+  for (const CoefficientRow* row : coefficient_rows(dim)) check_coefficient(*row, *this);
 
   if (!(alpha0_deg > 0.0 && alpha0_deg < 360.0))
     throw InputError("alpha0", fmt::format("{:g} deg", alpha0_deg), "an angle in (0, 360) degrees; 180 = flat");

@@ -5,6 +5,7 @@
 #include <numeric>
 #include <string>
 
+#include "erythro/config/coefficient_table.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/energy/area_difference_terms.hpp"
 #include "erythro/energy/ring_terms.hpp"
@@ -77,7 +78,8 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
   // parameters of the first, coarser stage).
   ModelParameters counted = params;
   counted.n = n;
-  const double f = counted.local_factor();
+  // The local coefficients times local_factor(), the global ones as given (the coefficient table).
+  const ModelParameters coeff = per_interaction_coefficients(counted);
   EnergyModel model(membrane.dim, n);
   const auto& ref = membrane.reference;
   if (membrane.dim == 2) {
@@ -87,11 +89,11 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
       l0[i] = (ref.segment<2>(2 * j) - ref.segment<2>(2 * i)).norm();
     }
     const double lm = mean(l0);
-    model.add(std::make_unique<RingStretch>(per_interaction(n, f * params.k_stretch, fields.stretch_factor, "stretch_factor"), l0));
-    model.add(std::make_unique<RingBending>(per_interaction(n, f * params.k_bend, fields.bend_factor, "bend_factor"),
+    model.add(std::make_unique<RingStretch>(per_interaction(n, coeff.k_stretch, fields.stretch_factor, "stretch_factor"), l0));
+    model.add(std::make_unique<RingBending>(per_interaction(n, coeff.k_bend, fields.bend_factor, "bend_factor"),
                                             angles(membrane, static_cast<std::size_t>(n), params, fields.alpha0_rad), lm));
     const double a_ref = params.reduction * RingArea::signed_area({ref.data(), static_cast<std::size_t>(ref.size())});
-    model.add(std::make_unique<RingArea>(params.k_area, a_ref, lm));
+    model.add(std::make_unique<RingArea>(coeff.k_area, a_ref, lm));
     if (const LeafletSpec& lf = params.morphology.leaflet; lf.active()) {
       // App. C: sections of L_i (whole reference links) spread evenly along the ring.
       const int links = std::max(1, static_cast<int>(std::lround(lf.section_length_um / lm)));
@@ -124,12 +126,12 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
     a0[t] = 0.5 * (ref.segment<3>(3 * i1) - p0).cross(ref.segment<3>(3 * i2) - p0).norm();
   }
   const double lm = mean(l0);
-  model.add(std::make_unique<SurfaceStretch>(topo, per_interaction(ne, f * params.k_stretch, fields.stretch_factor, "stretch_factor"), l0));
-  model.add(std::make_unique<SurfaceLocalArea>(topo, per_interaction(nt, f * params.k_area, fields.area_factor, "area_factor"), a0));
-  model.add(std::make_unique<SurfaceBending>(topo, per_interaction(ne, f * params.k_bend, fields.bend_factor, "bend_factor"),
+  model.add(std::make_unique<SurfaceStretch>(topo, per_interaction(ne, coeff.k_stretch, fields.stretch_factor, "stretch_factor"), l0));
+  model.add(std::make_unique<SurfaceLocalArea>(topo, per_interaction(nt, coeff.k_area, fields.area_factor, "area_factor"), a0));
+  model.add(std::make_unique<SurfaceBending>(topo, per_interaction(ne, coeff.k_bend, fields.bend_factor, "bend_factor"),
                                              angles(membrane, ne, params, fields.alpha0_rad), lm));
   const double v_ref = params.reduction * SurfaceVolume::enclosed_volume({ref.data(), static_cast<std::size_t>(ref.size())}, *topo);
-  model.add(std::make_unique<SurfaceVolume>(topo, params.k_volume, v_ref, lm));
+  model.add(std::make_unique<SurfaceVolume>(topo, coeff.k_volume, v_ref, lm));
   if (const AreaDifferenceSpec& ade = params.morphology.area_difference; ade.active())
     model.add(std::make_unique<SurfaceAreaDifference>(topo, ade.stiffness, ade.reduced_target,
                                                       std::accumulate(a0.begin(), a0.end(), 0.0), lm));

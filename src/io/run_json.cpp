@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "erythro/config/coefficient_table.hpp"
 #include "erythro/core/units.hpp"
 
 namespace erythro {
@@ -9,18 +10,8 @@ namespace erythro {
 nlohmann::ordered_json model_parameters_json(const ModelParameters& p) {
   nlohmann::ordered_json c;
   c["radius_um"] = p.radius_um;
-  if (p.dim == 2) {
-    c["R_A"] = p.reduction;
-    c["k_l_N_per_m"] = p.k_stretch / (units::N / units::m);
-    c["k_b_J_per_rad"] = p.k_bend / units::J;
-    c["k_a_J"] = p.k_area / units::J;
-  } else {
-    c["R_V"] = p.reduction;
-    c["k_L_N_per_m"] = p.k_stretch / (units::N / units::m);
-    c["k_B_J_per_rad"] = p.k_bend / units::J;
-    c["k_A_J_per_m4"] = p.k_area / (units::J / std::pow(units::m, 4));
-    c["k_V_J"] = p.k_volume / units::J;
-  }
+  c[p.dim == 2 ? "R_A" : "R_V"] = p.reduction;
+  for (const CoefficientRow* row : coefficient_rows(p.dim)) c[std::string(row->json_key)] = coefficient_si(*row, p);
   c["alpha0_deg"] = p.alpha0_deg;
   c["scaling"] = to_string(p.scaling);
   c["local_factor"] = p.local_factor();

@@ -58,10 +58,10 @@ TEST(CaseFile, FullThreeDimensionalCaseParses) {
   EXPECT_EQ(c.model.n, 1922);
   EXPECT_DOUBLE_EQ(*c.model.radius_um, 3.3);
   EXPECT_DOUBLE_EQ(*c.model.reduction, 0.6);
-  EXPECT_DOUBLE_EQ(*c.model.k_stretch, 210.0);  // 2.1e-4 N/m
-  EXPECT_DOUBLE_EQ(*c.model.k_bend, 5300.0);    // 5.3e-15 J/rad
-  EXPECT_DOUBLE_EQ(*c.model.k_area, 1.4e5);     // 1.4e11 J/m^4
-  EXPECT_DOUBLE_EQ(*c.model.k_volume, 7e8);     // 7e-10 J
+  EXPECT_DOUBLE_EQ(c.model.coefficients.at("k_L"), 210.0);  // 2.1e-4 N/m
+  EXPECT_DOUBLE_EQ(c.model.coefficients.at("k_B"), 5300.0);    // 5.3e-15 J/rad
+  EXPECT_DOUBLE_EQ(c.model.coefficients.at("k_A"), 1.4e5);     // 1.4e11 J/m^4
+  EXPECT_DOUBLE_EQ(c.model.coefficients.at("k_V"), 7e8);     // 7e-10 J
   EXPECT_DOUBLE_EQ(*c.model.alpha0_deg, 180.0);
   EXPECT_EQ(c.model.scaling, CoefficientScaling::None);
   EXPECT_EQ(c.run.refine, 1);
@@ -76,8 +76,8 @@ TEST(CaseFile, FullThreeDimensionalCaseParses) {
 TEST(CaseFile, MinimalCaseLeavesEverythingUnset) {
   const CaseFile c = parse_case_toml("[case]\nscenario = \"rest\"\npreset = \"T3.2\"\n", "min.toml");
   EXPECT_EQ(c.preset, "T3.2");
-  EXPECT_FALSE(c.model.n || c.model.radius_um || c.model.reduction || c.model.k_stretch || c.model.k_bend ||
-               c.model.k_area || c.model.k_volume || c.model.alpha0_deg || c.model.scaling);
+  EXPECT_FALSE(c.model.n || c.model.radius_um || c.model.reduction || !c.model.coefficients.empty() ||
+               c.model.alpha0_deg || c.model.scaling);
   EXPECT_FALSE(c.run.refine || c.run.minimizer || c.run.force_tolerance || c.run.max_iterations || c.run.seed ||
                c.run.perturbation_um || c.run.snapshot_every);
 }
@@ -89,16 +89,16 @@ TEST(CaseFile, TwoDimensionalKeysForTwoDimensionalPreset) {
       "c.toml");
   EXPECT_EQ(c.model.n, 100);
   EXPECT_DOUBLE_EQ(*c.model.reduction, 0.5);
-  EXPECT_DOUBLE_EQ(*c.model.k_stretch, 3e7);  // 30 N/m
-  EXPECT_DOUBLE_EQ(*c.model.k_bend, 4000.0);  // 4e-15 J/rad
-  EXPECT_DOUBLE_EQ(*c.model.k_area, 2.3e8);   // 2.3e-10 J
+  EXPECT_DOUBLE_EQ(c.model.coefficients.at("k_l"), 3e7);  // 30 N/m
+  EXPECT_DOUBLE_EQ(c.model.coefficients.at("k_b"), 4000.0);  // 4e-15 J/rad
+  EXPECT_DOUBLE_EQ(c.model.coefficients.at("k_a"), 2.3e8);   // 2.3e-10 J
   EXPECT_EQ(c.run.minimizer, "lbfgs");
 }
 
 TEST(CaseFile, ApplyOverridesKeepsPresetValuesNotOverridden) {
   ModelOverrides o;
   o.n = 1922;
-  o.k_stretch = 210.0;
+  o.coefficients["k_L"] = 210.0;
   o.scaling = CoefficientScaling::DivideByN;
   const ModelParameters p = apply_overrides(find_preset("T3.3").params, o);
   EXPECT_EQ(p.dim, 3);
@@ -214,7 +214,7 @@ TEST(CaseFile, LoadCaseFileReadsFromDisk) {
   }
   const CaseFile c = load_case_file(good);
   EXPECT_EQ(c.preset, "T3.3");
-  EXPECT_DOUBLE_EQ(*c.model.k_stretch, 210.0);
+  EXPECT_DOUBLE_EQ(c.model.coefficients.at("k_L"), 210.0);
 
   const std::filesystem::path bad = dir / "bad.toml";
   {

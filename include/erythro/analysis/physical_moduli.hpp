@@ -32,11 +32,11 @@ struct PhysicalModuli {
   int n = 0;                          // particles the per-interaction coefficients were counted for
   double local_factor = 1.0;          // ModelParameters::local_factor() at n (1, n or 1/n)
 
-  // Per-interaction coefficients, internal units (core/units.hpp).
-  double k_stretch = 0.0;             // k_L (3D) / k_l (2D) per edge/link, pN/um
-  double k_bend = 0.0;                // k_B / k_b per hinge/particle, pN*um (per rad, tan^2 form)
-  double k_area = 0.0;                // 3D: k_A per triangle, pN/um^3; 2D: k_a (global), pN*um
-  double k_volume = 0.0;              // 3D: k_V (global), pN*um; 2D: 0
+  // The per-interaction coefficients (per_interaction_coefficients of the parameters counted at n,
+  // config/coefficient_table.hpp), internal units (core/units.hpp): k_L (3D) / k_l (2D) per
+  // edge/link, pN/um; k_B / k_b per hinge/particle, pN*um (per rad, tan^2 form); 3D k_A per
+  // triangle, pN/um^3; 2D k_a (global), pN*um; 3D k_V (global), pN*um. Its scaling is None.
+  ModelParameters per_interaction;
 
   // The reference network the moduli are taken about.
   double radius_um = 0.0;             // radius of the reference sphere/circle, um

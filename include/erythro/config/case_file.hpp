@@ -1,6 +1,8 @@
 #pragma once
 #include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -14,10 +16,9 @@ struct ModelOverrides {
   std::optional<int> n;
   std::optional<double> radius_um;
   std::optional<double> reduction;   // R_A / R_V
-  std::optional<double> k_stretch;   // k_l / k_L
-  std::optional<double> k_bend;      // k_b / k_B
-  std::optional<double> k_area;      // k_a / k_A
-  std::optional<double> k_volume;    // k_V
+  // Coefficients given, by coefficient-table key (e.g. "k_L"; config/coefficient_table.hpp), each
+  // in its row's internal unit. A key of a row of the other dimension is refused by apply_overrides.
+  std::map<std::string, double, std::less<>> coefficients;
   std::optional<double> alpha0_deg;
   std::optional<CoefficientScaling> scaling;
 };
@@ -80,7 +81,8 @@ CaseFile load_case_file(const std::filesystem::path& path);
 // "--set KEY" for an unknown key, a key of the other dimension, or a bad value.
 void parse_model_setting(std::string_view assignment, int dim, ModelOverrides& out);
 
-// The stiffness keys that --scale takes: 2D k_l, k_b, k_a; 3D k_L, k_B, k_A, k_V.
+// The stiffness keys that --scale takes: 2D k_l, k_b, k_a; 3D k_L, k_B, k_A, k_V (the coefficient
+// table's keys, coefficient_keys(dim)).
 std::vector<std::string_view> stiffness_keys(int dim);
 
 // Multiplies one coefficient of params by a factor: "KEY=FACTOR" with KEY one of the stiffness
@@ -88,7 +90,8 @@ std::vector<std::string_view> stiffness_keys(int dim);
 // Used by the parametric studies (thesis Fig. 4.9, 4.10: each coefficient 0.1x-10x).
 void scale_coefficient(ModelParameters& params, std::string_view assignment);
 
-// base with the overrides applied, then validate()d.
+// base with the overrides applied, then validate()d. A coefficient key that is not one of
+// base.dim's rows throws InputError naming it.
 ModelParameters apply_overrides(ModelParameters base, const ModelOverrides& overrides);
 
 }  // namespace erythro

@@ -22,6 +22,8 @@ struct ModelParameters {
   int n = 482;                 // particle count (3D: must be a geodesic sphere count)
   double radius_um = 3.3;      // r: radius of the initial circle/sphere (um)
   double reduction = 0.6;      // R_A (2D) or R_V (3D): target area/volume over the circle/sphere's, in (0, 1]
+  // The coefficients: keys, units, scaling and checks in the coefficient table
+  // (config/coefficient_table.hpp), whose rows point at these fields.
   double k_stretch = 0.0;      // k_l (2D) / k_L (3D), pN/um
   double k_bend = 0.0;         // k_b / k_B, pN*um per rad (tan^2 form, dimensionless angle factor)
   double k_area = 0.0;         // 2D: k_a, global area penalty, pN*um; 3D: k_A, local area, pN/um^3
