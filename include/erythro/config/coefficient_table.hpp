@@ -11,7 +11,6 @@
 // The non-coefficient model keys (n, radius, R_A/R_V, alpha0, scaling) are not rows: each has its
 // own type and range (config/model_keys.cpp lists them around the table's rows).
 #include <span>
-#include <string>
 #include <string_view>
 #include <vector>
 
