@@ -70,20 +70,25 @@ endif()
 get_target_property(_eigen_inc Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 target_include_directories(erythro_lib SYSTEM PUBLIC ${_eigen_inc})
 
+# The commands (everything in apps/ but main.cpp) as a library, so the tests can check them
+# against the scenario registry (tests/cli/scenario_commands_test.cpp).
 file(GLOB ERYTHRO_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
-add_executable(erythro ${ERYTHRO_CLI_SOURCES})
-target_link_libraries(erythro PRIVATE erythro_lib CLI11::CLI11 erythro_options)
+list(REMOVE_ITEM ERYTHRO_CLI_SOURCES ${CMAKE_SOURCE_DIR}/apps/main.cpp)
+add_library(erythro_cli STATIC ${ERYTHRO_CLI_SOURCES})
+target_link_libraries(erythro_cli PUBLIC erythro_lib CLI11::CLI11 PRIVATE erythro_options)
+add_executable(erythro ${CMAKE_SOURCE_DIR}/apps/main.cpp)
+target_link_libraries(erythro PRIVATE erythro_cli erythro_options)
 
 if(ERYTHRO_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   file(GLOB_RECURSE ERYTHRO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(erythro_tests ${ERYTHRO_TEST_SOURCES})
-  target_include_directories(erythro_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests)
+  target_include_directories(erythro_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/apps)
   target_compile_definitions(erythro_tests PRIVATE
     ERYTHRO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
     ERYTHRO_CLI_PATH="$<TARGET_FILE:erythro>")
-  target_link_libraries(erythro_tests PRIVATE erythro_lib GTest::gtest GTest::gtest_main erythro_options)
+  target_link_libraries(erythro_tests PRIVATE erythro_cli erythro_lib GTest::gtest GTest::gtest_main erythro_options)
   add_dependencies(erythro_tests erythro)
   include(GoogleTest)
   gtest_discover_tests(erythro_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

@@ -11,6 +11,7 @@
 #include "loading_flags.hpp"
 #include "rest_flags.hpp"
 #include "erythro/config/quantity.hpp"
+#include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/contact/contact_stiffness.hpp"
@@ -136,7 +137,7 @@ int run_indent_command(const IndentArgs& a) {
 
 Runner add_indent_command(CLI::App& app) {
   auto a = std::make_shared<IndentArgs>();
-  CLI::App* sub = app.add_subcommand("indent", "AFM indentation of an adhered cell (thesis Ch. 4, 5)");
+  CLI::App* sub = app.add_subcommand("indent", std::string(find_scenario("indent")->description));
   add_rest_flags(sub, a->rest, "rest shape: ");
   sub->add_option("--probe", a->probe, "sphere (default), cone (spherical tip) or pyramid (four-sided)");
   sub->add_option("--probe-diameter", a->probe_diameter, "sphere diameter (default 5um)");

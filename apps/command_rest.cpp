@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "rest_flags.hpp"
+#include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/scenario/rest.hpp"
 
@@ -43,7 +44,7 @@ int run_rest_command(const RestArgs& a) {
 
 Runner add_rest_command(CLI::App& app) {
   auto args = std::make_shared<RestArgs>();
-  CLI::App* sub = app.add_subcommand("rest", "Resting shape: circle/sphere -> discocyte (thesis Ch. 3)");
+  CLI::App* sub = app.add_subcommand("rest", std::string(find_scenario("rest")->description));
   add_rest_flags(sub, args->rest, "");
   sub->add_option("--out", args->out, "output directory")->capture_default_str();
   sub->add_flag("--quiet", args->quiet, "no progress line");

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "rest_flags.hpp"
 #include "erythro/config/quantity.hpp"
+#include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/scenario/shape.hpp"
 
@@ -53,8 +54,7 @@ int run_shape_command(const ShapeArgs& a) {
 
 Runner add_shape_command(CLI::App& app) {
   auto args = std::make_shared<ShapeArgs>();
-  CLI::App* sub = app.add_subcommand(
-      "shape", "Resting shapes of the stomatocyte-discocyte-echinocyte sequence, with spicules measured (thesis Ch. 7, App. C)");
+  CLI::App* sub = app.add_subcommand("shape", std::string(find_scenario("shape")->description));
   add_rest_flags(sub, args->rest, "");
   sub->add_option("--max-tip-radius", args->max_tip_radius, "spicule detection: tips have a curvature radius below this (default 3D 1um, 2D 0.75um)");
   sub->add_option("--tip-separation", args->separation, "spicule detection: a tip is the curvature maximum within this distance (default L_spic, at least 0.5um)");

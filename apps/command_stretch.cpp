@@ -8,6 +8,7 @@
 #include "loading_flags.hpp"
 #include "rest_flags.hpp"
 #include "erythro/config/quantity.hpp"
+#include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/scenario/stretch_outputs.hpp"
 
@@ -113,7 +114,7 @@ int run_stretch_command(const StretchArgs& a) {
 
 Runner add_stretch_command(CLI::App& app) {
   auto a = std::make_shared<StretchArgs>();
-  CLI::App* sub = app.add_subcommand("stretch", "optical-tweezer stretching with explicit beads (thesis Ch. 6)");
+  CLI::App* sub = app.add_subcommand("stretch", std::string(find_scenario("stretch")->description));
   add_rest_flags(sub, a->rest, "rest shape: ");
   sub->add_option("--bead-diameter", a->bead_diameter, "bead diameter (default 4.12um, Dao et al. 2003)");
   sub->add_option("--contact-diameter", a->contact_diameter,

@@ -7,12 +7,14 @@
 #include "erythro/config/case_file.hpp"
 #include "erythro/config/presets.hpp"
 #include "erythro/config/quantity.hpp"
+#include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/io/mesh_io.hpp"
 
 namespace erythro::cli {
 
 void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
+  f.command = sub->get_name();
   sub->add_option("--preset", f.preset, "parameter set (erythro presets lists them)");
   sub->add_option("--start-preset", f.start_preset,
                   "rest shape: minimise first with this preset's coefficients, then with the run's (continuation to "
@@ -42,7 +44,10 @@ void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
 
 RestOptions rest_options_from(const RestFlags& a) {
   CaseFile cf;
-  if (!a.case_file.empty()) cf = load_case_file(a.case_file);
+  if (!a.case_file.empty()) {
+    cf = load_case_file(a.case_file);
+    check_case_scenario(a.command, cf.scenario, a.case_file);
+  }
   const std::string preset_name = !a.preset.empty() ? a.preset : cf.preset;
   if (preset_name.empty()) throw InputError("--preset", "(none)", "a preset name (erythro presets lists them) or --case FILE");
   const Preset& preset = find_preset(preset_name);

@@ -22,12 +22,14 @@ struct RestFlags {
   std::vector<std::string> sets, scales;  // "KEY=VALUE" model settings, "KEY=FACTOR" multipliers
   std::string stage, rest_mesh;           // morphology stage; start the rest from this mesh file
   std::vector<std::string> morphology;    // "KEY=VALUE" [morphology] settings
+  std::string command;                    // the subcommand (add_rest_flags): what --case FILE's [case] scenario must be for
 };
 
 // Registers the flags on sub; `scope` prefixes the help of the minimiser flags (e.g. "rest shape: ").
 void add_rest_flags(CLI::App* sub, RestFlags& flags, const std::string& scope);
 
-// Preset (or the case file's), then the case file's [model] and [run], then the flags.
+// Preset (or the case file's), then the case file's [model] and [run], then the flags. A case
+// file whose [case] scenario is another command's is refused (check_case_scenario).
 RestOptions rest_options_from(const RestFlags& flags);
 
 // A progress line on stderr (at most 4 per second), or an empty function when `show` is false.

@@ -9,16 +9,13 @@
 #include <fmt/format.h>
 
 #include "erythro/core/error.hpp"
+#include "scenario_commands.hpp"
 
 namespace erythro::cli {
 
 bool scenario_has_option(std::string_view scenario, std::string_view option) {
   CLI::App app;
-  Runner (*add)(CLI::App&) = nullptr;
-  if (scenario == "rest") add = add_rest_command;
-  else if (scenario == "shape") add = add_shape_command;
-  else if (scenario == "indent") add = add_indent_command;
-  else if (scenario == "stretch") add = add_stretch_command;
+  const CommandAdder add = scenario_command_adder(scenario);
   if (!add) return false;
   add(app);
   CLI::App* sub = app.get_subcommands({}).back();

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "erythro/config/presets.hpp"
+#include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
 #include "model_keys.hpp"
 #include "toml_document.hpp"
@@ -22,8 +23,6 @@ namespace {
 using config_detail::ModelKeyStatus;
 using config_detail::TomlNode;
 
-// The scenarios a case file may name. The one list: a new scenario adds its name here.
-constexpr std::string_view kScenarios[] = {"rest", "shape"};
 constexpr std::string_view kMinimizers[] = {"fire", "lbfgs", "damped", "newton"};
 constexpr std::string_view kRunKeys[] = {"refine",  "minimizer", "force_tolerance", "max_iterations",
                                          "seed",    "perturbation", "snapshot_every"};
@@ -51,8 +50,8 @@ void read_case_table(const TomlNode& table, const std::string& source, CaseFile&
     const std::string field = fmt::format("{}: case.{}", source, member.key);
     if (member.key == "scenario") {
       out.scenario = config_detail::read_string(member, field);
-      if (!contains(kScenarios, out.scenario))
-        throw InputError(field, out.scenario, "one of: " + join(kScenarios));
+      const ScenarioInfo* s = find_scenario(out.scenario);
+      if (s == nullptr || !s->case_file) throw InputError(field, out.scenario, "one of: " + join_names(case_file_scenario_names()));
     } else if (member.key == "preset") {
       out.preset = config_detail::read_string(member, field);
     } else {
@@ -60,7 +59,7 @@ void read_case_table(const TomlNode& table, const std::string& source, CaseFile&
     }
   }
   if (table.find("scenario") == nullptr)
-    throw InputError(source + ": case.scenario", "(missing)", "a required key; one of: " + join(kScenarios));
+    throw InputError(source + ": case.scenario", "(missing)", "a required key; one of: " + join_names(case_file_scenario_names()));
   if (table.find("preset") == nullptr) {
     std::string names;
     for (const Preset& p : builtin_presets()) names += (names.empty() ? "" : ", ") + p.name;

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "erythro/config/scenario_registry.hpp"
 #include "erythro/io/atomic_file.hpp"
 
 namespace erythro {
@@ -34,11 +35,8 @@ std::string input_text(const nlohmann::json& v) {
 }  // namespace
 
 std::vector<std::string> headline_columns(const std::string& scenario) {
-  if (scenario == "indent") return {"force_200nm_nN", "height_um", "contact_diameter_um", "hertz.hertz.E_kPa"};
-  if (scenario == "stretch") return {"force_at_max_pN", "axial_at_max_um", "transverse_at_max_um", "rest_axial_um"};
-  if (scenario == "shape")
-    return {"morphology.spicules_detected", "morphology.spicule_tip_radius_um.mean", "morphology.sphericity", "diameter_um"};
-  return {"diameter_um", "thickness_max_um", "thickness_min_um", "reduced_volume"};
+  const ScenarioInfo* s = find_scenario(scenario);
+  return (s != nullptr ? *s : scenario_registry().front()).headline_columns;
 }
 
 std::string results_csv(const ResultsDatabase& db, const std::vector<std::string>& columns) {

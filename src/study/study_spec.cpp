@@ -12,6 +12,7 @@
 #include "../config/model_keys.hpp"
 #include "../io/read_text_file.hpp"
 #include "erythro/config/case_file.hpp"
+#include "erythro/config/scenario_registry.hpp"
 #include "study_toml.hpp"
 #include "erythro/core/error.hpp"
 
@@ -20,7 +21,8 @@ namespace {
 
 using config_detail::TomlNode;
 
-const std::vector<std::string> kScenarios = {"rest", "shape", "indent", "stretch"};
+// The scenarios a study may run: every scenario of the registry.
+const std::vector<std::string> kScenarios = scenario_names();
 // Options the sweep itself gives (or that would defeat it).
 const std::vector<std::string> kReserved = {"out", "quiet", "help", "version"};
 const std::vector<std::string> kFamilies = {"set", "scale", "morphology"};

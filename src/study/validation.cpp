@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "erythro/analysis/discocyte_reference.hpp"
+#include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
@@ -151,6 +152,10 @@ const std::vector<ValidationCase>& validation_cases() {
     for (const StageReference& s : kStages)
       v.push_back({std::string(s.stage) + "-3d", fmt::format("{}, 3D (thesis Ch. 7, T7.1-3D, Table 7.2)", s.stage), "shape",
                    {opt("preset", {"T7.1-3D"}), opt("stage", {s.stage})}});
+    // Each case runs a scenario of the registry (its command and its study cases).
+    for (const ValidationCase& c : v)
+      if (find_scenario(c.scenario) == nullptr)
+        throw Error(fmt::format("validation case {}: scenario {} is not one of: {}", c.name, c.scenario, join_names(scenario_names())));
     return v;
   }();
   return cases;

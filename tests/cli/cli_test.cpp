@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "erythro/config/scenario_registry.hpp"
+
 namespace {
 
 struct RunResult {
@@ -58,6 +60,22 @@ TEST(Cli, RefusesCaseFileWithUnknownKeyAndBadValues) {
   expect_refused("rest --case " + write("c3.toml", "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n[model]\nk_B = \"-1e-15 J/rad\"\n") + " --out " + temp("x").string(), "k_B");
   expect_refused("rest --case " + write("c4.toml", "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n[model]\nR_V = 1.2\n") + " --out " + temp("x").string(), "R_V");
   expect_refused("rest --case " + write("c5.toml", "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n[model]\nk_V = \"nan J\"\n") + " --out " + temp("x").string(), "k_V");
+}
+
+// erythro itself has every scenario's subcommand, and a command refuses another command's case file.
+TEST(Cli, HasEveryScenarioAndRefusesAnotherScenariosCaseFile) {
+  for (const erythro::ScenarioInfo& s : erythro::scenario_registry()) {
+    const RunResult r = run_cli(std::string(s.name) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << s.name << "\n" << r.output;
+    EXPECT_NE(r.output.find(std::string(s.description)), std::string::npos) << s.name << "\n" << r.output;
+  }
+  const auto shape_case = temp("shape-case.toml");
+  std::ofstream(shape_case) << "[case]\nscenario = \"shape\"\npreset = \"T3.2\"\n";
+  expect_refused("rest --case " + shape_case.string() + " --out " + temp("x").string(),
+                 "invalid " + shape_case.string() + ": case.scenario = shape: the scenario of this command (rest); run erythro shape --case " +
+                     shape_case.string());
+  expect_refused("indent --case " + shape_case.string() + " --out " + temp("x").string(), "case.scenario = shape: rest (erythro indent");
+  expect_refused("stretch --case " + shape_case.string() + " --out " + temp("x").string(), "case.scenario = shape: rest (erythro stretch");
 }
 
 TEST(Cli, RefusesOpenMeshForEnergy) {

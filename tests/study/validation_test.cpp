@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "erythro/config/presets.hpp"
+#include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
 
 namespace erythro {
@@ -31,7 +33,14 @@ TEST(Validation, CasesHaveUniqueNamesAndKnownScenarios) {
   std::set<std::string> names;
   for (const ValidationCase& c : validation_cases()) {
     EXPECT_TRUE(names.insert(c.name).second) << c.name;
-    EXPECT_TRUE(c.scenario == "rest" || c.scenario == "indent" || c.scenario == "stretch" || c.scenario == "shape") << c.scenario;
+    // A scenario of the registry, run in a dimension it supports (the case's preset's).
+    const ScenarioInfo* s = find_scenario(c.scenario);
+    ASSERT_NE(s, nullptr) << c.name << ": " << c.scenario;
+    std::string preset;
+    for (const auto& [key, value] : c.parameters)
+      if (key == "preset") preset = value.args.at(0);
+    ASSERT_FALSE(preset.empty()) << c.name;
+    EXPECT_TRUE(s->supports(find_preset(preset).params.dim)) << c.name << ": " << c.scenario << " with " << preset;
   }
   for (const char* needed : {"rest-2d", "rest-3d", "indent-3d", "indent-2d", "stretch-3d", "echinocyte-I-3d"}) EXPECT_TRUE(names.count(needed)) << needed;
 }

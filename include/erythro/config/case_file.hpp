@@ -56,7 +56,8 @@ void parse_morphology_setting(std::string_view assignment, MorphologySettings& o
 ModelParameters apply_morphology(ModelParameters params, const MorphologySettings& settings, bool check_count = true);
 
 // A TOML case file:
-//   [case]   scenario = "rest", preset = "T3.3"            (both required)
+//   [case]   scenario = "rest", preset = "T3.3"            (both required; scenario: a registry
+//            scenario with case_file, config/scenario_registry.hpp: rest or shape)
 //   [model]  n = 482, radius = "3.3 um", R_V = 0.6, k_L = "2.1e-4 N/m", k_B = "5.3e-15 J/rad",
 //            k_A = "1.4e11 J/m^4", k_V = "7e-10 J", alpha0 = "180 deg", scaling = "none"
 //            (2D: R_A, k_l, k_b, k_a instead; names of the other dimension are refused)

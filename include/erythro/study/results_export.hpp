@@ -19,8 +19,9 @@ std::string results_csv(const ResultsDatabase& db, const std::vector<std::string
 // Writes each case's stored CSV tables to <dir>/<hash>/<name> (atomically); returns the count.
 int export_curves(const ResultsDatabase& db, const std::filesystem::path& dir);
 
-// The summary numbers worth a glance for a scenario (used by the listing), e.g. indent:
-// force_200nm_nN, height_um, contact_diameter_um.
+// The summary numbers worth a glance for a scenario (used by the listing): its registry row's
+// headline_columns (config/scenario_registry.hpp), e.g. indent: force_200nm_nN, height_um,
+// contact_diameter_um, hertz.hertz.E_kPa; an unknown scenario gets the first row's (rest).
 std::vector<std::string> headline_columns(const std::string& scenario);
 
 }  // namespace erythro

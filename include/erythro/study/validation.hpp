@@ -16,7 +16,7 @@ namespace erythro {
 struct ValidationCase {
   std::string name;      // e.g. "indent-3d"; also its output directory under cases/
   std::string title;     // e.g. "AFM indentation, 3D (thesis Ch. 4, Fig. 4.6)"
-  std::string scenario;  // rest, indent, stretch, shape
+  std::string scenario;  // a scenario of the registry (config/scenario_registry.hpp)
   std::vector<std::pair<std::string, StudyValue>> parameters;  // options, as in a study file
 };
 

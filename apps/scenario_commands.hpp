@@ -1,0 +1,24 @@
+#pragma once
+// The one map from a scenario of the registry (config/scenario_registry.hpp) to the adder of its
+// command: what the study commands use to check a study's parameters against the command's
+// options. A new scenario adds its adder here.
+#include <string_view>
+#include <vector>
+
+#include "commands.hpp"
+
+namespace erythro::cli {
+
+using CommandAdder = Runner (*)(CLI::App&);
+
+struct ScenarioCommand {
+  std::string_view name;  // a registry name; the subcommand the adder registers
+  CommandAdder add;
+};
+
+// One entry per scenario of the registry, in its order.
+const std::vector<ScenarioCommand>& scenario_commands();
+// The adder of a scenario's command, or nullptr when the name is no scenario.
+CommandAdder scenario_command_adder(std::string_view scenario);
+
+}  // namespace erythro::cli
