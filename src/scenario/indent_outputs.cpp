@@ -12,12 +12,14 @@
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
+#include "erythro/io/displacement_field.hpp"
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/io/run_json.hpp"
 #include "erythro/io/svg_plot.hpp"
 #include "erythro/report/report_shapes.hpp"
 #include "erythro/report/run_report.hpp"
 #include "erythro/scenario/loading_records.hpp"
+#include "erythro/scenario/run_directory.hpp"
 
 namespace erythro {
 namespace {
@@ -196,13 +198,12 @@ std::string indent_summary_json(const IndentRecord& rec) {
   return j.dump(2) + "\n";
 }
 
-void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& dir) {
+void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& path) {
   const IndentResult& r = rec.result;
   const AdheredState& c = rec.cell;
   const int dim = rec.params.dim;
-  std::filesystem::create_directories(dir / "shapes");
-  std::filesystem::remove(dir / "summary.json");  // a stale summary must not vouch for new files
-  RunReport report;
+  RunDirectory dir(path, {"shapes"});
+  RunReport& report = dir.report();
   {
     std::vector<std::string> cols = {"depth_nm", "tip_height_um", "vertical_force_nN", "horizontal_force_nN"};
     if (dim == 3) cols.push_back("force_y_nN");
@@ -235,12 +236,12 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
       row.push_back(s.summary.max_force);
       t.add_row(row);
     }
-    t.write(dir / "curve.csv");
+    dir.csv("curve.csv", t);
   }
   {
     CsvTable t({"x_um", "z_um"});
     for (const auto& q : c.section) t.add_row({q.x(), q.y()});
-    t.write(dir / "adhered_section.csv");
+    dir.csv("adhered_section.csv", t);
     PlotSeries s{"adhered", {}, {}, "#1f77b4"};
     for (const auto& q : c.section) {
       s.x.push_back(q.x());
@@ -253,8 +254,8 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
     PlotSeries sub{"substrate", {s.x.empty() ? -5.0 : -6.0, 6.0}, {0.0, 0.0}, "#7f7f7f", true};
     const std::string title = fmt::format("{} adhered: height {:.2f} um, contact {:.2f} um, {}", rec.preset, c.height_um,
                                           c.contact_diameter_um, c.upper_surface);
-    report.figures.push_back(write_figure(dir, {"adhered_section", {title, "x (um)", "z (um)", false, true}, {s, sub}, {},
-                                                "Cross-section (x-z plane) of the adhered cell before indentation.", {}}));
+    dir.figure({"adhered_section", {title, "x (um)", "z (um)", false, true}, {s, sub}, {},
+                                                "Cross-section (x-z plane) of the adhered cell before indentation.", {}});
   }
   {
     PlotSeries res{"resultant", {}, {}, "#1f77b4"}, ver{"vertical", {}, {}, "#ff7f0e", true};
@@ -280,41 +281,32 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
     }
     const std::string title = fmt::format("{} (N={}): {} probe at x = {:.2f} um", rec.preset, c.membrane.num_particles(),
                                           to_string(rec.options.probe.shape), rec.options.position_um);
-    report.figures.push_back(write_figure(
-        dir, {"force_depth", {title, "depth (nm)", "force (nN)"}, series, {},
+    dir.figure({"force_depth", {title, "depth (nm)", "force (nN)"}, series, {},
               "Resultant and vertical force on the probe against depth, the experiment's reference curve (thesis "
               "Eq. 4.1: Dimitriadis bonded, E = 7.57 kPa, R = 2.5 um, h = 2.1 um; Barns et al. 2017, n = 26 cells) and "
               "the Hertz-family fits of erythro's curve (moduli in the legend).",
-              {}}));
+              {}});
     std::vector<double> depth_nm;
     std::vector<std::vector<double>> energies;
     for (const IndentStep& st : r.steps) {
       depth_nm.push_back(st.depth_um * 1e3);
       energies.push_back(st.term_energy);
     }
-    report.figures.push_back(write_figure(dir, {"energy_depth", {rec.preset + ": energy per term at each depth", "depth (nm)", "energy (J)", true},
+    dir.figure({"energy_depth", {rec.preset + ": energy per term at each depth", "depth (nm)", "energy (J)", true},
                                                 energy_term_series(r.term_symbols, depth_nm, energies), {},
-                                                "Stored energy of each term at the end of each depth step.", {}}));
-    for (ReportFigure& f : write_rest_figures(rec.rest, rec.preset, dir, "rest_")) report.figures.push_back(std::move(f));
+                                                "Stored energy of each term at the end of each depth step.", {}});
+    add_rest_figures(dir, rec.rest, rec.preset, "rest_");
   }
-  auto displacement = [&](const Eigen::VectorXd& x) {
-    VtkField f{"displacement_um", 3, {}};
-    const int n = static_cast<int>(x.size()) / dim;
-    for (int i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d) f.values.push_back(d < dim ? x[dim * i + d] - c.membrane.positions[dim * i + d] : 0.0);
-    return f;
-  };
   VtkField adhered{"adhered", 1, {}};
   for (unsigned char a : c.adhered) adhered.values.push_back(a);
-  write_vtp(dir / "adhered.vtp", dim, c.membrane.surface.get(), c.membrane.positions, {adhered});
-  std::vector<PvdEntry> entries;
+  dir.vtp("adhered.vtp", dim, c.membrane.surface.get(), c.membrane.positions, {adhered});
+  std::vector<VtkFrame> depths;
   for (const IndentStep& s : r.steps) {
     if (s.positions.size() == 0) continue;
-    const std::string name = fmt::format("shapes/depth_{:06.1f}nm.vtp", s.depth_um * 1e3);
-    write_vtp(dir / name, dim, c.membrane.surface.get(), s.positions, {displacement(s.positions), adhered});
-    entries.push_back({s.depth_um * 1e3, name});
+    depths.push_back({fmt::format("shapes/depth_{:06.1f}nm.vtp", s.depth_um * 1e3), s.depth_um * 1e3, 0, dim, c.membrane.surface.get(),
+                      s.positions, {displacement_field(dim, s.positions, c.membrane.positions), adhered}});
   }
-  write_pvd(dir / "shapes.pvd", entries);
+  dir.vtk_series("shapes.pvd", depths);
   const std::string summary = indent_summary_json(rec);
   {
     std::vector<ShapeFrameInput> frames = {{"adhered (depth 0)", c.membrane.surface, c.membrane.positions, {}}};
@@ -349,11 +341,9 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
     report.title = fmt::format("erythro indent: {} {}D, N = {}, {} probe at x = {:.2f} um", rec.preset, dim, c.membrane.num_particles(),
                                to_string(rec.options.probe.shape), rec.options.position_um);
     report.subtitle = r.converged ? "every depth step converged" : "NOT every depth step converged: see the summary";
-    report.summary = ordered_json::parse(summary);
     report.settings = indent_settings_json(rec);
-    write_report_html(dir / "report.html", report);
   }
-  write_file_atomic(dir / "summary.json", summary);
+  dir.finish(summary);
 }
 
 }  // namespace erythro

@@ -7,15 +7,15 @@
 #include "erythro/analysis/physical_moduli_json.hpp"
 #include "erythro/analysis/shape_metrics_json.hpp"
 #include "erythro/core/units.hpp"
-#include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
+#include "erythro/io/displacement_field.hpp"
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/io/run_json.hpp"
-#include "erythro/io/svg_plot.hpp"
 #include "erythro/mesh/generators.hpp"
 #include "erythro/report/report_shapes.hpp"
 #include "erythro/report/run_report.hpp"
 #include "erythro/scenario/rest.hpp"
+#include "erythro/scenario/run_directory.hpp"
 
 namespace erythro {
 namespace {
@@ -24,10 +24,8 @@ using nlohmann::ordered_json;
 
 }  // namespace
 
-std::vector<ReportFigure> write_rest_figures(const RestResult& r, const std::string& preset, const std::filesystem::path& dir,
-                                             const std::string& prefix) {
+void add_rest_figures(RunDirectory& dir, const RestResult& r, const std::string& preset, const std::string& prefix) {
   const int dim = r.membrane.dim;
-  std::vector<ReportFigure> figures;
   PlotSeries ours{"erythro", {}, {}, "#1f77b4"};
   for (const auto& q : r.metrics.section) {
     ours.x.push_back(q.x());
@@ -52,10 +50,9 @@ std::vector<ReportFigure> write_rest_figures(const RestResult& r, const std::str
   }
   const std::string title = fmt::format("{} {}D N={}: cross-section (EF rms {:.3f} um)", preset, dim,
                                         r.membrane.num_particles(), r.evans_fung.rms_um);
-  figures.push_back(write_figure(
-      dir, {prefix + "profile", {title, "x (um)", "z (um)", false, true}, curves, {},
-            "Cross-section through the axis of symmetry (x-z plane) against the Evans-Fung 1972 fit of the measured "
-            "discocyte (thesis Eq. 2.1) and Ponder's fit; erythro's outline in its principal frame.", {}}));
+  dir.figure({prefix + "profile", {title, "x (um)", "z (um)", false, true}, curves, {},
+              "Cross-section through the axis of symmetry (x-z plane) against the Evans-Fung 1972 fit of the measured "
+              "discocyte (thesis Eq. 2.1) and Ponder's fit; erythro's outline in its principal frame.", {}});
   std::vector<double> iteration;
   std::vector<std::vector<double>> energies;
   PlotSeries total{"total", {}, {}, "#000000", true};
@@ -67,11 +64,8 @@ std::vector<ReportFigure> write_rest_figures(const RestResult& r, const std::str
   total.x = iteration;
   std::vector<PlotSeries> energy = energy_term_series(r.term_symbols, iteration, energies);
   energy.push_back(std::move(total));
-  figures.push_back(write_figure(
-      dir, {prefix + "energy", {preset + ": energy per term", "iteration", "energy (J)", true}, energy, {},
-            "Energy of each term and the total against the minimiser's iteration (cumulative over refinement stages).",
-            {}}));
-  return figures;
+  dir.figure({prefix + "energy", {preset + ": energy per term", "iteration", "energy (J)", true}, energy, {},
+              "Energy of each term and the total against the minimiser's iteration (cumulative over refinement stages).", {}});
 }
 
 ordered_json rest_settings_json(const RestOptions& o) {
@@ -140,24 +134,21 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   return j.dump(2) + "\n";
 }
 
-void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::filesystem::path& dir,
-                        const std::vector<VtkField>& extra_shape_fields, const std::string& summary_json) {
-  std::filesystem::create_directories(dir);
-  std::filesystem::remove(dir / "summary.json");  // a stale summary must not vouch for new files
+void write_rest_files(RunDirectory& dir, const RestResult& r, const RestOptions& o, const std::vector<VtkField>& extra_shape_fields) {
   const int dim = o.params.dim;
-  RunReport report;
+  RunReport& report = dir.report();
   report.title = fmt::format("erythro rest: {} {}D, N = {}", o.preset, dim, r.membrane.num_particles());
   report.subtitle = fmt::format("{}; {} after {} iterations, {:.1f} s", r.converged ? "converged" : "NOT CONVERGED", r.termination,
                                 r.iterations, r.wall_s);
   {
     CsvTable t({"x_um", "z_um"});
     for (const auto& q : r.metrics.section) t.add_row({q.x(), q.y()});
-    t.write(dir / "profile.csv");
+    dir.csv("profile.csv", t);
   }
   for (const DiscocyteProfile* ref : {&evans_fung_1972(), &ponder_fit()}) {
     CsvTable t({"x_um", "z_um"});
     for (const auto& q : ref->outline(400)) t.add_row({q.x(), q.y()});
-    t.write(dir / (ref->name + ".csv"));
+    dir.csv(ref->name + ".csv", t);
   }
   {
     std::vector<std::string> cols = {"iteration", "stage", "max_force_pN", "energy_total_J"};
@@ -169,72 +160,52 @@ void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::fi
       for (double v : e.terms) row.push_back(units::to_joule(v));
       t.add_row(row);
     }
-    t.write(dir / "energy.csv");
+    dir.csv("energy.csv", t);
   }
-  for (ReportFigure& f : write_rest_figures(r, o.preset, dir)) report.figures.push_back(std::move(f));
-  auto displacement_field = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& ref) {
-    VtkField f{"displacement_um", 3, {}};
-    const int n = static_cast<int>(x.size()) / dim;
-    f.values.reserve(3 * static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i)
-      for (int d = 0; d < 3; ++d) f.values.push_back(d < dim ? x[dim * i + d] - ref[dim * i + d] : 0.0);
-    return f;
-  };
-  std::vector<VtkField> shape_fields = {displacement_field(r.membrane.positions, r.membrane.reference)};
+  add_rest_figures(dir, r, o.preset);
+  std::vector<VtkField> shape_fields = {displacement_field(dim, r.membrane.positions, r.membrane.reference)};
   shape_fields.insert(shape_fields.end(), extra_shape_fields.begin(), extra_shape_fields.end());
-  write_vtp(dir / "shape.vtp", dim, r.membrane.surface.get(), r.membrane.positions, shape_fields);
-  std::vector<PvdEntry> entries;
+  dir.vtp("shape.vtp", dim, r.membrane.surface.get(), r.membrane.positions, shape_fields);
+  std::vector<VtkFrame> snapshots;
   for (std::size_t i = 0; i < r.snapshots.size(); ++i) {
     const Snapshot& s = r.snapshots[i];
-    const std::string name = fmt::format("snapshots/shape_{:04d}.vtp", i);
-    write_vtp(dir / name, dim, s.surface.get(), s.positions);
-    entries.push_back({static_cast<double>(s.iteration), name});
+    snapshots.push_back({fmt::format("snapshots/shape_{:04d}.vtp", i), static_cast<double>(s.iteration), 0, dim, s.surface.get(),
+                         s.positions, {}});
   }
-  write_pvd(dir / "shapes.pvd", entries);
-  const std::string summary = summary_json.empty() ? rest_summary_json(r, o) : summary_json;
-  {
-    // The 3D view: the minimisation's snapshots (each stage's mesh), then the final shape, each in
-    // its principal frame (symmetry axis along z: a rigid motion, so every field is unchanged).
-    std::vector<ShapeFrameInput> frames;
-    for (const Snapshot& s : r.snapshots) {
-      Membrane sm;
-      sm.dim = dim;
-      sm.surface = s.surface;
-      sm.positions = s.positions;
-      sm.reference = s.positions;
-      frames.push_back({fmt::format("stage {}, iteration {}", s.stage, s.iteration), s.surface,
-                        to_principal_frame(sm, measure_shape(sm)).positions, {}});
-    }
-    frames.push_back({"final shape", r.membrane.surface, to_principal_frame(r.membrane, r.metrics).positions, {}});
-    report.shapes = report_shapes(dim, frames, nullptr, "Shapes during the minimisation (drag to rotate, scroll to zoom)", r.membrane,
-                                  o.params);
-    const ShapeMetrics& m = r.metrics;
-    ReportTable t{"Key results", "erythro's resting shape beside the measured discocyte (Evans & Fung 1972, thesis Eq. 2.1: its formula's own dimensions)",
-                  {"quantity", "erythro", "Evans-Fung 1972", "unit"}, {}, -1};
-    const DiscocyteProfile& ef = evans_fung_1972();
-    t.rows.push_back({"diameter", m.diameter_um, ef.diameter_um(), "um"});
-    t.rows.push_back({"maximum thickness", m.thickness_max_um, ef.thickness_max_um(), "um"});
-    t.rows.push_back({"thickness at the centre", m.thickness_min_um, ef.thickness_at_centre_um(), "um"});
-    t.rows.push_back({"profile rms distance to Evans-Fung", r.evans_fung.rms_um, nullptr, "um"});
-    t.rows.push_back({"shape", m.branch + ", " + m.concavity, "biconcave", ""});
-    t.rows.push_back({"converged", r.converged ? "yes" : "no", nullptr, ""});
-    report.summary = ordered_json::parse(summary);
-    if (const auto& mj = report.summary.value("morphology", ordered_json::object()); report.summary.value("scenario", "") == "shape") {
-      // erythro shape (a rest with a morphology): its stage and spicules beside Table 7.2's inputs.
-      report.title = fmt::format("erythro shape: {} {}, {}D, N = {}", o.preset, mj.value("stage", std::string("(explicit morphology)")), dim,
-                                 r.membrane.num_particles());
-      t.rows.push_back({"spicules detected", mj.value("spicules_detected", ordered_json(nullptr)), mj.value("N_spic", ordered_json(nullptr)),
-                        "1 (Table 7.2: N_spic)"});
-      const ordered_json tip = mj.value("spicule_tip_radius_um", ordered_json::object());
-      t.rows.push_back({"spicule tip radius (mean)", tip.value("mean", ordered_json(nullptr)), tip.value("r_spic", ordered_json(nullptr)),
-                        "um (Table 7.2: r_spic)"});
-    }
-    report.tables.push_back(std::move(t));
-    report.settings = rest_settings_json(o);
-    report.settings["scenario"] = report.summary.value("scenario", "rest");
-    write_report_html(dir / "report.html", report);
+  dir.vtk_series("shapes.pvd", snapshots);
+  // The 3D view: the minimisation's snapshots (each stage's mesh), then the final shape, each in
+  // its principal frame (symmetry axis along z: a rigid motion, so every field is unchanged).
+  std::vector<ShapeFrameInput> frames;
+  for (const Snapshot& s : r.snapshots) {
+    Membrane sm;
+    sm.dim = dim;
+    sm.surface = s.surface;
+    sm.positions = s.positions;
+    sm.reference = s.positions;
+    frames.push_back({fmt::format("stage {}, iteration {}", s.stage, s.iteration), s.surface,
+                      to_principal_frame(sm, measure_shape(sm)).positions, {}});
   }
-  write_file_atomic(dir / "summary.json", summary);
+  frames.push_back({"final shape", r.membrane.surface, to_principal_frame(r.membrane, r.metrics).positions, {}});
+  report.shapes = report_shapes(dim, frames, nullptr, "Shapes during the minimisation (drag to rotate, scroll to zoom)", r.membrane,
+                                o.params);
+  const ShapeMetrics& m = r.metrics;
+  ReportTable t{"Key results", "erythro's resting shape beside the measured discocyte (Evans & Fung 1972, thesis Eq. 2.1: its formula's own dimensions)",
+                {"quantity", "erythro", "Evans-Fung 1972", "unit"}, {}, -1};
+  const DiscocyteProfile& ef = evans_fung_1972();
+  t.rows.push_back({"diameter", m.diameter_um, ef.diameter_um(), "um"});
+  t.rows.push_back({"maximum thickness", m.thickness_max_um, ef.thickness_max_um(), "um"});
+  t.rows.push_back({"thickness at the centre", m.thickness_min_um, ef.thickness_at_centre_um(), "um"});
+  t.rows.push_back({"profile rms distance to Evans-Fung", r.evans_fung.rms_um, nullptr, "um"});
+  t.rows.push_back({"shape", m.branch + ", " + m.concavity, "biconcave", ""});
+  t.rows.push_back({"converged", r.converged ? "yes" : "no", nullptr, ""});
+  report.tables.push_back(std::move(t));
+  report.settings = rest_settings_json(o);
+}
+
+void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::filesystem::path& path) {
+  RunDirectory dir(path);
+  write_rest_files(dir, r, o);
+  dir.finish(rest_summary_json(r, o));
 }
 
 }  // namespace erythro

@@ -14,6 +14,7 @@
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
 #include "erythro/io/shape_render.hpp"
+#include "erythro/scenario/run_directory.hpp"
 
 namespace erythro {
 namespace {
@@ -129,9 +130,8 @@ std::string shape_summary_json(const ShapeResult& r, const ShapeOptions& o) {
   return j.dump(2) + "\n";
 }
 
-void write_shape_outputs(const ShapeResult& r, const ShapeOptions& o, const std::filesystem::path& dir) {
-  std::filesystem::create_directories(dir);
-  std::filesystem::remove(dir / "summary.json");
+void write_shape_outputs(const ShapeResult& r, const ShapeOptions& o, const std::filesystem::path& path) {
+  RunDirectory dir(path);
   const Membrane& m = r.rest.membrane;
   const int n = m.num_particles();
   {
@@ -139,7 +139,7 @@ void write_shape_outputs(const ShapeResult& r, const ShapeOptions& o, const std:
     for (const Spicule& s : r.spicules.spicules)
       t.add_row({static_cast<double>(s.tip), s.tip_position_um.x(), s.tip_position_um.y(), s.tip_position_um.z(),
                  s.tip_radius_um, s.height_um});
-    t.write(dir / "spicules.csv");
+    dir.csv("spicules.csv", t);
   }
   VtkField region{"spicule_region", 1, {}};
   for (int k : region_of_particle(m, r.regions)) region.values.push_back(k);
@@ -153,8 +153,21 @@ void write_shape_outputs(const ShapeResult& r, const ShapeOptions& o, const std:
   ro.colour_field = r.curvature;
   ro.top_and_side = m.dim == 3;
   ro.elevation_deg = 0;
-  write_shape_svg(dir / "shape.svg", to_principal_frame(m, r.rest.metrics), ro);
-  write_rest_outputs(r.rest, o.rest, dir, {curvature, region, tips}, shape_summary_json(r, o));
+  write_shape_svg(dir.file("shape.svg"), to_principal_frame(m, r.rest.metrics), ro);
+  write_rest_files(dir, r.rest, o.rest, {curvature, region, tips});
+  // The report of a rest with a morphology: its stage and spicules beside Table 7.2's inputs.
+  const std::string summary = shape_summary_json(r, o);
+  const nlohmann::ordered_json mj = nlohmann::ordered_json::parse(summary).value("morphology", nlohmann::ordered_json::object());
+  RunReport& report = dir.report();
+  report.title = fmt::format("erythro shape: {} {}, {}D, N = {}", o.rest.preset, mj.value("stage", std::string("(explicit morphology)")), m.dim, n);
+  std::vector<std::vector<nlohmann::ordered_json>>& rows = report.tables.front().rows;  // the rest's key results
+  rows.push_back({"spicules detected", mj.value("spicules_detected", nlohmann::ordered_json(nullptr)),
+                  mj.value("N_spic", nlohmann::ordered_json(nullptr)), "1 (Table 7.2: N_spic)"});
+  const nlohmann::ordered_json tip = mj.value("spicule_tip_radius_um", nlohmann::ordered_json::object());
+  rows.push_back({"spicule tip radius (mean)", tip.value("mean", nlohmann::ordered_json(nullptr)),
+                  tip.value("r_spic", nlohmann::ordered_json(nullptr)), "um (Table 7.2: r_spic)"});
+  report.settings["scenario"] = "shape";
+  dir.finish(summary);
 }
 
 }  // namespace erythro

@@ -11,12 +11,14 @@
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
+#include "erythro/io/displacement_field.hpp"
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/io/run_json.hpp"
 #include "erythro/io/svg_plot.hpp"
 #include "erythro/report/report_shapes.hpp"
 #include "erythro/report/run_report.hpp"
 #include "erythro/scenario/loading_records.hpp"
+#include "erythro/scenario/run_directory.hpp"
 #include "erythro/mesh/generators.hpp"
 
 namespace erythro {
@@ -187,13 +189,11 @@ std::string stretch_summary_json(const StretchRecord& rec) {
   return j.dump(2) + "\n";
 }
 
-void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path& dir) {
+void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path& path) {
   const StretchResult& r = rec.result;
   const SurfaceTopology* surface = r.cell.surface.get();
-  std::filesystem::create_directories(dir / "shapes");
-  std::filesystem::create_directories(dir / "beads");
-  std::filesystem::remove(dir / "summary.json");  // a stale summary must not vouch for new files
-  RunReport report;
+  RunDirectory dir(path, {"shapes", "beads"});
+  RunReport& report = dir.report();
   {
     std::vector<std::string> cols = {"stretch_um", "separation_um", "force_pN", "force_plus_pN", "force_minus_pN",
                                      "net_force_pN", "axial_um", "transverse_um", "thickness_um", "width_max_um", "width_min_um",
@@ -217,7 +217,7 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
                              static_cast<double>(s.summary.iterations), s.summary.max_force});
       t.add_row(row);
     }
-    t.write(dir / "curve.csv");
+    dir.csv("curve.csv", t);
   }
   {
     CsvTable t({"separation_um", "axial_um", "transverse_um", "energy_J", "load_pN", "converged"});
@@ -227,17 +227,16 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
       e.x.push_back(p.axial_um);
       e.y.push_back(units::to_joule(p.energy));
     }
-    t.write(dir / "rest_with_beads.csv");
+    dir.csv("rest_with_beads.csv", t);
     // The unloaded state as a vertical marker across the curve's energy range.
     double lo = e.y.empty() ? 0 : *std::min_element(e.y.begin(), e.y.end()), hi = e.y.empty() ? 0 : *std::max_element(e.y.begin(), e.y.end());
     PlotSeries m{fmt::format("unloaded, axial {:.3f} um", r.rest.axial_um), {r.rest.axial_um, r.rest.axial_um}, {lo, hi}, "#d62728", true};
-    report.figures.push_back(write_figure(
-        dir, {"rest_with_beads",
+    dir.figure({"rest_with_beads",
               {fmt::format("{}: stored energy against axial diameter with beads attached", rec.preset), "axial diameter (um)", "energy (J)"},
               {e, m}, {},
               "Rest with beads (thesis Fig. 6.3): the stored energy against the axial diameter as the bead separation is "
               "varied; the unloaded state is its minimum.",
-              {}}));
+              {}});
   }
   {
     PlotSeries ax{"axial (erythro)", {}, {}, "#1f77b4"}, tr{"transverse (erythro)", {}, {}, "#ff7f0e"};
@@ -255,11 +254,10 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
     const std::string title = fmt::format("{} (N={}): {:.2f} um beads, contact {:.2f} um", rec.preset, r.cell.num_particles(),
                                           2 * r.bead_radius_um, 0.5 * (r.plus.contact_diameter_um + r.minus.contact_diameter_um));
     ax.points = tr.points = true;
-    report.figures.push_back(write_figure(
-        dir, {"force_diameter", {title, "force per bead (pN)", "diameter (um)"}, {ax, tr, dax, dtr}, {},
+    dir.figure({"force_diameter", {title, "force per bead (pN)", "diameter (um)"}, {ax, tr, dax, dtr}, {},
               "Axial and transverse diameters against the force per bead (thesis Fig. 6.7) beside the linear fits of "
               "Dao et al. 2003's optical-tweezer measurements (thesis Eqs. 6.1, 6.2; drawn over the range of their data).",
-              {}}));
+              {}});
   }
   {
     std::vector<std::string> labels;
@@ -273,36 +271,34 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
     const std::vector<PlotSeries> series = energy_term_series(labels, stretch_um, energies);
     PlotSpec spec{fmt::format("{}: energy per term through the stretch", rec.preset), "stretch (um)", "energy (J)"};
     spec.log_y = true;
-    report.figures.push_back(write_figure(dir, {"energy_terms", spec, series, {},
-                                                "Stored energy of each term at each stretch (thesis Fig. 6.8).", {}}));
-    for (ReportFigure& f : write_rest_figures(rec.rest, rec.preset, dir, "rest_")) report.figures.push_back(std::move(f));
+    dir.figure({"energy_terms", spec, series, {},
+                                                "Stored energy of each term at each stretch (thesis Fig. 6.8).", {}});
+    add_rest_figures(dir, rec.rest, rec.preset, "rest_");
   }
   VtkField bead{"bead", 1, {}};
   for (int b : r.bead_of) bead.values.push_back(b == 0 ? 1.0 : b == 1 ? -1.0 : 0.0);
-  write_vtp(dir / "free.vtp", 3, surface, r.cell.positions, {bead});
-  write_vtp(dir / "rest_with_beads.vtp", 3, surface, r.rest_positions, {bead});
+  dir.vtp("free.vtp", 3, surface, r.cell.positions, {bead});
+  dir.vtp("rest_with_beads.vtp", 3, surface, r.rest_positions, {bead});
   const Membrane sphere = make_sphere_with_count(kBeadMeshParticles, r.bead_radius_um);
   // The beads as geodesic spheres, one file each (part 1: bead +, part 2: bead -).
-  auto write_beads = [&](const std::string& name, double separation) {
-    for (const int sign : {+1, -1}) {
-      Eigen::VectorXd p = sphere.positions;
-      for (int i = 0; i < sphere.num_particles(); ++i) p[3 * i] += sign * 0.5 * separation;
-      write_vtp(dir / "beads" / ((sign > 0 ? "plus_" : "minus_") + name), 3, sphere.surface.get(), p);
-    }
+  auto bead_frame = [&](int sign, const std::string& name, double time, double separation) {
+    VtkFrame f{(sign > 0 ? "beads/plus_" : "beads/minus_") + name, time, sign > 0 ? 1 : 2, 3, sphere.surface.get(), sphere.positions, {}};
+    for (int i = 0; i < sphere.num_particles(); ++i) f.positions[3 * i] += sign * 0.5 * separation;
+    return f;
   };
-  write_beads("rest_with_beads.vtp", r.rest_separation_um);
-  std::vector<PvdEntry> shapes;
+  for (const int sign : {+1, -1}) {
+    const VtkFrame b = bead_frame(sign, "rest_with_beads.vtp", 0, r.rest_separation_um);
+    dir.vtp(b.file, 3, b.surface, b.positions);
+  }
+  std::vector<VtkFrame> stretches;
   for (const StretchStep& s : r.steps) {
     if (s.positions.size() == 0) continue;
     const std::string name = stretch_name(s.stretch_um);
-    Eigen::VectorXd disp = s.positions - r.rest_positions;
-    write_vtp(dir / "shapes" / name, 3, surface, s.positions, {{"displacement_um", 3, {disp.data(), disp.data() + disp.size()}}, bead});
-    write_beads(name, s.separation_um);
-    shapes.push_back({s.stretch_um, "shapes/" + name, 0});
-    shapes.push_back({s.stretch_um, "beads/plus_" + name, 1});
-    shapes.push_back({s.stretch_um, "beads/minus_" + name, 2});
+    stretches.push_back({"shapes/" + name, s.stretch_um, 0, 3, surface, s.positions, {displacement_field(3, s.positions, r.rest_positions), bead}});
+    stretches.push_back(bead_frame(+1, name, s.stretch_um, s.separation_um));
+    stretches.push_back(bead_frame(-1, name, s.stretch_um, s.separation_um));
   }
-  write_pvd(dir / "shapes.pvd", shapes);
+  dir.vtk_series("shapes.pvd", stretches);
   const std::string summary = stretch_summary_json(rec);
   {
     auto beads = [&](double separation) {
@@ -334,11 +330,9 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
     bool converged = true;
     for (const StretchStep& st : r.steps) converged = converged && st.summary.converged();
     report.subtitle = converged ? "every stretch step converged" : "NOT every stretch step converged: see the summary";
-    report.summary = ordered_json::parse(summary);
     report.settings = stretch_settings_json(rec);
-    write_report_html(dir / "report.html", report);
   }
-  write_file_atomic(dir / "summary.json", summary);
+  dir.finish(summary);
 }
 
 }  // namespace erythro

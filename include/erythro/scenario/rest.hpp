@@ -17,6 +17,8 @@
 
 namespace erythro {
 
+class RunDirectory;
+
 // Progress of a resting-shape run, for terminals and logs.
 struct RestProgress {
   int stage = 0;          // 0 = initial mesh, k = after k refinements
@@ -99,21 +101,25 @@ struct RestResult {
 // refining `refine` times. Returns everything the outputs need; never writes files.
 RestResult run_rest(const RestOptions& options);
 
-// Writes summary.json, profile.csv, evans_fung.csv, ponder.csv, energy.csv, shape.vtp,
-// snapshots/*.vtp and shapes.pvd into dir (created). Every file is written atomically and
-// summary.json last, so a directory with a summary.json is complete. A scenario built on the
-// rest (erythro shape) adds point arrays to shape.vtp (extra_shape_fields) and gives its own
-// summary (summary_json; empty = rest_summary_json), written last all the same.
-void write_rest_outputs(const RestResult& result, const RestOptions& options, const std::filesystem::path& dir,
-                        const std::vector<VtkField>& extra_shape_fields = {}, const std::string& summary_json = {});
+// Writes summary.json, profile.csv, evans_fung.csv, ponder.csv, energy.csv, the figures profile and
+// energy (.svg, .png), shape.vtp, snapshots/*.vtp, shapes.pvd and report.html into dir (created;
+// a RunDirectory): every file atomically and summary.json last, so a directory with a
+// summary.json is complete.
+void write_rest_outputs(const RestResult& result, const RestOptions& options, const std::filesystem::path& dir);
+
+// The rest's files (all but report.html and summary.json) into dir, and its report (title,
+// figures, shapes, key results, settings): what write_rest_outputs writes before finishing. A
+// scenario built on the rest (erythro shape) adds point arrays to shape.vtp (extra_shape_fields),
+// its own files and rows, and finishes with its own summary.
+void write_rest_files(RunDirectory& dir, const RestResult& result, const RestOptions& options,
+                      const std::vector<VtkField>& extra_shape_fields = {});
 
 // The summary as JSON (what summary.json holds).
 std::string rest_summary_json(const RestResult& result, const RestOptions& options);
 
-// The rest's figures, written as SVG + PNG into dir: <prefix>profile (cross-section against
-// Evans-Fung and Ponder) and <prefix>energy (energy per term against iteration).
-std::vector<ReportFigure> write_rest_figures(const RestResult& result, const std::string& preset, const std::filesystem::path& dir,
-                                             const std::string& prefix = "");
+// The rest's figures, written as SVG + PNG into dir and added to its report: <prefix>profile
+// (cross-section against Evans-Fung and Ponder) and <prefix>energy (energy per term against iteration).
+void add_rest_figures(RunDirectory& dir, const RestResult& result, const std::string& preset, const std::string& prefix = "");
 
 // The run's inputs (report.html's settings table).
 nlohmann::ordered_json rest_settings_json(const RestOptions& options);
