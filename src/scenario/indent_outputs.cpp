@@ -198,105 +198,117 @@ std::string indent_summary_json(const IndentRecord& rec) {
   return j.dump(2) + "\n";
 }
 
-void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& path) {
+namespace {
+
+// curve.csv: one row per depth step.
+CsvTable indent_curve_table(const IndentRecord& rec) {
+  const IndentResult& r = rec.result;
+  const int dim = rec.params.dim;
+  std::vector<std::string> cols = {"depth_nm", "tip_height_um", "vertical_force_nN", "horizontal_force_nN"};
+  if (dim == 3) cols.push_back("force_y_nN");
+  cols.insert(cols.end(), {"resultant_force_nN", "reference_eq4_1_nN"});
+  for (const auto& name : r.term_names) cols.push_back("energy_" + name + "_J");
+  cols.insert(cols.end(), {"energy_total_J", "contact_particles", dim == 3 ? "contact_area_um2" : "contact_length_um",
+                           "max_penetration_nm", "mean_penetration_nm", "substrate_penetration_nm",
+                           "tip_inside_nm", "converged", "iterations", "max_force_pN"});
+  CsvTable t(cols);
+  for (const IndentStep& s : r.steps) {
+    std::vector<double> row = {s.depth_um * 1e3, s.tip_height_um, units::to_nanonewton(s.vertical_pN),
+                               units::to_nanonewton(s.horizontal_pN)};
+    if (dim == 3) row.push_back(units::to_nanonewton(s.force_y_pN));
+    row.push_back(units::to_nanonewton(s.resultant_pN));
+    row.push_back(units::to_nanonewton(reference_indentation_force(s.depth_um)));
+    double total = 0;
+    for (double e : s.term_energy) {
+      row.push_back(units::to_joule(e));
+      total += e;
+    }
+    row.push_back(units::to_joule(total));
+    row.push_back(s.contact_particles);
+    row.push_back(dim == 3 ? s.contact_area_um2 : s.contact_length_um);
+    row.push_back(s.max_penetration_um * 1e3);
+    row.push_back(s.mean_penetration_um * 1e3);
+    row.push_back(s.substrate_penetration_um * 1e3);
+    row.push_back(s.tip_inside_um * 1e3);
+    row.push_back(s.summary.converged() ? 1 : 0);
+    row.push_back(static_cast<double>(s.summary.iterations));
+    row.push_back(s.summary.max_force);
+    t.add_row(row);
+  }
+  return t;
+}
+
+// adhered_section.csv and its figure.
+void add_adhered_section(RunDirectory& dir, const IndentRecord& rec) {
+  const AdheredState& c = rec.cell;
+  CsvTable t({"x_um", "z_um"});
+  for (const auto& q : c.section) t.add_row({q.x(), q.y()});
+  dir.csv("adhered_section.csv", t);
+  PlotSeries s{"adhered", {}, {}, "#1f77b4"};
+  for (const auto& q : c.section) {
+    s.x.push_back(q.x());
+    s.y.push_back(q.y());
+  }
+  if (!s.x.empty()) {
+    s.x.push_back(s.x.front());
+    s.y.push_back(s.y.front());
+  }
+  PlotSeries sub{"substrate", {s.x.empty() ? -5.0 : -6.0, 6.0}, {0.0, 0.0}, "#7f7f7f", true};
+  const std::string title = fmt::format("{} adhered: height {:.2f} um, contact {:.2f} um, {}", rec.preset, c.height_um,
+                                        c.contact_diameter_um, c.upper_surface);
+  dir.figure({"adhered_section", {title, "x (um)", "z (um)", false, true}, {s, sub}, {},
+              "Cross-section (x-z plane) of the adhered cell before indentation.", {}});
+}
+
+// The force-depth and energy figures, then the rest's.
+void add_indent_figures(RunDirectory& dir, const IndentRecord& rec) {
   const IndentResult& r = rec.result;
   const AdheredState& c = rec.cell;
-  const int dim = rec.params.dim;
-  RunDirectory dir(path, {"shapes"});
-  RunReport& report = dir.report();
-  {
-    std::vector<std::string> cols = {"depth_nm", "tip_height_um", "vertical_force_nN", "horizontal_force_nN"};
-    if (dim == 3) cols.push_back("force_y_nN");
-    cols.insert(cols.end(), {"resultant_force_nN", "reference_eq4_1_nN"});
-    for (const auto& name : r.term_names) cols.push_back("energy_" + name + "_J");
-    cols.insert(cols.end(), {"energy_total_J", "contact_particles", dim == 3 ? "contact_area_um2" : "contact_length_um",
-                             "max_penetration_nm", "mean_penetration_nm", "substrate_penetration_nm",
-                             "tip_inside_nm", "converged", "iterations", "max_force_pN"});
-    CsvTable t(cols);
-    for (const IndentStep& s : r.steps) {
-      std::vector<double> row = {s.depth_um * 1e3, s.tip_height_um, units::to_nanonewton(s.vertical_pN),
-                                 units::to_nanonewton(s.horizontal_pN)};
-      if (dim == 3) row.push_back(units::to_nanonewton(s.force_y_pN));
-      row.push_back(units::to_nanonewton(s.resultant_pN));
-      row.push_back(units::to_nanonewton(reference_indentation_force(s.depth_um)));
-      double total = 0;
-      for (double e : s.term_energy) {
-        row.push_back(units::to_joule(e));
-        total += e;
-      }
-      row.push_back(units::to_joule(total));
-      row.push_back(s.contact_particles);
-      row.push_back(dim == 3 ? s.contact_area_um2 : s.contact_length_um);
-      row.push_back(s.max_penetration_um * 1e3);
-      row.push_back(s.mean_penetration_um * 1e3);
-      row.push_back(s.substrate_penetration_um * 1e3);
-      row.push_back(s.tip_inside_um * 1e3);
-      row.push_back(s.summary.converged() ? 1 : 0);
-      row.push_back(static_cast<double>(s.summary.iterations));
-      row.push_back(s.summary.max_force);
-      t.add_row(row);
-    }
-    dir.csv("curve.csv", t);
+  PlotSeries res{"resultant", {}, {}, "#1f77b4"}, ver{"vertical", {}, {}, "#ff7f0e", true};
+  PlotSeries ref{"Eq. 4.1, 7.57 kPa", {}, {}, "#d62728", true};
+  for (const IndentStep& s : r.steps) {
+    res.x.push_back(s.depth_um * 1e3);
+    res.y.push_back(units::to_nanonewton(s.resultant_pN));
+    ver.x.push_back(s.depth_um * 1e3);
+    ver.y.push_back(units::to_nanonewton(s.vertical_pN));
+    ref.x.push_back(s.depth_um * 1e3);
+    ref.y.push_back(units::to_nanonewton(reference_indentation_force(s.depth_um)));
   }
-  {
-    CsvTable t({"x_um", "z_um"});
-    for (const auto& q : c.section) t.add_row({q.x(), q.y()});
-    dir.csv("adhered_section.csv", t);
-    PlotSeries s{"adhered", {}, {}, "#1f77b4"};
-    for (const auto& q : c.section) {
-      s.x.push_back(q.x());
-      s.y.push_back(q.y());
-    }
-    if (!s.x.empty()) {
-      s.x.push_back(s.x.front());
-      s.y.push_back(s.y.front());
-    }
-    PlotSeries sub{"substrate", {s.x.empty() ? -5.0 : -6.0, 6.0}, {0.0, 0.0}, "#7f7f7f", true};
-    const std::string title = fmt::format("{} adhered: height {:.2f} um, contact {:.2f} um, {}", rec.preset, c.height_um,
-                                          c.contact_diameter_um, c.upper_surface);
-    dir.figure({"adhered_section", {title, "x (um)", "z (um)", false, true}, {s, sub}, {},
-                                                "Cross-section (x-z plane) of the adhered cell before indentation.", {}});
-  }
-  {
-    PlotSeries res{"resultant", {}, {}, "#1f77b4"}, ver{"vertical", {}, {}, "#ff7f0e", true};
-    PlotSeries ref{"Eq. 4.1, 7.57 kPa", {}, {}, "#d62728", true};
+  std::vector<PlotSeries> series = {res, ver, ref};
+  for (const IndentFit& f : r.fits) {
+    if (f.key != "dimitriadis" && f.key != "hertz" && f.key != "briscoe" && f.key != "rico") continue;
+    PlotSeries fs{fmt::format("{} {:.3g} kPa", f.key, units::to_kilopascal(f.fit.youngs_modulus)), {}, {},
+                  f.key == "hertz" ? "#2ca02c" : f.key == "dimitriadis" ? "#9467bd" : "#8c564b", true};
     for (const IndentStep& s : r.steps) {
-      res.x.push_back(s.depth_um * 1e3);
-      res.y.push_back(units::to_nanonewton(s.resultant_pN));
-      ver.x.push_back(s.depth_um * 1e3);
-      ver.y.push_back(units::to_nanonewton(s.vertical_pN));
-      ref.x.push_back(s.depth_um * 1e3);
-      ref.y.push_back(units::to_nanonewton(reference_indentation_force(s.depth_um)));
+      fs.x.push_back(s.depth_um * 1e3);
+      fs.y.push_back(units::to_nanonewton(hertz_force(f.fit.model, f.fit.geometry, f.fit.youngs_modulus, s.depth_um)));
     }
-    std::vector<PlotSeries> series = {res, ver, ref};
-    for (const IndentFit& f : r.fits) {
-      if (f.key != "dimitriadis" && f.key != "hertz" && f.key != "briscoe" && f.key != "rico") continue;
-      PlotSeries fs{fmt::format("{} {:.3g} kPa", f.key, units::to_kilopascal(f.fit.youngs_modulus)), {}, {},
-                    f.key == "hertz" ? "#2ca02c" : f.key == "dimitriadis" ? "#9467bd" : "#8c564b", true};
-      for (const IndentStep& s : r.steps) {
-        fs.x.push_back(s.depth_um * 1e3);
-        fs.y.push_back(units::to_nanonewton(hertz_force(f.fit.model, f.fit.geometry, f.fit.youngs_modulus, s.depth_um)));
-      }
-      series.push_back(std::move(fs));
-    }
-    const std::string title = fmt::format("{} (N={}): {} probe at x = {:.2f} um", rec.preset, c.membrane.num_particles(),
-                                          to_string(rec.options.probe.shape), rec.options.position_um);
-    dir.figure({"force_depth", {title, "depth (nm)", "force (nN)"}, series, {},
+    series.push_back(std::move(fs));
+  }
+  const std::string title = fmt::format("{} (N={}): {} probe at x = {:.2f} um", rec.preset, c.membrane.num_particles(),
+                                        to_string(rec.options.probe.shape), rec.options.position_um);
+  dir.figure({"force_depth", {title, "depth (nm)", "force (nN)"}, series, {},
               "Resultant and vertical force on the probe against depth, the experiment's reference curve (thesis "
               "Eq. 4.1: Dimitriadis bonded, E = 7.57 kPa, R = 2.5 um, h = 2.1 um; Barns et al. 2017, n = 26 cells) and "
               "the Hertz-family fits of erythro's curve (moduli in the legend).",
               {}});
-    std::vector<double> depth_nm;
-    std::vector<std::vector<double>> energies;
-    for (const IndentStep& st : r.steps) {
-      depth_nm.push_back(st.depth_um * 1e3);
-      energies.push_back(st.term_energy);
-    }
-    dir.figure({"energy_depth", {rec.preset + ": energy per term at each depth", "depth (nm)", "energy (J)", true},
-                                                energy_term_series(r.term_symbols, depth_nm, energies), {},
-                                                "Stored energy of each term at the end of each depth step.", {}});
-    add_rest_figures(dir, rec.rest, rec.preset, "rest_");
+  std::vector<double> depth_nm;
+  std::vector<std::vector<double>> energies;
+  for (const IndentStep& st : r.steps) {
+    depth_nm.push_back(st.depth_um * 1e3);
+    energies.push_back(st.term_energy);
   }
+  dir.figure({"energy_depth", {rec.preset + ": energy per term at each depth", "depth (nm)", "energy (J)", true},
+              energy_term_series(r.term_symbols, depth_nm, energies), {},
+              "Stored energy of each term at the end of each depth step.", {}});
+  add_rest_figures(dir, rec.rest, rec.preset, "rest_");
+}
+
+// adhered.vtp and the series of the cell at each depth (shapes/, shapes.pvd).
+void write_indent_vtk(RunDirectory& dir, const IndentRecord& rec) {
+  const IndentResult& r = rec.result;
+  const AdheredState& c = rec.cell;
+  const int dim = rec.params.dim;
   VtkField adhered{"adhered", 1, {}};
   for (unsigned char a : c.adhered) adhered.values.push_back(a);
   dir.vtp("adhered.vtp", dim, c.membrane.surface.get(), c.membrane.positions, {adhered});
@@ -307,43 +319,58 @@ void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& 
                       s.positions, {displacement_field(dim, s.positions, c.membrane.positions), adhered}});
   }
   dir.vtk_series("shapes.pvd", depths);
-  const std::string summary = indent_summary_json(rec);
-  {
-    std::vector<ShapeFrameInput> frames = {{"adhered (depth 0)", c.membrane.surface, c.membrane.positions, {}}};
-    for (const IndentStep& s : r.steps) {
-      if (s.positions.size() == 0) continue;
-      ReportSphere probe;
-      const bool sphere = rec.options.probe.shape == ProbeShape::Sphere;
-      probe.radius = sphere ? rec.options.probe.radius_um : 0.08;
-      const double up = s.tip_height_um + (sphere ? probe.radius : 0.0);
-      probe.center[0] = rec.options.position_um;
-      probe.center[dim == 3 ? 2 : 1] = up;
-      probe.label = sphere ? "probe" : "probe tip";
-      frames.push_back({fmt::format("depth {:.0f} nm, force {:.3f} nN", s.depth_um * 1e3, units::to_nanonewton(s.resultant_pN)),
-                        c.membrane.surface, s.positions, {probe}});
-    }
-    report.shapes = report_shapes(dim, frames, &c.membrane.positions,
-                                  "The cell at each depth with the probe (drag to rotate, scroll to zoom); fields relative to the adhered cell",
-                                  c.membrane, rec.params);
-    ReportTable t{"Key results", "erythro's values beside the experiment's (thesis Sec. 4.2)", {"quantity", "erythro", "experiment", "unit"}, {}, -1};
-    t.rows.push_back({"adhered height", c.height_um, kReferenceHeight_um, "um"});
-    if (dim == 3) t.rows.push_back({"contact area", c.contact_area_um2, 54.7, "um^2"});
-    t.rows.push_back({"force at 100 nm", number_or_null(units::to_nanonewton(force_at(r, 0.1))),
-                      units::to_nanonewton(reference_indentation_force(0.1)), "nN"});
-    t.rows.push_back({"force at 200 nm", number_or_null(units::to_nanonewton(force_at(r, 0.2))),
-                      units::to_nanonewton(reference_indentation_force(0.2)), "nN"});
-    for (const IndentFit& f : r.fits)
-      if (f.key == "dimitriadis" || f.key == "hertz")
-        t.rows.push_back({"E from the " + f.key + " fit", units::to_kilopascal(f.fit.youngs_modulus),
-                          f.key == "dimitriadis" ? ordered_json(kReferenceE_kPa) : ordered_json(nullptr), "kPa"});
-    t.rows.push_back({"converged", r.converged && c.summary.converged() && rec.rest.converged ? "yes" : "no", nullptr, ""});
-    report.tables.push_back(std::move(t));
-    report.title = fmt::format("erythro indent: {} {}D, N = {}, {} probe at x = {:.2f} um", rec.preset, dim, c.membrane.num_particles(),
-                               to_string(rec.options.probe.shape), rec.options.position_um);
-    report.subtitle = r.converged ? "every depth step converged" : "NOT every depth step converged: see the summary";
-    report.settings = indent_settings_json(rec);
+}
+
+// report.html's 3D view, key results, title and settings.
+void fill_indent_report(RunReport& report, const IndentRecord& rec) {
+  const IndentResult& r = rec.result;
+  const AdheredState& c = rec.cell;
+  const int dim = rec.params.dim;
+  std::vector<ShapeFrameInput> frames = {{"adhered (depth 0)", c.membrane.surface, c.membrane.positions, {}}};
+  for (const IndentStep& s : r.steps) {
+    if (s.positions.size() == 0) continue;
+    ReportSphere probe;
+    const bool sphere = rec.options.probe.shape == ProbeShape::Sphere;
+    probe.radius = sphere ? rec.options.probe.radius_um : 0.08;
+    const double up = s.tip_height_um + (sphere ? probe.radius : 0.0);
+    probe.center[0] = rec.options.position_um;
+    probe.center[dim == 3 ? 2 : 1] = up;
+    probe.label = sphere ? "probe" : "probe tip";
+    frames.push_back({fmt::format("depth {:.0f} nm, force {:.3f} nN", s.depth_um * 1e3, units::to_nanonewton(s.resultant_pN)),
+                      c.membrane.surface, s.positions, {probe}});
   }
-  dir.finish(summary);
+  report.shapes = report_shapes(dim, frames, &c.membrane.positions,
+                                "The cell at each depth with the probe (drag to rotate, scroll to zoom); fields relative to the adhered cell",
+                                c.membrane, rec.params);
+  ReportTable t{"Key results", "erythro's values beside the experiment's (thesis Sec. 4.2)", {"quantity", "erythro", "experiment", "unit"}, {}, -1};
+  t.rows.push_back({"adhered height", c.height_um, kReferenceHeight_um, "um"});
+  if (dim == 3) t.rows.push_back({"contact area", c.contact_area_um2, 54.7, "um^2"});
+  t.rows.push_back({"force at 100 nm", number_or_null(units::to_nanonewton(force_at(r, 0.1))),
+                    units::to_nanonewton(reference_indentation_force(0.1)), "nN"});
+  t.rows.push_back({"force at 200 nm", number_or_null(units::to_nanonewton(force_at(r, 0.2))),
+                    units::to_nanonewton(reference_indentation_force(0.2)), "nN"});
+  for (const IndentFit& f : r.fits)
+    if (f.key == "dimitriadis" || f.key == "hertz")
+      t.rows.push_back({"E from the " + f.key + " fit", units::to_kilopascal(f.fit.youngs_modulus),
+                        f.key == "dimitriadis" ? ordered_json(kReferenceE_kPa) : ordered_json(nullptr), "kPa"});
+  t.rows.push_back({"converged", r.converged && c.summary.converged() && rec.rest.converged ? "yes" : "no", nullptr, ""});
+  report.tables.push_back(std::move(t));
+  report.title = fmt::format("erythro indent: {} {}D, N = {}, {} probe at x = {:.2f} um", rec.preset, dim, c.membrane.num_particles(),
+                             to_string(rec.options.probe.shape), rec.options.position_um);
+  report.subtitle = r.converged ? "every depth step converged" : "NOT every depth step converged: see the summary";
+  report.settings = indent_settings_json(rec);
+}
+
+}  // namespace
+
+void write_indent_outputs(const IndentRecord& rec, const std::filesystem::path& path) {
+  RunDirectory dir(path, {"shapes"});
+  dir.csv("curve.csv", indent_curve_table(rec));
+  add_adhered_section(dir, rec);
+  add_indent_figures(dir, rec);
+  write_indent_vtk(dir, rec);
+  fill_indent_report(dir.report(), rec);
+  dir.finish(indent_summary_json(rec));
 }
 
 }  // namespace erythro

@@ -134,12 +134,10 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   return j.dump(2) + "\n";
 }
 
-void write_rest_files(RunDirectory& dir, const RestResult& r, const RestOptions& o, const std::vector<VtkField>& extra_shape_fields) {
-  const int dim = o.params.dim;
-  RunReport& report = dir.report();
-  report.title = fmt::format("erythro rest: {} {}D, N = {}", o.preset, dim, r.membrane.num_particles());
-  report.subtitle = fmt::format("{}; {} after {} iterations, {:.1f} s", r.converged ? "converged" : "NOT CONVERGED", r.termination,
-                                r.iterations, r.wall_s);
+namespace {
+
+// profile.csv, evans_fung.csv, ponder.csv, energy.csv.
+void write_rest_tables(RunDirectory& dir, const RestResult& r) {
   {
     CsvTable t({"x_um", "z_um"});
     for (const auto& q : r.metrics.section) t.add_row({q.x(), q.y()});
@@ -162,7 +160,11 @@ void write_rest_files(RunDirectory& dir, const RestResult& r, const RestOptions&
     }
     dir.csv("energy.csv", t);
   }
-  add_rest_figures(dir, r, o.preset);
+}
+
+// shape.vtp (displacement from the reference, then extra_shape_fields) and the minimisation's
+// snapshots (snapshots/, shapes.pvd).
+void write_rest_vtk(RunDirectory& dir, const RestResult& r, int dim, const std::vector<VtkField>& extra_shape_fields) {
   std::vector<VtkField> shape_fields = {displacement_field(dim, r.membrane.positions, r.membrane.reference)};
   shape_fields.insert(shape_fields.end(), extra_shape_fields.begin(), extra_shape_fields.end());
   dir.vtp("shape.vtp", dim, r.membrane.surface.get(), r.membrane.positions, shape_fields);
@@ -173,6 +175,14 @@ void write_rest_files(RunDirectory& dir, const RestResult& r, const RestOptions&
                          s.positions, {}});
   }
   dir.vtk_series("shapes.pvd", snapshots);
+}
+
+// report.html's title, 3D view, key results and settings.
+void fill_rest_report(RunReport& report, const RestResult& r, const RestOptions& o) {
+  const int dim = o.params.dim;
+  report.title = fmt::format("erythro rest: {} {}D, N = {}", o.preset, dim, r.membrane.num_particles());
+  report.subtitle = fmt::format("{}; {} after {} iterations, {:.1f} s", r.converged ? "converged" : "NOT CONVERGED", r.termination,
+                                r.iterations, r.wall_s);
   // The 3D view: the minimisation's snapshots (each stage's mesh), then the final shape, each in
   // its principal frame (symmetry axis along z: a rigid motion, so every field is unchanged).
   std::vector<ShapeFrameInput> frames;
@@ -200,6 +210,16 @@ void write_rest_files(RunDirectory& dir, const RestResult& r, const RestOptions&
   t.rows.push_back({"converged", r.converged ? "yes" : "no", nullptr, ""});
   report.tables.push_back(std::move(t));
   report.settings = rest_settings_json(o);
+}
+
+}  // namespace
+
+
+void write_rest_files(RunDirectory& dir, const RestResult& r, const RestOptions& o, const std::vector<VtkField>& extra_shape_fields) {
+  write_rest_tables(dir, r);
+  add_rest_figures(dir, r, o.preset);
+  write_rest_vtk(dir, r, o.params.dim, extra_shape_fields);
+  fill_rest_report(dir.report(), r, o);
 }
 
 void write_rest_outputs(const RestResult& r, const RestOptions& o, const std::filesystem::path& path) {

@@ -189,92 +189,106 @@ std::string stretch_summary_json(const StretchRecord& rec) {
   return j.dump(2) + "\n";
 }
 
-void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path& path) {
+namespace {
+
+// curve.csv: one row per stretch step.
+CsvTable stretch_curve_table(const StretchRecord& rec) {
   const StretchResult& r = rec.result;
-  const SurfaceTopology* surface = r.cell.surface.get();
-  RunDirectory dir(path, {"shapes", "beads"});
-  RunReport& report = dir.report();
-  {
-    std::vector<std::string> cols = {"stretch_um", "separation_um", "force_pN", "force_plus_pN", "force_minus_pN",
-                                     "net_force_pN", "axial_um", "transverse_um", "thickness_um", "width_max_um", "width_min_um",
-                                     "dao_axial_um", "dao_transverse_um", "dao_force_at_axial_pN"};
-    for (const auto& name : r.term_names) cols.push_back("energy_" + name + "_J");
-    cols.insert(cols.end(), {"energy_total_J", "max_attachment_offset_nm", "mean_attachment_offset_nm",
-                             "max_bead_penetration_nm", "converged", "iterations", "max_force_pN"});
-    CsvTable t(cols);
-    for (const StretchStep& s : r.steps) {
-      std::vector<double> row = {s.stretch_um, s.separation_um, s.force_pN, s.force_plus_pN, s.force_minus_pN,
-                                 s.net_force_pN, s.axial_um, s.transverse_um, s.thickness_um, s.width_max_um, s.width_min_um,
-                                 dao_axial_diameter(s.force_pN), dao_transverse_diameter(s.force_pN),
-                                 dao_force_at_axial(s.axial_um)};
-      double total = 0;
-      for (double e : s.term_energy) {
-        row.push_back(units::to_joule(e));
-        total += e;
-      }
-      row.insert(row.end(), {units::to_joule(total), s.max_offset_um * 1e3, s.mean_offset_um * 1e3,
-                             s.max_bead_penetration_um * 1e3, s.summary.converged() ? 1.0 : 0.0,
-                             static_cast<double>(s.summary.iterations), s.summary.max_force});
-      t.add_row(row);
+  std::vector<std::string> cols = {"stretch_um", "separation_um", "force_pN", "force_plus_pN", "force_minus_pN",
+                                   "net_force_pN", "axial_um", "transverse_um", "thickness_um", "width_max_um", "width_min_um",
+                                   "dao_axial_um", "dao_transverse_um", "dao_force_at_axial_pN"};
+  for (const auto& name : r.term_names) cols.push_back("energy_" + name + "_J");
+  cols.insert(cols.end(), {"energy_total_J", "max_attachment_offset_nm", "mean_attachment_offset_nm",
+                           "max_bead_penetration_nm", "converged", "iterations", "max_force_pN"});
+  CsvTable t(cols);
+  for (const StretchStep& s : r.steps) {
+    std::vector<double> row = {s.stretch_um, s.separation_um, s.force_pN, s.force_plus_pN, s.force_minus_pN,
+                               s.net_force_pN, s.axial_um, s.transverse_um, s.thickness_um, s.width_max_um, s.width_min_um,
+                               dao_axial_diameter(s.force_pN), dao_transverse_diameter(s.force_pN),
+                               dao_force_at_axial(s.axial_um)};
+    double total = 0;
+    for (double e : s.term_energy) {
+      row.push_back(units::to_joule(e));
+      total += e;
     }
-    dir.csv("curve.csv", t);
+    row.insert(row.end(), {units::to_joule(total), s.max_offset_um * 1e3, s.mean_offset_um * 1e3,
+                           s.max_bead_penetration_um * 1e3, s.summary.converged() ? 1.0 : 0.0,
+                           static_cast<double>(s.summary.iterations), s.summary.max_force});
+    t.add_row(row);
   }
-  {
-    CsvTable t({"separation_um", "axial_um", "transverse_um", "energy_J", "load_pN", "converged"});
-    PlotSeries e{"stored energy", {}, {}, "#1f77b4"};
-    for (const RestWithBeadsPoint& p : r.rest_curve) {
-      t.add_row({p.separation_um, p.axial_um, p.transverse_um, units::to_joule(p.energy), p.load_pN, p.converged ? 1.0 : 0.0});
-      e.x.push_back(p.axial_um);
-      e.y.push_back(units::to_joule(p.energy));
-    }
-    dir.csv("rest_with_beads.csv", t);
-    // The unloaded state as a vertical marker across the curve's energy range.
-    double lo = e.y.empty() ? 0 : *std::min_element(e.y.begin(), e.y.end()), hi = e.y.empty() ? 0 : *std::max_element(e.y.begin(), e.y.end());
-    PlotSeries m{fmt::format("unloaded, axial {:.3f} um", r.rest.axial_um), {r.rest.axial_um, r.rest.axial_um}, {lo, hi}, "#d62728", true};
-    dir.figure({"rest_with_beads",
+  return t;
+}
+
+// rest_with_beads.csv and its figure (thesis Fig. 6.3).
+void add_rest_with_beads(RunDirectory& dir, const StretchRecord& rec) {
+  const StretchResult& r = rec.result;
+  CsvTable t({"separation_um", "axial_um", "transverse_um", "energy_J", "load_pN", "converged"});
+  PlotSeries e{"stored energy", {}, {}, "#1f77b4"};
+  for (const RestWithBeadsPoint& p : r.rest_curve) {
+    t.add_row({p.separation_um, p.axial_um, p.transverse_um, units::to_joule(p.energy), p.load_pN, p.converged ? 1.0 : 0.0});
+    e.x.push_back(p.axial_um);
+    e.y.push_back(units::to_joule(p.energy));
+  }
+  dir.csv("rest_with_beads.csv", t);
+  // The unloaded state as a vertical marker across the curve's energy range.
+  double lo = e.y.empty() ? 0 : *std::min_element(e.y.begin(), e.y.end()), hi = e.y.empty() ? 0 : *std::max_element(e.y.begin(), e.y.end());
+  PlotSeries m{fmt::format("unloaded, axial {:.3f} um", r.rest.axial_um), {r.rest.axial_um, r.rest.axial_um}, {lo, hi}, "#d62728", true};
+  dir.figure({"rest_with_beads",
               {fmt::format("{}: stored energy against axial diameter with beads attached", rec.preset), "axial diameter (um)", "energy (J)"},
               {e, m}, {},
               "Rest with beads (thesis Fig. 6.3): the stored energy against the axial diameter as the bead separation is "
               "varied; the unloaded state is its minimum.",
               {}});
+}
+
+// The force-diameter figure (thesis Fig. 6.7).
+void add_force_diameter(RunDirectory& dir, const StretchRecord& rec) {
+  const StretchResult& r = rec.result;
+  PlotSeries ax{"axial (erythro)", {}, {}, "#1f77b4"}, tr{"transverse (erythro)", {}, {}, "#ff7f0e"};
+  double fmax = kDaoMaxForce_pN;
+  for (const StretchStep& s : r.steps) {
+    ax.x.push_back(s.force_pN);
+    ax.y.push_back(s.axial_um);
+    tr.x.push_back(s.force_pN);
+    tr.y.push_back(s.transverse_um);
+    fmax = std::max(fmax, s.force_pN);
   }
-  {
-    PlotSeries ax{"axial (erythro)", {}, {}, "#1f77b4"}, tr{"transverse (erythro)", {}, {}, "#ff7f0e"};
-    double fmax = kDaoMaxForce_pN;
-    for (const StretchStep& s : r.steps) {
-      ax.x.push_back(s.force_pN);
-      ax.y.push_back(s.axial_um);
-      tr.x.push_back(s.force_pN);
-      tr.y.push_back(s.transverse_um);
-      fmax = std::max(fmax, s.force_pN);
-    }
-    PlotSeries dax{"axial, Dao et al. (Eq. 6.1)", {0, kDaoMaxForce_pN}, {dao_axial_diameter(0), dao_axial_diameter(kDaoMaxForce_pN)}, "#1f77b4", true};
-    PlotSeries dtr{"transverse, Dao et al. (Eq. 6.2)", {0, kDaoMaxForce_pN},
-                   {dao_transverse_diameter(0), dao_transverse_diameter(kDaoMaxForce_pN)}, "#ff7f0e", true};
-    const std::string title = fmt::format("{} (N={}): {:.2f} um beads, contact {:.2f} um", rec.preset, r.cell.num_particles(),
-                                          2 * r.bead_radius_um, 0.5 * (r.plus.contact_diameter_um + r.minus.contact_diameter_um));
-    ax.points = tr.points = true;
-    dir.figure({"force_diameter", {title, "force per bead (pN)", "diameter (um)"}, {ax, tr, dax, dtr}, {},
+  PlotSeries dax{"axial, Dao et al. (Eq. 6.1)", {0, kDaoMaxForce_pN}, {dao_axial_diameter(0), dao_axial_diameter(kDaoMaxForce_pN)}, "#1f77b4", true};
+  PlotSeries dtr{"transverse, Dao et al. (Eq. 6.2)", {0, kDaoMaxForce_pN},
+                 {dao_transverse_diameter(0), dao_transverse_diameter(kDaoMaxForce_pN)}, "#ff7f0e", true};
+  const std::string title = fmt::format("{} (N={}): {:.2f} um beads, contact {:.2f} um", rec.preset, r.cell.num_particles(),
+                                        2 * r.bead_radius_um, 0.5 * (r.plus.contact_diameter_um + r.minus.contact_diameter_um));
+  ax.points = tr.points = true;
+  dir.figure({"force_diameter", {title, "force per bead (pN)", "diameter (um)"}, {ax, tr, dax, dtr}, {},
               "Axial and transverse diameters against the force per bead (thesis Fig. 6.7) beside the linear fits of "
               "Dao et al. 2003's optical-tweezer measurements (thesis Eqs. 6.1, 6.2; drawn over the range of their data).",
               {}});
+}
+
+// The energy figure (thesis Fig. 6.8), then the rest's.
+void add_stretch_energy(RunDirectory& dir, const StretchRecord& rec) {
+  const StretchResult& r = rec.result;
+  std::vector<std::string> labels;
+  for (std::size_t t = 0; t < r.term_names.size(); ++t) labels.push_back(r.term_names[t] + " (" + r.term_symbols[t] + ")");
+  std::vector<double> stretch_um;
+  std::vector<std::vector<double>> energies;
+  for (const StretchStep& st : r.steps) {
+    stretch_um.push_back(st.stretch_um);
+    energies.push_back(st.term_energy);
   }
-  {
-    std::vector<std::string> labels;
-    for (std::size_t t = 0; t < r.term_names.size(); ++t) labels.push_back(r.term_names[t] + " (" + r.term_symbols[t] + ")");
-    std::vector<double> stretch_um;
-    std::vector<std::vector<double>> energies;
-    for (const StretchStep& st : r.steps) {
-      stretch_um.push_back(st.stretch_um);
-      energies.push_back(st.term_energy);
-    }
-    const std::vector<PlotSeries> series = energy_term_series(labels, stretch_um, energies);
-    PlotSpec spec{fmt::format("{}: energy per term through the stretch", rec.preset), "stretch (um)", "energy (J)"};
-    spec.log_y = true;
-    dir.figure({"energy_terms", spec, series, {},
-                                                "Stored energy of each term at each stretch (thesis Fig. 6.8).", {}});
-    add_rest_figures(dir, rec.rest, rec.preset, "rest_");
-  }
+  const std::vector<PlotSeries> series = energy_term_series(labels, stretch_um, energies);
+  PlotSpec spec{fmt::format("{}: energy per term through the stretch", rec.preset), "stretch (um)", "energy (J)"};
+  spec.log_y = true;
+  dir.figure({"energy_terms", spec, series, {},
+              "Stored energy of each term at each stretch (thesis Fig. 6.8).", {}});
+  add_rest_figures(dir, rec.rest, rec.preset, "rest_");
+}
+
+// free.vtp, rest_with_beads.vtp and its beads, and the series of the cell and its beads at each
+// stretch (shapes/, beads/, shapes.pvd).
+void write_stretch_vtk(RunDirectory& dir, const StretchRecord& rec) {
+  const StretchResult& r = rec.result;
+  const SurfaceTopology* surface = rec.result.cell.surface.get();
   VtkField bead{"bead", 1, {}};
   for (int b : r.bead_of) bead.values.push_back(b == 0 ? 1.0 : b == 1 ? -1.0 : 0.0);
   dir.vtp("free.vtp", 3, surface, r.cell.positions, {bead});
@@ -299,40 +313,54 @@ void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path
     stretches.push_back(bead_frame(-1, name, s.stretch_um, s.separation_um));
   }
   dir.vtk_series("shapes.pvd", stretches);
-  const std::string summary = stretch_summary_json(rec);
-  {
-    auto beads = [&](double separation) {
-      std::vector<ReportSphere> b(2);
-      for (int k = 0; k < 2; ++k) {
-        b[static_cast<std::size_t>(k)].center[0] = (k == 0 ? 0.5 : -0.5) * separation;
-        b[static_cast<std::size_t>(k)].radius = r.bead_radius_um;
-        b[static_cast<std::size_t>(k)].color = "#5b8bd0";
-        b[static_cast<std::size_t>(k)].label = k == 0 ? "bead +" : "bead -";
-      }
-      return b;
-    };
-    std::vector<ShapeFrameInput> frames = {{"rest with beads (stretch 0)", r.cell.surface, r.rest_positions, beads(r.rest_separation_um)}};
-    for (const StretchStep& st : r.steps) {
-      if (st.positions.size() == 0 || st.stretch_um == 0) continue;
-      frames.push_back({fmt::format("stretch {:.2f} um, force {:.1f} pN", st.stretch_um, st.force_pN), r.cell.surface, st.positions,
-                        beads(st.separation_um)});
+}
+
+// report.html's 3D view, key results, title and settings.
+void fill_stretch_report(RunReport& report, const StretchRecord& rec) {
+  const StretchResult& r = rec.result;
+  auto beads = [&](double separation) {
+    std::vector<ReportSphere> b(2);
+    for (int k = 0; k < 2; ++k) {
+      b[static_cast<std::size_t>(k)].center[0] = (k == 0 ? 0.5 : -0.5) * separation;
+      b[static_cast<std::size_t>(k)].radius = r.bead_radius_um;
+      b[static_cast<std::size_t>(k)].color = "#5b8bd0";
+      b[static_cast<std::size_t>(k)].label = k == 0 ? "bead +" : "bead -";
     }
-    report.shapes = report_shapes(3, frames, &r.rest_positions,
-                                  "The cell at each stretch with its beads (drag to rotate, scroll to zoom); fields relative to the rest with beads",
-                                  r.cell, rec.params);
-    ReportTable t{"Key results", "erythro's diameters beside Dao et al. 2003's fits (thesis Eqs. 6.1, 6.2) at the same force",
-                  {"stretch (um)", "force per bead (pN)", "axial (um)", "axial, Dao (um)", "transverse (um)", "transverse, Dao (um)"}, {}, -1};
-    for (const StretchStep& st : r.steps)
-      t.rows.push_back({st.stretch_um, st.force_pN, st.axial_um, dao_axial_diameter(st.force_pN), st.transverse_um,
-                        dao_transverse_diameter(st.force_pN)});
-    report.tables.push_back(std::move(t));
-    report.title = fmt::format("erythro stretch: {} 3D, N = {}, {:.2f} um beads", rec.preset, r.cell.num_particles(), 2 * r.bead_radius_um);
-    bool converged = true;
-    for (const StretchStep& st : r.steps) converged = converged && st.summary.converged();
-    report.subtitle = converged ? "every stretch step converged" : "NOT every stretch step converged: see the summary";
-    report.settings = stretch_settings_json(rec);
+    return b;
+  };
+  std::vector<ShapeFrameInput> frames = {{"rest with beads (stretch 0)", r.cell.surface, r.rest_positions, beads(r.rest_separation_um)}};
+  for (const StretchStep& st : r.steps) {
+    if (st.positions.size() == 0 || st.stretch_um == 0) continue;
+    frames.push_back({fmt::format("stretch {:.2f} um, force {:.1f} pN", st.stretch_um, st.force_pN), r.cell.surface, st.positions,
+                      beads(st.separation_um)});
   }
-  dir.finish(summary);
+  report.shapes = report_shapes(3, frames, &r.rest_positions,
+                                "The cell at each stretch with its beads (drag to rotate, scroll to zoom); fields relative to the rest with beads",
+                                r.cell, rec.params);
+  ReportTable t{"Key results", "erythro's diameters beside Dao et al. 2003's fits (thesis Eqs. 6.1, 6.2) at the same force",
+                {"stretch (um)", "force per bead (pN)", "axial (um)", "axial, Dao (um)", "transverse (um)", "transverse, Dao (um)"}, {}, -1};
+  for (const StretchStep& st : r.steps)
+    t.rows.push_back({st.stretch_um, st.force_pN, st.axial_um, dao_axial_diameter(st.force_pN), st.transverse_um,
+                      dao_transverse_diameter(st.force_pN)});
+  report.tables.push_back(std::move(t));
+  report.title = fmt::format("erythro stretch: {} 3D, N = {}, {:.2f} um beads", rec.preset, r.cell.num_particles(), 2 * r.bead_radius_um);
+  bool converged = true;
+  for (const StretchStep& st : r.steps) converged = converged && st.summary.converged();
+  report.subtitle = converged ? "every stretch step converged" : "NOT every stretch step converged: see the summary";
+  report.settings = stretch_settings_json(rec);
+}
+
+}  // namespace
+
+void write_stretch_outputs(const StretchRecord& rec, const std::filesystem::path& path) {
+  RunDirectory dir(path, {"shapes", "beads"});
+  dir.csv("curve.csv", stretch_curve_table(rec));
+  add_rest_with_beads(dir, rec);
+  add_force_diameter(dir, rec);
+  add_stretch_energy(dir, rec);
+  write_stretch_vtk(dir, rec);
+  fill_stretch_report(dir.report(), rec);
+  dir.finish(stretch_summary_json(rec));
 }
 
 }  // namespace erythro

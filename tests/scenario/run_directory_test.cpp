@@ -84,37 +84,34 @@ TEST(RunDirectory, LeavesNoSummaryWhenAStepThrows) {
     write_raw(root / "summary.json", "{\"stale\": true}\n");
   };
   stale();
-  EXPECT_THROW(
-      {
-        RunDirectory dir(root);
-        dir.csv("curve.csv", small_table());
-        throw std::runtime_error("the scenario's step failed");  // before finish
-      },
-      std::runtime_error);
+  const auto failing_step = [&] {
+    RunDirectory dir(root);
+    dir.csv("curve.csv", small_table());
+    throw std::runtime_error("the scenario's step failed");  // before finish
+  };
+  EXPECT_THROW(failing_step(), std::runtime_error);
   EXPECT_TRUE(std::filesystem::exists(root / "curve.csv"));
   EXPECT_FALSE(std::filesystem::exists(root / "summary.json"));
 
   stale();
-  EXPECT_THROW(
-      {
-        RunDirectory dir(root);
-        const Membrane ring = make_ring(8, 1.0);
-        dir.vtk_series("shapes.pvd", {{"a.vtp", std::numeric_limits<double>::quiet_NaN(), 0, 2, nullptr, ring.positions, {}}});
-        dir.finish(kSummary);
-      },
-      Error);
+  const auto bad_series = [&] {
+    RunDirectory dir(root);
+    const Membrane ring = make_ring(8, 1.0);
+    dir.vtk_series("shapes.pvd", {{"a.vtp", std::numeric_limits<double>::quiet_NaN(), 0, 2, nullptr, ring.positions, {}}});
+    dir.finish(kSummary);
+  };
+  EXPECT_THROW(bad_series(), Error);
   EXPECT_FALSE(std::filesystem::exists(root / "summary.json"));
 
   stale();
-  EXPECT_THROW(
-      {
-        RunDirectory dir(root);
-        ReportTable bad{"bad", "", {"a", "b"}, {}, -1};
-        bad.rows.push_back({nlohmann::ordered_json(1)});  // a row of 1 cell for 2 columns
-        dir.report().tables.push_back(bad);
-        dir.finish(kSummary);
-      },
-      Error);
+  const auto bad_report = [&] {
+    RunDirectory dir(root);
+    ReportTable bad{"bad", "", {"a", "b"}, {}, -1};
+    bad.rows.push_back({nlohmann::ordered_json(1)});  // a row of 1 cell for 2 columns
+    dir.report().tables.push_back(bad);
+    dir.finish(kSummary);
+  };
+  EXPECT_THROW(bad_report(), Error);
   EXPECT_FALSE(std::filesystem::exists(root / "report.html"));
   EXPECT_FALSE(std::filesystem::exists(root / "summary.json"));
 }
