@@ -10,7 +10,6 @@
 #include "erythro/analysis/physical_moduli_json.hpp"
 #include "erythro/contact/contact_stiffness.hpp"
 #include "erythro/core/units.hpp"
-#include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
 #include "erythro/io/displacement_field.hpp"
 #include "erythro/io/mesh_io.hpp"

@@ -11,7 +11,6 @@
 #include "erythro/energy/area_difference_terms.hpp"
 #include "erythro/energy/build_energy_model.hpp"
 #include "erythro/energy/surface_terms.hpp"
-#include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
 #include "erythro/io/shape_render.hpp"
 #include "erythro/scenario/run_directory.hpp"
