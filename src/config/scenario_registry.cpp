@@ -1,6 +1,9 @@
 #include "erythro/config/scenario_registry.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "erythro/core/error.hpp"
 
@@ -8,14 +11,14 @@ namespace erythro {
 
 const std::vector<ScenarioInfo>& scenario_registry() {
   static const std::vector<ScenarioInfo> registry = {
-      {"rest", "Resting shape: circle/sphere -> discocyte (thesis Ch. 3)", true, true, true, "rest",
+      {"rest", "Resting shape: circle/sphere -> discocyte (thesis Ch. 3)", true, true, true, {"rest"},
        {"diameter_um", "thickness_max_um", "thickness_min_um", "reduced_volume"}},
       {"shape", "Resting shapes of the stomatocyte-discocyte-echinocyte sequence, with spicules measured (thesis Ch. 7, App. C)",
-       true, true, true, "shape",
+       true, true, true, {"shape"},
        {"morphology.spicules_detected", "morphology.spicule_tip_radius_um.mean", "morphology.sphericity", "diameter_um"}},
-      {"indent", "AFM indentation of an adhered cell (thesis Ch. 4, 5)", true, true, false, "rest",
+      {"indent", "AFM indentation of an adhered cell (thesis Ch. 4, 5)", true, true, false, {"rest", "shape"},
        {"force_200nm_nN", "height_um", "contact_diameter_um", "hertz.hertz.E_kPa"}},
-      {"stretch", "optical-tweezer stretching with explicit beads (thesis Ch. 6)", false, true, false, "rest",
+      {"stretch", "optical-tweezer stretching with explicit beads (thesis Ch. 6)", false, true, false, {"rest", "shape"},
        {"force_at_max_pN", "axial_at_max_um", "transverse_at_max_um", "rest_axial_um"}},
   };
   return registry;
@@ -44,13 +47,15 @@ std::string join_names(const std::vector<std::string>& names) { return fmt::form
 
 void check_case_scenario(std::string_view command, std::string_view case_scenario, std::string_view source) {
   const ScenarioInfo* s = find_scenario(command);
-  if (s == nullptr || case_scenario == s->case_scenario) return;
+  if (s == nullptr || std::find(s->case_scenarios.begin(), s->case_scenarios.end(), case_scenario) != s->case_scenarios.end())
+    return;
   const std::string field = fmt::format("{}: case.scenario", source);
   const std::string run = fmt::format("run erythro {} --case {}", case_scenario, source);
   if (s->case_file)
     throw InputError(field, std::string(case_scenario), fmt::format("the scenario of this command ({}); {}", command, run));
   throw InputError(field, std::string(case_scenario),
-                   fmt::format("{} (erythro {} starts from the resting shape its case file gives); {}", s->case_scenario, command, run));
+                   fmt::format("{} (erythro {} starts from the resting shape its case file gives); {}",
+                               fmt::join(s->case_scenarios, " or "), command, run));
 }
 
 }  // namespace erythro

@@ -74,8 +74,9 @@ TEST(Cli, HasEveryScenarioAndRefusesAnotherScenariosCaseFile) {
   expect_refused("rest --case " + shape_case.string() + " --out " + temp("x").string(),
                  "invalid " + shape_case.string() + ": case.scenario = shape: the scenario of this command (rest); run erythro shape --case " +
                      shape_case.string());
-  expect_refused("indent --case " + shape_case.string() + " --out " + temp("x").string(), "case.scenario = shape: rest (erythro indent");
-  expect_refused("stretch --case " + shape_case.string() + " --out " + temp("x").string(), "case.scenario = shape: rest (erythro stretch");
+  // indent and stretch start from any resting shape's case file (rest or shape): a 2D shape case
+  // gets as far as stretch's 3D-only check.
+  expect_refused("stretch --case " + shape_case.string() + " --out " + temp("x").string(), "invalid dimension = 2");
 }
 
 TEST(Cli, RefusesOpenMeshForEnergy) {

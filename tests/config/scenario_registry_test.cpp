@@ -39,15 +39,22 @@ TEST(ScenarioRegistry, DimensionsAreTheScenarios) {
   EXPECT_FALSE(find_scenario("rest")->supports(4));
 }
 
-// A case file's scenario is one a case file may name; a command's --case names its case_scenario,
-// which is such a one.
+// A command whose scenario case files may name reads only its own; the others read those of the
+// resting shapes they start from, each a scenario a case file may name.
 TEST(ScenarioRegistry, CaseScenariosNameCaseFileScenarios) {
   for (const ScenarioInfo& s : scenario_registry()) {
-    EXPECT_EQ(s.case_file, s.case_scenario == s.name) << s.name;
-    const ScenarioInfo* c = find_scenario(s.case_scenario);
-    ASSERT_NE(c, nullptr) << s.name << ": " << s.case_scenario;
-    EXPECT_TRUE(c->case_file) << s.name << ": " << s.case_scenario;
+    if (s.case_file) {
+      EXPECT_EQ(s.case_scenarios, std::vector<std::string_view>{s.name}) << s.name;
+    }
+    ASSERT_FALSE(s.case_scenarios.empty()) << s.name;
+    for (const std::string_view c : s.case_scenarios) {
+      const ScenarioInfo* info = find_scenario(c);
+      ASSERT_NE(info, nullptr) << s.name << ": " << c;
+      EXPECT_TRUE(info->case_file) << s.name << ": " << c;
+    }
   }
+  EXPECT_EQ(find_scenario("indent")->case_scenarios, (std::vector<std::string_view>{"rest", "shape"}));
+  EXPECT_EQ(find_scenario("stretch")->case_scenarios, (std::vector<std::string_view>{"rest", "shape"}));
 }
 
 // The lists that read the registry: a study's scenarios, a case file's, the results listing's columns.
@@ -71,7 +78,9 @@ TEST(ScenarioRegistry, CommandsRefuseAnotherCommandsCaseFile) {
   EXPECT_NO_THROW(check_case_scenario("rest", "rest", "c.toml"));
   EXPECT_NO_THROW(check_case_scenario("shape", "shape", "c.toml"));
   EXPECT_NO_THROW(check_case_scenario("indent", "rest", "c.toml"));   // the resting shape it starts from
+  EXPECT_NO_THROW(check_case_scenario("indent", "shape", "c.toml"));  // e.g. an echinocyte
   EXPECT_NO_THROW(check_case_scenario("stretch", "rest", "c.toml"));
+  EXPECT_NO_THROW(check_case_scenario("stretch", "shape", "c.toml"));
   EXPECT_NO_THROW(check_case_scenario("moduli", "shape", "c.toml"));  // no scenario: any case file's model
   try {
     check_case_scenario("rest", "shape", "c.toml");
@@ -84,9 +93,10 @@ TEST(ScenarioRegistry, CommandsRefuseAnotherCommandsCaseFile) {
   }
   EXPECT_THAT(test::input_error_message([] { check_case_scenario("shape", "rest", "c.toml"); }),
               HasSubstr("case.scenario = rest: the scenario of this command (shape); run erythro rest --case c.toml"));
-  EXPECT_THAT(test::input_error_message([] { check_case_scenario("indent", "shape", "c.toml"); }),
-              HasSubstr("invalid c.toml: case.scenario = shape: rest (erythro indent starts from the resting shape its case file gives); "
-                        "run erythro shape --case c.toml"));
+  // A command that starts from a resting shape names the scenarios it takes.
+  EXPECT_THAT(test::input_error_message([] { check_case_scenario("indent", "stretch", "c.toml"); }),
+              HasSubstr("invalid c.toml: case.scenario = stretch: rest or shape (erythro indent starts from the resting shape its case "
+                        "file gives); run erythro stretch --case c.toml"));
 }
 
 }  // namespace

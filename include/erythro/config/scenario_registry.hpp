@@ -19,9 +19,9 @@ struct ScenarioInfo {
   bool dim2 = false, dim3 = false;  // the dimensions it runs in
   // Whether a case file's [case] scenario may name it.
   bool case_file = false;
-  // The [case] scenario its command's --case FILE must name: its own name when case_file, else
-  // the scenario of the resting shape it starts from (its [model], [morphology], [run]).
-  std::string_view case_scenario;
+  // The [case] scenarios its command's --case FILE may name: its own name when case_file, else
+  // those of the resting shapes it can start from (their [model], [morphology], [run]).
+  std::vector<std::string_view> case_scenarios;
   // The summary numbers worth a glance (dotted summary.json paths): the results listing's and the
   // study report's default columns.
   std::vector<std::string> headline_columns;
@@ -39,8 +39,8 @@ std::vector<std::string> case_file_scenario_names();
 std::string join_names(const std::vector<std::string>& names);
 
 // Refuses (InputError naming "<source>: case.scenario") a case file read by `command` whose [case]
-// scenario is another command's: the command's case_scenario is allowed, and the message says
-// which command the file is for. A command that is no scenario (e.g. moduli) accepts any.
+// scenario is not one of the command's case_scenarios; the message says which command the file is
+// for. A command that is no scenario (e.g. moduli) accepts any.
 void check_case_scenario(std::string_view command, std::string_view case_scenario, std::string_view source);
 
 }  // namespace erythro
