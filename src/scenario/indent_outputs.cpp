@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "erythro/analysis/physical_moduli_json.hpp"
 #include "erythro/contact/contact_stiffness.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/io/csv_table.hpp"
@@ -182,16 +181,8 @@ std::string indent_summary_json(const IndentRecord& rec) {
   adh["minimizer"] = minimizer_summary_json(c.summary);
   j["adhesion"] = adh;
   j["rest"] = rest_record_json(rec.rest);
-  add_loading_model_json(j, rec.params, rec.options.minimizer, rec.options.minimizer_options);
-  j["physical_moduli"] = physical_moduli_json(physical_moduli(rec.params, rec.rest.membrane));
-  ordered_json steps = ordered_json::array();
-  for (const IndentStep& s : r.steps) {
-    ordered_json sj;
-    sj["depth_nm"] = s.depth_um * 1e3;
-    sj.update(minimizer_summary_json(s.summary));
-    steps.push_back(sj);
-  }
-  j["steps"] = steps;
+  add_loading_model_json(j, rec.params, rec.rest.membrane, rec.options.minimizer, rec.options.minimizer_options);
+  j["steps"] = loading_steps_json(r.steps, [](const IndentStep& s, ordered_json& sj) { sj["depth_nm"] = s.depth_um * 1e3; });
   j["evaluations"] = r.evaluations;
   j["indent_wall_s"] = r.wall_s;
   return j.dump(2) + "\n";

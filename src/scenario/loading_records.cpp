@@ -1,5 +1,7 @@
 #include "erythro/scenario/loading_records.hpp"
 
+#include "erythro/analysis/physical_moduli.hpp"
+#include "erythro/analysis/physical_moduli_json.hpp"
 #include "erythro/io/run_json.hpp"
 
 namespace erythro {
@@ -17,11 +19,12 @@ nlohmann::ordered_json rest_record_json(const RestResult& rest, const std::strin
   return rs;
 }
 
-void add_loading_model_json(nlohmann::ordered_json& j, const ModelParameters& params, MinimizerKind kind,
-                            const MinimizerOptions& options) {
+void add_loading_model_json(nlohmann::ordered_json& j, const ModelParameters& params, const Membrane& rest_membrane,
+                            MinimizerKind kind, const MinimizerOptions& options) {
   j["model"] = model_parameters_json(params);
   j["minimizer"] = to_string(kind);
   j["force_tolerance_relative"] = options.force_tolerance;
+  j["physical_moduli"] = physical_moduli_json(physical_moduli(params, rest_membrane));
 }
 
 }  // namespace erythro

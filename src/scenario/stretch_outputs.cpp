@@ -7,7 +7,6 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "erythro/analysis/physical_moduli_json.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/io/csv_table.hpp"
 #include "erythro/io/displacement_field.hpp"
@@ -170,18 +169,12 @@ std::string stretch_summary_json(const StretchRecord& rec) {
   fr["transverse_um"] = r.free_transverse_um;
   fr["thickness_um"] = r.free_thickness_um;
   j["free_rest"] = fr;
-  add_loading_model_json(j, rec.params, rec.options.minimizer, rec.options.minimizer_options);
-  j["physical_moduli"] = physical_moduli_json(physical_moduli(rec.params, rec.rest.membrane));
+  add_loading_model_json(j, rec.params, rec.rest.membrane, rec.options.minimizer, rec.options.minimizer_options);
   j["rest_with_beads_minimizer"] = minimizer_summary_json(r.rest_summary);
-  ordered_json steps = ordered_json::array();
-  for (const StretchStep& s : r.steps) {
-    ordered_json sj;
+  j["steps"] = loading_steps_json(r.steps, [](const StretchStep& s, ordered_json& sj) {
     sj["stretch_um"] = s.stretch_um;
     sj["force_pN"] = s.force_pN;
-    sj.update(minimizer_summary_json(s.summary));
-    steps.push_back(sj);
-  }
-  j["steps"] = steps;
+  });
   j["evaluations"] = r.evaluations;
   j["rest_with_beads_wall_s"] = r.rest_wall_s;
   j["stretch_wall_s"] = r.stretch_wall_s;
