@@ -4,6 +4,7 @@
 #include <map>
 
 #include "commands.hpp"
+#include "scenario_commands.hpp"
 #include "erythro/core/error.hpp"
 
 int main(int argc, char** argv) {
@@ -12,10 +13,16 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", ERYTHRO_VERSION);
   std::map<CLI::App*, Runner> runners;
-  for (auto add : {add_rest_command, add_mesh_command, add_energy_command, add_measure_command, add_compare_profiles_command, add_presets_command, add_indent_command, add_hertz_fit_command, add_stretch_command, add_shape_command, add_render_command, add_moduli_command, add_sweep_command, add_results_command, add_calibrate_command, add_validate_command}) {
-    Runner r = add(app);
+  auto add = [&](CommandAdder adder) {
+    Runner r = adder(app);
     runners[app.get_subcommands({}).back()] = std::move(r);
-  }
+  };
+  // The scenarios (the registry's, through their one adder map), then the other commands.
+  for (const ScenarioCommand& c : scenario_commands()) add(c.add);
+  for (CommandAdder adder : {add_mesh_command, add_energy_command, add_measure_command, add_compare_profiles_command,
+                             add_presets_command, add_hertz_fit_command, add_render_command, add_moduli_command,
+                             add_sweep_command, add_results_command, add_calibrate_command, add_validate_command})
+    add(adder);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

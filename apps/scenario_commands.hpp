@@ -1,7 +1,8 @@
 #pragma once
 // The one map from a scenario of the registry (config/scenario_registry.hpp) to the adder of its
-// command: what the study commands use to check a study's parameters against the command's
-// options. A new scenario adds its adder here.
+// command: main.cpp adds the scenario subcommands from it, and the study commands use it to check
+// a study's parameters against the command's options. A new scenario adds its adder here (and
+// declares it in commands.hpp).
 #include <string_view>
 #include <vector>
 

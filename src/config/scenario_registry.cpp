@@ -18,7 +18,7 @@ const std::vector<ScenarioInfo>& scenario_registry() {
        {"morphology.spicules_detected", "morphology.spicule_tip_radius_um.mean", "morphology.sphericity", "diameter_um"}},
       {"indent", "AFM indentation of an adhered cell (thesis Ch. 4, 5)", true, true, false, {"rest", "shape"},
        {"force_200nm_nN", "height_um", "contact_diameter_um", "hertz.hertz.E_kPa"}},
-      {"stretch", "optical-tweezer stretching with explicit beads (thesis Ch. 6)", false, true, false, {"rest", "shape"},
+      {"stretch", "Optical-tweezer stretching with explicit beads (thesis Ch. 6)", false, true, false, {"rest", "shape"},
        {"force_at_max_pN", "axial_at_max_um", "transverse_at_max_um", "rest_axial_um"}},
   };
   return registry;

@@ -281,11 +281,9 @@ IndentResult run_indent(const AdheredState& cell, const ModelParameters& params,
   engine.run(sweep, x);
   r.evaluations = engine.evaluations();
   r.diverged = engine.diverged();
-  const bool all_converged = engine.all_converged();
-
+  r.converged = engine.all_converged() && !r.diverged;
   detect_slip_and_tip_through(mem, o, r);
   r.fits = fit_curve(r, cell, o);
-  r.converged = all_converged && !r.diverged;
   r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return r;
 }

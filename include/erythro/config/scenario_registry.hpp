@@ -2,7 +2,8 @@
 // The scenarios erythro runs: one table, read by every place that names a scenario (the CLI's
 // subcommands, study and calibration files, case files, the results listing, erythro validate).
 // A new scenario adds its row here (src/config/scenario_registry.cpp) and its command's adder to
-// apps/scenario_commands.cpp.
+// apps/scenario_commands.cpp (declared in apps/commands.hpp); docs/architecture.md counts the
+// rest on a worked example.
 //
 // It lives in config, the lowest layer that needs it (a case file's [case] scenario): config,
 // study and apps all include it without a cycle; it holds names and summary paths only, no
