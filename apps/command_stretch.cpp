@@ -59,8 +59,8 @@ int run_stretch_command(const StretchArgs& a) {
     so.stretches_um = default_stretches(max, step);
   }
   if (!a.rest_scan_step.empty()) {
-    so.rest_scan_step_um = parse_quantity(a.rest_scan_step, QuantityKind::Length, "--rest-scan-step");
-    if (!(so.rest_scan_step_um > 0)) throw InputError("--rest-scan-step", a.rest_scan_step, "a distance > 0, e.g. 0.1um");
+    so.rest.scan_step_um = parse_quantity(a.rest_scan_step, QuantityKind::Length, "--rest-scan-step");
+    if (!(so.rest.scan_step_um > 0)) throw InputError("--rest-scan-step", a.rest_scan_step, "a distance > 0, e.g. 0.1um");
   }
   const LoadingSettings ls = loading_settings_from(a.loading, loading_minimizer_default(3), stretch_minimizer_defaults());
   so.minimizer = ls.minimizer;

@@ -1,5 +1,7 @@
 #include "erythro/contact/contact_stiffness.hpp"
 
+#include "erythro/config/coefficient_table.hpp"
+
 namespace erythro {
 
 double mean_edge_length(const Membrane& m) {
@@ -23,7 +25,7 @@ double mean_edge_length(const Membrane& m) {
 double default_contact_stiffness(const ModelParameters& params, const Membrane& membrane, double factor) {
   ModelParameters counted = params;  // the k/N switch counts this membrane's particles
   counted.n = membrane.num_particles();
-  return factor * params.k_bend * counted.local_factor() / (mean_edge_length(membrane) * params.radius_um);
+  return factor * per_interaction_coefficients(counted).k_bend / (mean_edge_length(membrane) * params.radius_um);
 }
 
 }  // namespace erythro

@@ -241,7 +241,7 @@ void find_rest(Beads& bd, const Membrane& cell, const StretchOptions& o, Stretch
     const Eigen::Vector3d c = bd.term.centre(bi), p = start.x.segment<3>(3 * i);
     start.x.segment<3>(3 * i) = c + rb * (p - c).normalized();
   }
-  const RestSearchResult rest = find_rest_with_beads(start, solve_at, o.rest_search());
+  const RestSearchResult rest = find_rest_with_beads(start, solve_at, o.rest);
   // Without an unloaded state (the cell pulls the beads in at every separation tried, seen for
   // T6.1 with k_B x 3 or k_L x 0.1-0.3: the load falls to a positive minimum of ~1-3 pN), the
   // stretch starts where the beads touch the free cell, or at the separation of least load once
@@ -257,7 +257,7 @@ void find_rest(Beads& bd, const Membrane& cell, const StretchOptions& o, Stretch
       "(thesis Fig. 6.3); patches held on the bead surfaces (distance to the surface, Eq. 4.2); from the beads "
       "touching the free cell (S = {:.4f} um) and one step of {} um, secant steps on L (bracketed: Illinois) to "
       "|L| <= {} pN; {} minimisations ({} of them for the curve either side of the minimum)",
-      start.point.separation_um, o.rest_scan_step_um, o.rest_load_tolerance_pN, rest.minimisations,
+      start.point.separation_um, o.rest.scan_step_um, o.rest.load_tolerance_pN, rest.minimisations,
       rest.curve_minimisations);
   if (!r.rest_found)
     r.rest_method += fmt::format("; {}: the stretch starts from {} (load {:.4g} pN)", rest.failure,
@@ -342,14 +342,6 @@ std::vector<double> default_stretches(double max_um, double step_um) {
   return s;
 }
 
-RestSearchOptions StretchOptions::rest_search() const {
-  RestSearchOptions r;
-  r.scan_step_um = rest_scan_step_um;
-  r.load_tolerance_pN = rest_load_tolerance_pN;
-  r.curve_points = rest_curve_points;
-  return r;
-}
-
 void StretchOptions::validate() const {
   if (!(bead_diameter_um > 0) || !std::isfinite(bead_diameter_um))
     throw InputError("bead diameter", fmt::format("{} um", bead_diameter_um), "a diameter > 0");
@@ -370,7 +362,7 @@ void StretchOptions::validate() const {
     throw InputError("contact stiffness", fmt::format("{} pN/um", contact_stiffness), "a stiffness > 0 (0 = default)");
   if (!(contact_factor >= 0) || !std::isfinite(contact_factor))
     throw InputError("contact factor", fmt::format("{}", contact_factor), "a factor > 0 (0 = default)");
-  rest_search().validate();
+  rest.validate();
   minimizer_options.validate();
 }
 

@@ -83,8 +83,8 @@ ordered_json stretch_settings_json(const StretchRecord& rec) {
   j["contact_factor"] = o.contact_factor;
   j["minimizer"] = to_string(o.minimizer);
   j["force_tolerance_relative"] = o.minimizer_options.force_tolerance;
-  j["rest_scan_step_um"] = o.rest_scan_step_um;
-  j["rest_load_tolerance_pN"] = o.rest_load_tolerance_pN;
+  j["rest_scan_step_um"] = o.rest.scan_step_um;
+  j["rest_load_tolerance_pN"] = o.rest.load_tolerance_pN;
   j["model"] = model_parameters_json(rec.params);
   return j;
 }

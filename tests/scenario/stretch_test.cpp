@@ -89,7 +89,7 @@ TEST(Stretch, PatchesAreRingsAtTheExtremesOfTheFreeCell) {
 // separation (thesis Fig. 6.3): the neighbouring separations of the curve store more.
 TEST(Stretch, RestWithBeadsIsTheUnloadedMinimumOfEnergy) {
   const StretchResult& r = coarse_stretch();
-  EXPECT_LE(std::abs(r.rest.load_pN), coarse_options().rest_load_tolerance_pN);
+  EXPECT_LE(std::abs(r.rest.load_pN), coarse_options().rest.load_tolerance_pN);
   int lower = 0, higher = 0;
   for (const RestWithBeadsPoint& p : r.rest_curve) {
     if (std::abs(p.separation_um - r.rest_separation_um) < 1e-9) continue;
@@ -143,7 +143,7 @@ TEST(Stretch, MissingUnloadedStateIsReportedNotHidden) {
   const StretchResult r = run_stretch(c.rest.membrane, stiff, o);
   EXPECT_FALSE(r.rest_found);
   EXPECT_FALSE(r.converged);
-  EXPECT_GT(std::abs(r.rest.load_pN), o.rest_load_tolerance_pN);
+  EXPECT_GT(std::abs(r.rest.load_pN), o.rest.load_tolerance_pN);
   EXPECT_NE(r.rest_method.find("no unloaded separation"), std::string::npos) << r.rest_method;
   // Every load the search saw had the same sign: there was no root to find.
   for (const RestWithBeadsPoint& p : r.rest_curve) EXPECT_GT(p.load_pN, 0) << p.separation_um;
@@ -181,13 +181,13 @@ TEST(Stretch, OptionsRefuseEveryBadField) {
   o.contact_factor = std::numeric_limits<double>::infinity();
   refused(o, "contact factor");
   o = good;
-  o.rest_scan_step_um = 0;
+  o.rest.scan_step_um = 0;
   refused(o, "rest scan step");
   o = good;
-  o.rest_load_tolerance_pN = 0;
+  o.rest.load_tolerance_pN = 0;
   refused(o, "rest load tolerance");
   o = good;
-  o.rest_curve_points = -1;
+  o.rest.curve_points = -1;
   refused(o, "rest curve points");
   EXPECT_THROW(require_stretch_dimension(2), InputError);
 }

@@ -52,16 +52,12 @@ struct StretchOptions {
   MinimizerOptions minimizer_options = stretch_minimizer_defaults();
   // Rest with beads: the separation at which the axial load vanishes (the minimum of stored
   // energy against separation, thesis Fig. 6.3): from the beads touching the free cell and one
-  // step of rest_scan_step_um, secant steps on the load (a bracket, once found, kept: Illinois)
-  // until |load| <= rest_load_tolerance_pN.
-  double rest_scan_step_um = 0.1;
-  double rest_load_tolerance_pN = 0.01;
-  int rest_curve_points = 1;               // extra separations each side of the minimum (step
-                                           // rest_scan_step_um), for the energy curve
+  // step of rest.scan_step_um (0.1 um), secant steps on the load (a bracket, once found, kept:
+  // Illinois) until |load| <= rest.load_tolerance_pN (0.01 pN); rest.curve_points (1) extra
+  // separations each side of the minimum for the energy curve (rest_with_beads.hpp).
+  RestSearchOptions rest;
   bool keep_shapes = true;                 // store positions per step (for VTK)
   std::function<void(const StretchProgress&)> progress;
-  // The rest-with-beads search's settings above (rest_with_beads.hpp).
-  RestSearchOptions rest_search() const;
   // Throws InputError naming the field: bead diameter, contact diameters, stretches (non-finite
   // or not strictly increasing), stiffness, scan settings, minimiser options.
   void validate() const;
