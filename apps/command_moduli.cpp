@@ -46,9 +46,12 @@ Runner add_moduli_command(CLI::App& app) {
   sub->add_option("--case", flags->case_file, "TOML case file with [case], [model] (flags override it)");
   sub->add_option("--n", flags->n, "particles (3D: a geodesic count, e.g. 122, 482, 1922); the k/N switch counts them");
   sub->add_option("--refine", flags->refine, "refinements of the initial mesh (each 3D refinement: N -> 4N - 6)");
-  sub->add_option("--set", flags->sets, "model value KEY=VALUE with its unit, e.g. k_B=5.3e-15J/rad (repeatable)");
+  sub->add_option("--set", flags->sets,
+                  "model value KEY=VALUE with its unit, e.g. k_B=5.3e-15J/rad, or a modulus, e.g. mu=6uN/m, kappa=2e-19J (repeatable)");
   sub->add_option("--scale", flags->scales, "multiply a coefficient, KEY=FACTOR, e.g. k_L=0.1 (repeatable)");
   sub->add_option("--scaling", flags->scaling, "k/N convention: none (default), multiply_by_n, divide_by_n");
+  sub->add_option("--coefficients", flags->coefficients,
+                  "moduli (default), literal or thesis_transfer: how the preset's coefficients meet this N");
   return [flags] { return run_moduli_command(*flags); };
 }
 

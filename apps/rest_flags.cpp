@@ -22,9 +22,14 @@ void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
   sub->add_option("--case", f.case_file, "TOML case file with [case], [model], [run] (flags override it)");
   sub->add_option("--n", f.n, "particles of the first rest stage (3D: a geodesic count, e.g. 122, 482, 1922)");
   sub->add_option("--refine", f.refine, "adaptive refinements of the resting shape (0-4)");
-  sub->add_option("--set", f.sets, "model value KEY=VALUE with its unit, e.g. k_B=5.3e-15J/rad (repeatable)");
+  sub->add_option("--set", f.sets,
+                  "model value KEY=VALUE with its unit, e.g. k_B=5.3e-15J/rad, or a physical modulus in place of a term's "
+                  "coefficient: 3D mu, K, K_A, nu, kappa, beta_V (e.g. mu=6uN/m); 2D K_l, B, beta_A (repeatable)");
   sub->add_option("--scale", f.scales, "multiply a coefficient, KEY=FACTOR, e.g. k_B=0.1 (repeatable)");
   sub->add_option("--scaling", f.scaling, "k/N convention: none (default), multiply_by_n, divide_by_n");
+  sub->add_option("--coefficients", f.coefficients,
+                  "how the preset's coefficients meet the run's N: moduli (default: its physical moduli at its table's N, "
+                  "the same at any N), literal (per interaction at any N), thesis_transfer (local ones times N/N_table)");
   sub->add_option("--minimizer", f.minimizer,
                   scope + "lbfgs (default), fire, damped (the thesis's damped dynamics) or newton (truncated Newton)");
   sub->add_option("--force-tolerance", f.force_tolerance, scope + "max particle force / force scale (default 1e-6)");
@@ -54,6 +59,7 @@ RestOptions rest_options_from(const RestFlags& a) {
   ModelOverrides ov = cf.model;
   if (a.n) ov.n = *a.n;
   if (!a.scaling.empty()) ov.scaling = parse_coefficient_scaling(a.scaling, "--scaling");
+  if (!a.coefficients.empty()) ov.mode = parse_coefficient_mode(a.coefficients, "--coefficients");
   for (const std::string& s : a.sets) parse_model_setting(s, preset.params.dim, ov);
   RestOptions o;
   o.preset = preset.name;
@@ -75,6 +81,7 @@ RestOptions rest_options_from(const RestFlags& a) {
     o.start_params = start.params;
     o.start_params->n = o.params.n;  // the same mesh
     o.start_params->scaling = o.params.scaling;
+    o.start_params->mode = o.params.mode;  // read the same way (its own table N)
     o.start_params->morphology = o.params.morphology;  // the same cell, other coefficients
   }
   o.minimizer = parse_minimizer(!a.minimizer.empty() ? a.minimizer : cf.run.minimizer.value_or("lbfgs"), "--minimizer");

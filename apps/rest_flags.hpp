@@ -14,7 +14,7 @@
 namespace erythro::cli {
 
 struct RestFlags {
-  std::string preset, start_preset, case_file, minimizer, scaling, perturbation;
+  std::string preset, start_preset, case_file, minimizer, scaling, coefficients, perturbation;
   std::optional<int> n, refine;
   std::optional<double> force_tolerance;
   std::optional<long> max_iterations;

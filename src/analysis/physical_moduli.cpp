@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "erythro/config/coefficient_table.hpp"
+#include "erythro/energy/interaction_coefficients.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/energy/ring_terms.hpp"
@@ -43,17 +44,19 @@ void add(PhysicalModuli& m, std::string key, std::string symbol, double value, s
   m.entries.push_back({std::move(key), std::move(symbol), value, std::move(relation), std::move(source)});
 }
 
-void surface(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem) {
+void surface(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem, const InteractionCoefficients& c) {
   const auto& topo = *mem.surface;
   const auto& x = mem.reference;
   double l_sum = 0.0;
   for (const auto& [a, b] : topo.edges()) l_sum += (x.segment<3>(3 * b) - x.segment<3>(3 * a)).norm();
-  double a_sum = 0.0, a2_sum = 0.0;
+  double a_sum = 0.0, a2_sum = 0.0, ka2_sum = 0.0;
+  std::size_t t = 0;
   for (const auto& [i0, i1, i2] : topo.triangles()) {
     const Eigen::Vector3d p0 = x.segment<3>(3 * i0);
     const double a = 0.5 * (x.segment<3>(3 * i1) - p0).cross(x.segment<3>(3 * i2) - p0).norm();
     a_sum += a;
     a2_sum += a * a;
+    ka2_sum += c.area[t++] * a * a;
   }
   m.mean_link_length_um = l_sum / topo.num_edges();
   m.weighted_triangle_area_um2 = a2_sum / a_sum;
@@ -62,7 +65,9 @@ void surface(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem) {
 
   m.shear_modulus = kShearPerSpring * m.per_interaction.k_stretch;
   m.area_modulus_stretch = kAreaPerSpring * m.per_interaction.k_stretch;
-  m.area_modulus_local = m.per_interaction.k_area * m.weighted_triangle_area_um2;
+  // Uniform dilation: sum k_A,t/2 (eps A0_t)^2 = K_A/2 eps^2 A, so K_A = sum k_A,t A0_t^2 / sum A0_t
+  // (= k_A <A0^2>/<A0> for one k_A; = K_A itself for k_A,t = K_A / A0_t).
+  m.area_modulus_local = ka2_sum / a_sum;
   m.area_modulus = m.area_modulus_stretch + m.area_modulus_local;
   const double k_plus_mu = m.area_modulus + m.shear_modulus;
   m.young_modulus_2d = k_plus_mu > 0 ? 4.0 * m.area_modulus * m.shear_modulus / k_plus_mu : 0.0;
@@ -85,8 +90,8 @@ void surface(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem) {
       "K_L = sqrt(3)/2 k_L (" + net + ": E_L = sum k_L/2 (eps l0)^2 = K_L/2 (2 eps)^2 A)",
       std::string("Seung & Nelson 1988; Boal 2002; ") + kVerified + " (uniform dilation)");
   add(m, "area_modulus_local_area_N_per_m", "K_A", m.area_modulus_local / kPerUm,
-      fmt::format("K_A = k_A <A0^2>/<A0>, <A0^2>/<A0> = {:.6g} um^2 (E_A = sum k_A/2 (A - A0)^2 with A = (1 + eps_a) A0 "
-                  "gives K_A/2 eps_a^2 A; = k_A A0 for equal triangles)",
+      fmt::format("K_A = sum k_A A0^2 / sum A0 (E_A = sum k_A/2 (A - A0)^2 with A = (1 + eps_a) A0 gives K_A/2 eps_a^2 A): "
+                  "k_A <A0^2>/<A0> for one k_A, <A0^2>/<A0> = {:.6g} um^2; K_A itself for k_A = K_A / A0 per triangle",
                   m.weighted_triangle_area_um2),
       std::string("expansion of thesis Eq. 3.11; ") + kVerified + " (uniform dilation)");
   add(m, "young_modulus_2d_uN_per_m", "Y", m.young_modulus_2d / (units::uN / units::m), "Y = 4 K mu / (K + mu)",
@@ -115,23 +120,27 @@ void surface(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem) {
         "area-difference elasticity, Lim, Wortis & Mukhopadhyay 2002, PNAS 99, 16766");
 }
 
-void ring(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem) {
-  const int n = mem.num_particles();
-  const auto& x = mem.reference;
-  double l_sum = 0.0, l2_sum = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const int j = (i + 1) % n;
-    const double l = (x.segment<2>(2 * j) - x.segment<2>(2 * i)).norm();
+void ring(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem, const InteractionCoefficients& c) {
+  const ReferenceGeometry g = reference_geometry(mem);
+  double l_sum = 0.0, l2_sum = 0.0, kl2_sum = 0.0, lb_sum = 0.0, kblb2_sum = 0.0;
+  for (std::size_t i = 0; i < g.link_length.size(); ++i) {
+    const double l = g.link_length[i], lb = g.bend_length[i];
     l_sum += l;
     l2_sum += l * l;
+    kl2_sum += c.stretch[i] * l * l;
+    lb_sum += lb;
+    kblb2_sum += c.bend[i] * lb * lb;
   }
-  m.mean_link_length_um = l_sum / n;
+  m.mean_link_length_um = l_sum / static_cast<double>(g.n);
   m.weighted_link_length_um = l2_sum / l_sum;
-  m.reference_area_um2 = p.reduction * RingArea::signed_area({x.data(), static_cast<std::size_t>(x.size())});
+  m.reference_area_um2 = p.reduction * g.enclosed;
 
-  m.line_stretch_modulus = m.per_interaction.k_stretch * m.weighted_link_length_um;
-  m.line_bending_modulus = m.per_interaction.k_bend * m.mean_link_length_um / 4.0;
-  m.section_area_stiffness = m.per_interaction.k_area / m.reference_area_um2;
+  // Uniform dilation: sum k_l,i/2 (eps l0_i)^2 = K_l/2 eps^2 L; uniform curvature c: the turning
+  // angle at particle i is c lb_i, sum k_b,i/8 (c lb_i)^2 = B/2 c^2 sum lb_i. Both reduce to
+  // k_l <l0^2>/<l0> and k_b l0/4 for equal links and one coefficient.
+  m.line_stretch_modulus = kl2_sum / l_sum;
+  m.line_bending_modulus = kblb2_sum / (4.0 * lb_sum);
+  m.section_area_stiffness = c.global_area / m.reference_area_um2;
 
   add(m, "line_stretch_modulus_N", "K_l", m.line_stretch_modulus / units::N,
       fmt::format("K_l = k_l <l0^2>/<l0>, <l0^2>/<l0> = {:.6g} um (E_l = sum k_l/2 (eps l0)^2 = K_l/2 eps^2 L; a rod's EA)",
@@ -161,10 +170,15 @@ PhysicalModuli physical_moduli(const ModelParameters& params, const Membrane& me
   ModelParameters counted = params;  // the k/N switch counts this membrane's particles, as build_energy_model
   counted.n = m.n;
   m.local_factor = counted.local_factor();
-  m.per_interaction = per_interaction_coefficients(counted);
+  // The coefficients the energy model of this membrane uses (build_energy_model).
+  const InteractionCoefficients c = interaction_coefficients(params, reference_geometry(membrane));
+  m.mode = params.mode;
+  m.table_n = c.table_n;
+  m.rules = c.rules;
+  m.per_interaction = mean_coefficients(params, c);
   m.radius_um = membrane.reference_radius > 0 ? membrane.reference_radius : params.radius_um;
-  if (params.dim == 3) surface(m, params, membrane);
-  else ring(m, params, membrane);
+  if (params.dim == 3) surface(m, params, membrane, c);
+  else ring(m, params, membrane, c);
 
   if (std::abs(params.alpha0_deg - 180.0) > 1e-12)
     m.notes.push_back(fmt::format("alpha0 = {} deg: the moduli are the quadratic coefficients about alpha0; the "

@@ -13,6 +13,8 @@ nlohmann::ordered_json physical_moduli_json(const PhysicalModuli& m) {
   j["dim"] = m.dim;
   j["n"] = m.n;
   j["local_factor"] = m.local_factor;
+  j["coefficient_mode"] = to_string(m.mode);
+  j["table_n"] = m.table_n;
   ordered_json k;
   ordered_json ref;
   ref["radius_um"] = m.radius_um;
@@ -27,7 +29,11 @@ nlohmann::ordered_json physical_moduli_json(const PhysicalModuli& m) {
     ref["weighted_link_length_um"] = m.weighted_link_length_um;
     ref["A_ref_um2"] = m.reference_area_um2;
   }
-  j["per_interaction"] = k;
+  j["per_interaction"] = k;  // means over the interactions (3D k_A, 2D k_l and k_b per element in moduli mode)
+  ordered_json rules;
+  const auto rows = coefficient_rows(m.dim);
+  for (std::size_t i = 0; i < rows.size() && i < m.rules.size(); ++i) rules[std::string(rows[i]->key)] = m.rules[i];
+  j["coefficient_rules"] = rules;
   j["reference"] = ref;
   for (const ModulusEntry& e : m.entries) {
     ordered_json ej;

@@ -1,5 +1,6 @@
 #include "erythro/config/case_file.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <utility>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "erythro/config/coefficient_table.hpp"
+#include "erythro/config/moduli_table.hpp"
 #include "erythro/config/presets.hpp"
 #include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
@@ -282,7 +284,12 @@ bool MorphologySettings::empty() const {
 std::vector<std::string_view> morphology_key_names() { return {std::begin(kMorphologyKeys), std::end(kMorphologyKeys)}; }
 std::string morphology_keys() { return join(kMorphologyKeys); }
 
-std::vector<std::string_view> stiffness_keys(int dim) { return coefficient_keys(dim); }
+std::vector<std::string_view> stiffness_keys(int dim) {
+  std::vector<std::string_view> out = coefficient_keys(dim);
+  for (const ModulusRow* row : modulus_rows(dim))
+    if (row->member != &MembraneModuli::K && row->member != &MembraneModuli::nu) out.push_back(row->key);
+  return out;
+}
 
 void parse_morphology_setting(std::string_view assignment, MorphologySettings& out) {
   const auto [key, value] = split_assignment(assignment, "--morphology",
@@ -322,9 +329,23 @@ void scale_coefficient(ModelParameters& params, std::string_view assignment) {
   const double factor = std::strtod(value.c_str(), &end);
   if (value.empty() || end != value.c_str() + value.size() || !std::isfinite(factor) || !(factor > 0))
     throw InputError("--scale " + key, value, "a finite factor > 0");
-  const CoefficientRow* row = find_coefficient(key, params.dim);
-  if (row == nullptr) throw InputError("--scale " + key, value, fmt::format("a {}D stiffness key: {}", params.dim, keys));
-  params.*row->member *= factor;
+  const std::vector<std::string_view> allowed = stiffness_keys(params.dim);
+  if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+    throw InputError("--scale " + key, value, fmt::format("a {}D stiffness key: {}", params.dim, keys));
+  const ModulusRow* modulus = find_modulus(key);
+  const CoefficientRow* row = find_coefficient(modulus != nullptr ? modulus->coefficient : std::string_view(key), params.dim);
+  const std::vector<const ModulusRow*> given = given_moduli_of(params, row->key);
+  if (given.empty()) {
+    params.*row->member *= factor;
+  } else {
+    const ModulusRow* g = given.front();
+    if (g->member == &MembraneModuli::K || g->member == &MembraneModuli::nu)
+      throw InputError("--scale " + key, value,
+                       fmt::format("a term given by {} cannot be scaled (the local-area share is not given); give K_A "
+                                   "instead of {}, or set the value itself",
+                                   g->key, g->key));
+    *(params.moduli.*g->member) *= factor;
+  }
   params.validate();
 }
 
@@ -338,9 +359,28 @@ ModelParameters apply_overrides(ModelParameters base, const ModelOverrides& over
       throw InputError(key, fmt::format("{:g}", value),
                        fmt::format("a {}D coefficient key: {}", base.dim, config_detail::join(coefficient_keys(base.dim))));
     base.*row->member = value;
+    for (const ModulusRow* m : given_moduli_of(base, row->key)) base.moduli.*m->member = std::nullopt;  // the coefficient replaces it
+  }
+  int area_moduli = 0;
+  for (const char* k : {"K", "K_A", "nu"}) area_moduli += static_cast<int>(overrides.moduli.count(k));
+  if (area_moduli > 1)
+    throw InputError("K", "more than one of K, K_A, nu",
+                     "one of K (total area modulus), K_A (the local-area term's share) or nu (Poisson ratio): each sets the local-area term");
+  for (const auto& [key, value] : overrides.moduli) {
+    const ModulusRow* row = find_modulus(key);
+    if (row == nullptr || row->dim != base.dim)
+      throw InputError(key, fmt::format("{:g}", value),
+                       fmt::format("a {}D modulus key: {}", base.dim, config_detail::join(modulus_keys(base.dim))));
+    if (overrides.coefficients.count(row->coefficient) != 0)
+      throw InputError(key, fmt::format("{:g} {}", value / row->internal_per_si, row->si_unit),
+                       fmt::format("not together with {} (both set the {} term): give the modulus or the coefficient",
+                                   row->coefficient, row->coefficient));
+    for (const ModulusRow* m : given_moduli_of(base, row->coefficient)) base.moduli.*m->member = std::nullopt;
+    base.moduli.*row->member = value;
   }
   if (overrides.alpha0_deg) base.alpha0_deg = *overrides.alpha0_deg;
   if (overrides.scaling) base.scaling = *overrides.scaling;
+  if (overrides.mode) base.mode = *overrides.mode;
   base.validate();
   return base;
 }

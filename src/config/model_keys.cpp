@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "erythro/config/coefficient_table.hpp"
+#include "erythro/config/moduli_table.hpp"
 #include "erythro/config/quantity.hpp"
 #include "erythro/core/error.hpp"
 
@@ -10,8 +11,9 @@ namespace erythro::config_detail {
 namespace {
 
 // The model keys that are not coefficients; Slot::Coefficients marks where the coefficient
-// table's rows of the dimension (config/coefficient_table.hpp) come in the documentation order.
-enum class Slot { N, Radius, Reduction, Coefficients, Alpha0, Scaling };
+// table's rows of the dimension (config/coefficient_table.hpp) come in the documentation order,
+// Slot::Moduli where the moduli table's (config/moduli_table.hpp).
+enum class Slot { N, Radius, Reduction, Coefficients, Moduli, Alpha0, Scaling, Mode };
 
 struct ModelKey {
   std::string_view name;
@@ -25,8 +27,10 @@ constexpr ModelKey kModelKeys[] = {
     {"R_A", 2, Slot::Reduction},
     {"R_V", 3, Slot::Reduction},
     {"", 0, Slot::Coefficients},
+    {"", 0, Slot::Moduli},
     {"alpha0", 0, Slot::Alpha0},
     {"scaling", 0, Slot::Scaling},
+    {"coefficients", 0, Slot::Mode},
 };
 
 }  // namespace
@@ -36,6 +40,8 @@ std::vector<std::string_view> model_keys(int dim) {
   for (const ModelKey& k : kModelKeys) {
     if (k.slot == Slot::Coefficients) {
       for (std::string_view c : coefficient_keys(dim)) out.push_back(c);
+    } else if (k.slot == Slot::Moduli) {
+      for (std::string_view c : modulus_keys(dim)) out.push_back(c);
     } else if (k.dim == 0 || k.dim == dim) {
       out.push_back(k.name);
     }
@@ -58,9 +64,15 @@ ModelKeyStatus read_model_key(const TomlNode& node, int dim, const std::string& 
     out.coefficients[std::string(row->key)] = read_quantity(node, row->kind, field);
     return ModelKeyStatus::Stored;
   }
+  if (const ModulusRow* row = find_modulus(node.key)) {
+    if (row->dim != dim) return ModelKeyStatus::OtherDimension;
+    out.moduli[std::string(row->key)] =
+        row->kind == QuantityKind::Dimensionless ? read_number(node, field) : read_quantity(node, row->kind, field);
+    return ModelKeyStatus::Stored;
+  }
   const ModelKey* key = nullptr;
   for (const ModelKey& k : kModelKeys)
-    if (k.slot != Slot::Coefficients && k.name == node.key) key = &k;
+    if (k.slot != Slot::Coefficients && k.slot != Slot::Moduli && k.name == node.key) key = &k;
   if (key == nullptr) return ModelKeyStatus::Unknown;
   if (key->dim != 0 && key->dim != dim) return ModelKeyStatus::OtherDimension;
 
@@ -74,9 +86,11 @@ ModelKeyStatus read_model_key(const TomlNode& node, int dim, const std::string& 
     }
     case Slot::Radius: out.radius_um = read_quantity(node, QuantityKind::Length, field); break;
     case Slot::Reduction: out.reduction = read_number(node, field); break;
-    case Slot::Coefficients: break;  // not reached: matched by the coefficient table above
+    case Slot::Coefficients:
+    case Slot::Moduli: break;  // not reached: matched by the coefficient and moduli tables above
     case Slot::Alpha0: out.alpha0_deg = read_quantity(node, QuantityKind::Angle, field); break;
     case Slot::Scaling: out.scaling = parse_coefficient_scaling(read_string(node, field), field); break;
+    case Slot::Mode: out.mode = parse_coefficient_mode(read_string(node, field), field); break;
   }
   return ModelKeyStatus::Stored;
 }

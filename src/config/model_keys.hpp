@@ -12,8 +12,8 @@
 namespace erythro::config_detail {
 
 // Model keys of a dim-dimensional model, in documentation order:
-//   2D: n, radius, R_A, k_l, k_b, k_a, alpha0, scaling;
-//   3D: n, radius, R_V, k_L, k_B, k_A, k_V, alpha0, scaling.
+//   2D: n, radius, R_A, k_l, k_b, k_a, K_l, B, beta_A, alpha0, scaling, coefficients;
+//   3D: n, radius, R_V, k_L, k_B, k_A, k_V, mu, K, K_A, nu, kappa, beta_V, alpha0, scaling, coefficients.
 std::vector<std::string_view> model_keys(int dim);
 std::string join(const std::vector<std::string_view>& names);  // "a, b, c"
 

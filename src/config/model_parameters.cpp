@@ -4,8 +4,10 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "erythro/config/coefficient_table.hpp"
+#include "erythro/config/moduli_table.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/mesh/generators.hpp"
 
@@ -45,6 +47,70 @@ CoefficientScaling parse_coefficient_scaling(const std::string& text, const std:
                    "divide_by_n (k = k / N)");
 }
 
+std::string to_string(CoefficientMode m) {
+  switch (m) {
+    case CoefficientMode::Literal: return "literal";
+    case CoefficientMode::Moduli: return "moduli";
+    case CoefficientMode::ThesisTransfer: return "thesis_transfer";
+  }
+  return "unknown";
+}
+
+CoefficientMode parse_coefficient_mode(const std::string& text, const std::string& field) {
+  if (text == "literal") return CoefficientMode::Literal;
+  if (text == "moduli") return CoefficientMode::Moduli;
+  if (text == "thesis_transfer") return CoefficientMode::ThesisTransfer;
+  throw InputError(field, text,
+                   "one of: moduli (the coefficients are the table N's; the run's mesh gets the same physical moduli), "
+                   "literal (per-interaction coefficients at any N), thesis_transfer (local coefficients times "
+                   "N / N_table, the thesis's rule)");
+}
+
+bool MembraneModuli::any() const {
+  for (const ModulusRow& row : moduli_table())
+    if ((this->*row.member).has_value()) return true;
+  return false;
+}
+
+namespace {
+
+void validate_moduli(const ModelParameters& p) {
+  auto si_text = [](const ModulusRow& row, double internal) {
+    return row.si_unit.empty() ? fmt::format("{:g}", internal)
+                               : fmt::format("{:g} {} ({:g} {})", internal / row.internal_per_si, row.si_unit, internal,
+                                             row.internal_unit);
+  };
+  for (const ModulusRow& row : moduli_table()) {
+    const std::optional<double>& v = p.moduli.*row.member;
+    if (!v) continue;
+    const std::string key(row.key);
+    if (row.dim != p.dim)
+      throw InputError(key, si_text(row, *v),
+                       fmt::format("a modulus of a {}D model; this model is {}D (its moduli: {})", row.dim, p.dim,
+                                   fmt::join(modulus_keys(p.dim), ", ")));
+    if (row.member == &MembraneModuli::nu) {
+      if (!(std::isfinite(*v) && *v > -1.0 && *v < 1.0))
+        throw InputError(key, fmt::format("{:g}", *v), "a Poisson ratio in (-1, 1)");
+      if (*v < 1.0 / 3.0)
+        throw InputError(key, fmt::format("{:g}", *v),
+                         "a Poisson ratio in [1/3, 1): the CGPM's spring network alone has nu = 1/3 (K = 2 mu) and its "
+                         "local-area term can only add to K");
+      continue;
+    }
+    if (!(std::isfinite(*v) && *v >= 0.0))
+      throw InputError(key, si_text(row, *v),
+                       fmt::format("a finite {} >= 0{}", row.meaning,
+                                   row.si_unit.empty() ? std::string() : fmt::format(" (in {} or {})", row.si_unit, row.internal_unit)));
+  }
+  if (p.dim == 3) {
+    const int area_given = (p.moduli.K ? 1 : 0) + (p.moduli.K_A ? 1 : 0) + (p.moduli.nu ? 1 : 0);
+    if (area_given > 1)
+      throw InputError("K", "K, K_A and nu together", "one of K (total area modulus), K_A (the local-area term's share) or nu (Poisson ratio): each sets the local-area term");
+  }
+}
+
+}  // namespace
+
 void ModelParameters::validate(bool check_count) const {
   if (dim != 2 && dim != 3) throw InputError("dim", std::to_string(dim), "2 (ring) or 3 (surface)");
   const bool two_d = dim == 2;
@@ -79,6 +145,12 @@ void ModelParameters::validate(bool check_count) const {
   if (scaling != CoefficientScaling::None && scaling != CoefficientScaling::MultiplyByN &&
       scaling != CoefficientScaling::DivideByN)
     throw InputError("scaling", std::to_string(static_cast<int>(scaling)), "none, multiply_by_n or divide_by_n");
+  if (mode != CoefficientMode::Literal && mode != CoefficientMode::Moduli && mode != CoefficientMode::ThesisTransfer)
+    throw InputError("coefficients", std::to_string(static_cast<int>(mode)), "literal, moduli or thesis_transfer");
+  if (table_n < 0 || (table_n > 0 && (two_d ? table_n < 3 : !is_geodesic_sphere_count(table_n))))
+    throw InputError("table_n", std::to_string(table_n),
+                     "0 (the run's N) or the particle count of the mesh the coefficients were given for (3D: a geodesic count)");
+  validate_moduli(*this);
   morphology.validate(dim);
 }
 

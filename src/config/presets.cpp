@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "erythro/config/case_file.hpp"
+#include "erythro/config/moduli_table.hpp"
 #include "erythro/core/error.hpp"
 #include "model_keys.hpp"
 #include "toml_document.hpp"
@@ -60,18 +61,22 @@ Preset read_preset(const TomlNode& table, const std::string& source) {
 
   std::vector<std::string_view> required(std::begin(kTextKeys), std::end(kTextKeys));
   for (std::string_view k : config_detail::model_keys(dim))
-    if (k != "scaling") required.push_back(k);
+    if (k != "scaling" && k != "coefficients" && find_modulus(k) == nullptr) required.push_back(k);
   for (std::string_view k : required) {
     if (table.find(k) == nullptr)
       throw InputError(prefix + std::string(k), "(missing)",
-                       fmt::format("a required key of a {}D preset (required: dim, {}; optional: scaling)", dim,
+                       fmt::format("a required key of a {}D preset (required: dim, {}; optional: scaling, coefficients)", dim,
                                    config_detail::join(required)));
   }
 
   ModelParameters base;
   base.dim = dim;
+  // A preset's coefficients are its table's: read as moduli (the same physics at any N) unless it
+  // says `coefficients = "literal"`; table_n is its N.
+  base.mode = CoefficientMode::Moduli;
   try {
     preset.params = apply_overrides(base, model);
+    preset.params.table_n = preset.params.n;
   } catch (const InputError& e) {
     throw InputError(prefix + e.field(), e.value(), e.allowed());
   }

@@ -64,6 +64,18 @@ constexpr UnitSpelling kArea[] = {
     {"N/m^3", 1.0, 1e6},
     {"pN/um^3", 1.0, 1.0},
 };
+// 1 Pa = 1 pN/um^2; 1 J*m = 1e18 pN*um * 1e6 um = 1e24 pN*um^2 (= 1 N*m^2).
+constexpr UnitSpelling kPressure[] = {
+    {"Pa", 1.0, 1.0},
+    {"kPa", 1e3, 1.0},
+    {"MPa", 1e6, 1.0},
+    {"pN/um^2", 1.0, 1.0},
+};
+constexpr UnitSpelling kLineBending[] = {
+    {"J*m", 1e24, 1.0},
+    {"N*m^2", 1e24, 1.0},
+    {"pN*um^2", 1.0, 1.0},
+};
 constexpr UnitSpelling kAngle[] = {
     {"deg", 1.0, 1.0},
     {"rad", 180.0, std::numbers::pi},
@@ -82,6 +94,8 @@ std::span<const UnitSpelling> spellings(QuantityKind kind) {
     case QuantityKind::BendingStiffness: return kBending;
     case QuantityKind::StretchStiffness: return kStretch;
     case QuantityKind::AreaStiffness: return kArea;
+    case QuantityKind::Pressure: return kPressure;
+    case QuantityKind::LineBending: return kLineBending;
     case QuantityKind::Angle: return kAngle;
     case QuantityKind::Time: return kTime;
     case QuantityKind::Dimensionless: return {};
@@ -92,7 +106,8 @@ std::span<const UnitSpelling> spellings(QuantityKind kind) {
 constexpr QuantityKind kAllKinds[] = {
     QuantityKind::Length,           QuantityKind::Force,           QuantityKind::Energy,
     QuantityKind::BendingStiffness, QuantityKind::StretchStiffness, QuantityKind::AreaStiffness,
-    QuantityKind::Angle,            QuantityKind::Time,
+    QuantityKind::Pressure,         QuantityKind::LineBending,      QuantityKind::Angle,
+    QuantityKind::Time,
 };
 
 std::string_view kind_name(QuantityKind kind) {
@@ -103,6 +118,8 @@ std::string_view kind_name(QuantityKind kind) {
     case QuantityKind::BendingStiffness: return "bending stiffness";
     case QuantityKind::StretchStiffness: return "stretch stiffness";
     case QuantityKind::AreaStiffness: return "area stiffness";
+    case QuantityKind::Pressure: return "pressure";
+    case QuantityKind::LineBending: return "line bending modulus";
     case QuantityKind::Angle: return "angle";
     case QuantityKind::Time: return "time";
     case QuantityKind::Dimensionless: return "dimensionless number";
@@ -186,6 +203,8 @@ std::string_view internal_unit(QuantityKind kind) {
     case QuantityKind::BendingStiffness: return "pN*um/rad";
     case QuantityKind::StretchStiffness: return "pN/um";
     case QuantityKind::AreaStiffness: return "pN/um^3";
+    case QuantityKind::Pressure: return "pN/um^2";
+    case QuantityKind::LineBending: return "pN*um^2";
     case QuantityKind::Angle: return "deg";
     case QuantityKind::Time: return "s";
     case QuantityKind::Dimensionless: return "";

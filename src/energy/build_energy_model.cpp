@@ -5,7 +5,7 @@
 #include <numeric>
 #include <string>
 
-#include "erythro/config/coefficient_table.hpp"
+#include "erythro/energy/interaction_coefficients.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/energy/area_difference_terms.hpp"
 #include "erythro/energy/ring_terms.hpp"
@@ -15,9 +15,8 @@
 namespace erythro {
 namespace {
 
-std::vector<double> per_interaction(std::size_t count, double value, const std::vector<double>& factor,
-                                    const char* field) {
-  std::vector<double> out(count, value);
+std::vector<double> per_interaction(std::vector<double> out, const std::vector<double>& factor, const char* field) {
+  const std::size_t count = out.size();
   if (factor.empty()) return out;
   if (factor.size() != count)
     throw InputError(field, std::to_string(factor.size()) + " entries", "one entry per interaction (" + std::to_string(count) + ")");
@@ -74,26 +73,18 @@ InteractionFields without_frozen_interactions(const Membrane& m, const std::vect
 EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& params, const InteractionFields& fields) {
   params.morphology.validate(membrane.dim);
   const int n = membrane.num_particles();
-  // The k/N switch counts this membrane's particles (a refined shape may come with the
-  // parameters of the first, coarser stage).
-  ModelParameters counted = params;
-  counted.n = n;
-  // The local coefficients times local_factor(), the global ones as given (the coefficient table).
-  const ModelParameters coeff = per_interaction_coefficients(counted);
+  // The per-interaction coefficients of this mesh (a refined shape may come with the parameters
+  // of the first, coarser stage: the k/N switch and the moduli follow this membrane's own count).
+  const ReferenceGeometry geometry = reference_geometry(membrane);
+  InteractionCoefficients coeff = interaction_coefficients(params, geometry);
   EnergyModel model(membrane.dim, n);
-  const auto& ref = membrane.reference;
   if (membrane.dim == 2) {
-    std::vector<double> l0(n);
-    for (int i = 0; i < n; ++i) {
-      const int j = (i + 1) % n;
-      l0[i] = (ref.segment<2>(2 * j) - ref.segment<2>(2 * i)).norm();
-    }
+    const std::vector<double>& l0 = geometry.link_length;
     const double lm = mean(l0);
-    model.add(std::make_unique<RingStretch>(per_interaction(n, coeff.k_stretch, fields.stretch_factor, "stretch_factor"), l0));
-    model.add(std::make_unique<RingBending>(per_interaction(n, coeff.k_bend, fields.bend_factor, "bend_factor"),
+    model.add(std::make_unique<RingStretch>(per_interaction(std::move(coeff.stretch), fields.stretch_factor, "stretch_factor"), l0));
+    model.add(std::make_unique<RingBending>(per_interaction(std::move(coeff.bend), fields.bend_factor, "bend_factor"),
                                             angles(membrane, static_cast<std::size_t>(n), params, fields.alpha0_rad), lm));
-    const double a_ref = params.reduction * RingArea::signed_area({ref.data(), static_cast<std::size_t>(ref.size())});
-    model.add(std::make_unique<RingArea>(coeff.k_area, a_ref, lm));
+    model.add(std::make_unique<RingArea>(coeff.global_area, coeff.reference_enclosed, lm));
     if (const LeafletSpec& lf = params.morphology.leaflet; lf.active()) {
       // App. C: sections of L_i (whole reference links) spread evenly along the ring.
       const int links = std::max(1, static_cast<int>(std::lround(lf.section_length_um / lm)));
@@ -114,24 +105,14 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
   }
   const auto& topo = membrane.surface;
   const auto ne = static_cast<std::size_t>(topo->num_edges());
-  const auto nt = static_cast<std::size_t>(topo->num_triangles());
-  std::vector<double> l0(ne), a0(nt);
-  for (std::size_t e = 0; e < ne; ++e) {
-    const auto [a, b] = topo->edges()[e];
-    l0[e] = (ref.segment<3>(3 * b) - ref.segment<3>(3 * a)).norm();
-  }
-  for (std::size_t t = 0; t < nt; ++t) {
-    const auto [i0, i1, i2] = topo->triangles()[t];
-    const Eigen::Vector3d p0 = ref.segment<3>(3 * i0);
-    a0[t] = 0.5 * (ref.segment<3>(3 * i1) - p0).cross(ref.segment<3>(3 * i2) - p0).norm();
-  }
+  const std::vector<double>& l0 = geometry.link_length;
+  const std::vector<double>& a0 = geometry.triangle_area;
   const double lm = mean(l0);
-  model.add(std::make_unique<SurfaceStretch>(topo, per_interaction(ne, coeff.k_stretch, fields.stretch_factor, "stretch_factor"), l0));
-  model.add(std::make_unique<SurfaceLocalArea>(topo, per_interaction(nt, coeff.k_area, fields.area_factor, "area_factor"), a0));
-  model.add(std::make_unique<SurfaceBending>(topo, per_interaction(ne, coeff.k_bend, fields.bend_factor, "bend_factor"),
+  model.add(std::make_unique<SurfaceStretch>(topo, per_interaction(std::move(coeff.stretch), fields.stretch_factor, "stretch_factor"), l0));
+  model.add(std::make_unique<SurfaceLocalArea>(topo, per_interaction(std::move(coeff.area), fields.area_factor, "area_factor"), a0));
+  model.add(std::make_unique<SurfaceBending>(topo, per_interaction(std::move(coeff.bend), fields.bend_factor, "bend_factor"),
                                              angles(membrane, ne, params, fields.alpha0_rad), lm));
-  const double v_ref = params.reduction * SurfaceVolume::enclosed_volume({ref.data(), static_cast<std::size_t>(ref.size())}, *topo);
-  model.add(std::make_unique<SurfaceVolume>(topo, coeff.k_volume, v_ref, lm));
+  model.add(std::make_unique<SurfaceVolume>(topo, coeff.volume, coeff.reference_enclosed, lm));
   if (const AreaDifferenceSpec& ade = params.morphology.area_difference; ade.active())
     model.add(std::make_unique<SurfaceAreaDifference>(topo, ade.stiffness, ade.reduced_target,
                                                       std::accumulate(a0.begin(), a0.end(), 0.0), lm));

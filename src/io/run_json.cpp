@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "erythro/config/coefficient_table.hpp"
+#include "erythro/config/moduli_table.hpp"
 #include "erythro/core/units.hpp"
 
 namespace erythro {
@@ -15,6 +16,14 @@ nlohmann::ordered_json model_parameters_json(const ModelParameters& p) {
   c["alpha0_deg"] = p.alpha0_deg;
   c["scaling"] = to_string(p.scaling);
   c["local_factor"] = p.local_factor();
+  c["coefficients"] = to_string(p.mode);  // how the k_* above are read: moduli, literal, thesis_transfer
+  c["table_n"] = p.coefficient_n();        // the N they are given for
+  if (p.moduli.any()) {
+    nlohmann::ordered_json g;
+    for (const ModulusRow* row : modulus_rows(p.dim))
+      if (const auto& v = p.moduli.*row->member) g[std::string(row->json_key)] = *v / row->internal_per_si;
+    c["moduli_given"] = g;
+  }
   const Morphology& m = p.morphology;
   if (m.any() || !m.stage.empty()) {
     nlohmann::ordered_json mj;

@@ -326,7 +326,8 @@ TEST(PhysicalModuli, FollowTheEnergyModelsCoefficientScaling) {
   EXPECT_EQ(mod.n, 482);
   EXPECT_DOUBLE_EQ(mod.local_factor, 482.0);
   EXPECT_DOUBLE_EQ(mod.shear_modulus, std::sqrt(3.0) / 4 * 482 * p.k_stretch);
-  EXPECT_DOUBLE_EQ(mod.area_modulus_local, 482 * p.k_area * mod.weighted_triangle_area_um2);
+  // (Summed element by element, sum k_A A0^2 / sum A0: equal to round-off.)
+  EXPECT_NEAR(mod.area_modulus_local, 482 * p.k_area * mod.weighted_triangle_area_um2, 1e-12 * mod.area_modulus_local);
   EXPECT_DOUBLE_EQ(mod.volume_stiffness, p.k_volume / mod.reference_volume_um3);  // global: unscaled
   const double eps = 1e-5, eps_a = (1 + eps) * (1 + eps) - 1;
   const EnergyModel model = build_energy_model(refined, p);
@@ -338,7 +339,8 @@ TEST(PhysicalModuli, FollowTheEnergyModelsCoefficientScaling) {
   EXPECT_NEAR(k_total / mod.area_modulus, 1.0, 0.008);
   // divide_by_n
   p.scaling = CoefficientScaling::DivideByN;
-  EXPECT_DOUBLE_EQ(physical_moduli(p, refined).bending_modulus, std::sqrt(3.0) / 8 * p.k_bend / 482);
+  EXPECT_NEAR(physical_moduli(p, refined).bending_modulus, std::sqrt(3.0) / 8 * p.k_bend / 482,
+              1e-12 * std::sqrt(3.0) / 8 * p.k_bend / 482);  // the mean of 2880 equal per-hinge values
   // Dimension mismatch is refused.
   ModelParameters q = ring_params(50);
   EXPECT_THROW(physical_moduli(q, refined), InputError);
@@ -462,8 +464,19 @@ TEST(PhysicalModuli, SectionAreaStiffnessIsThePressurePerRelativeAreaChange) {
 // ---- JSON ----
 TEST(PhysicalModuli, JsonGivesSiValuesWithRelationAndSource) {
   const Preset& t33 = find_preset("T3.3");
-  const PhysicalModuli m = physical_moduli(t33.params);
+  ModelParameters literal = t33.params;
+  literal.mode = CoefficientMode::Literal;
+  const PhysicalModuli m = physical_moduli(literal);
   const auto j = physical_moduli_json(m);
+  EXPECT_EQ(j["coefficient_mode"], "literal");
+  // The preset's own reading (moduli mode) has the same moduli at its table's N; its k_A is per
+  // triangle (K_A / A0), so the per-interaction mean differs from the table's single k_A.
+  const auto jm = physical_moduli_json(physical_moduli(t33.params));
+  EXPECT_EQ(jm["coefficient_mode"], "moduli");
+  EXPECT_EQ(jm["table_n"], 482);
+  for (const char* key : {"shear_modulus_uN_per_m", "area_modulus_local_area_N_per_m", "bending_modulus_J", "volume_stiffness_Pa"})
+    EXPECT_NEAR(jm[key]["value"].get<double>(), j[key]["value"].get<double>(), 1e-12 * j[key]["value"].get<double>()) << key;
+  EXPECT_NE(jm["coefficient_rules"]["k_A"].get<std::string>().find("k_A = K_A / A0 per triangle"), std::string::npos);
   EXPECT_EQ(j["dim"], 3);
   EXPECT_EQ(j["n"], 482);
   // 1.8e-3 N/m -> mu = sqrt(3)/4 * 1.8e-3 N/m = 779.4 uN/m; kappa = sqrt(3)/8 * 1.8e-14 J.

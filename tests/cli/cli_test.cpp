@@ -122,11 +122,33 @@ TEST(Cli, ModuliPrintsSiValuesWithRelationsAndFollowsOverrides) {
   EXPECT_NEAR(m["shear_modulus_uN_per_m"]["value"].get<double>(), 779.4228634, 1e-6);
   EXPECT_NE(m["bending_modulus_J"]["relation"].get<std::string>().find("sqrt(3)/8 k_B"), std::string::npos);
   EXPECT_EQ(j["n"], 482);
-  const RunResult s = run_cli("moduli --preset T3.3 --scale k_L=2 --n 1922 --scaling divide_by_n");
+  // Literal reading: divide_by_n counts the run's N.
+  const RunResult s = run_cli("moduli --preset T3.3 --scale k_L=2 --n 1922 --scaling divide_by_n --coefficients literal");
   ASSERT_EQ(s.exit_code, 0) << s.output;
   const auto k = nlohmann::json::parse(s.output)["physical_moduli"];
   EXPECT_NEAR(k["shear_modulus_uN_per_m"]["value"].get<double>(), 2 * 779.4228634 / 1922, 1e-6);
   EXPECT_EQ(k["local_factor"].get<double>(), 1.0 / 1922);
+  EXPECT_EQ(k["coefficient_mode"], "literal");
+  // Moduli mode (the default): the coefficients are the table's (N = 482), divide_by_n counts 482,
+  // and the moduli are the same at N = 1922.
+  const RunResult s2 = run_cli("moduli --preset T3.3 --scale k_L=2 --n 1922 --scaling divide_by_n");
+  ASSERT_EQ(s2.exit_code, 0) << s2.output;
+  const auto k2 = nlohmann::json::parse(s2.output)["physical_moduli"];
+  EXPECT_NEAR(k2["shear_modulus_uN_per_m"]["value"].get<double>(), 2 * 779.4228634 / 482, 1e-6);
+  EXPECT_EQ(k2["coefficient_mode"], "moduli");
+  EXPECT_EQ(k2["table_n"], 482);
+  const double k_A_482 = nlohmann::json::parse(run_cli("moduli --preset T3.3").output)["physical_moduli"]
+                             ["area_modulus_local_area_N_per_m"]["value"].get<double>();
+  const double k_A_1922 = nlohmann::json::parse(run_cli("moduli --preset T3.3 --n 1922").output)["physical_moduli"]
+                              ["area_modulus_local_area_N_per_m"]["value"].get<double>();
+  EXPECT_NEAR(k_A_1922, k_A_482, 1e-9 * k_A_482);
+  // A modulus given on the command line.
+  const auto g = nlohmann::json::parse(run_cli("moduli --preset T3.3 --set mu=6uN/m --n 1922").output);
+  EXPECT_NEAR(g["physical_moduli"]["shear_modulus_uN_per_m"]["value"].get<double>(), 6.0, 1e-9);
+  EXPECT_NEAR(g["model"]["moduli_given"]["mu_N_per_m"].get<double>(), 6e-6, 1e-18);
+  expect_refused("moduli --preset T3.3 --set mu=6uN/m --set k_L=1e-3N/m", "not together with k_L");
+  expect_refused("moduli --preset T3.3 --set nu=1.5", "a Poisson ratio in (-1, 1)");
+  expect_refused("moduli --preset T3.3 --coefficients per_n", "invalid --coefficients = per_n");
   const RunResult t = run_cli("moduli --preset T4.1-2D --refine 1");
   ASSERT_EQ(t.exit_code, 0) << t.output;
   EXPECT_EQ(nlohmann::json::parse(t.output)["physical_moduli"]["n"], 800);

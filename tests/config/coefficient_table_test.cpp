@@ -56,7 +56,13 @@ const Expected kExpected[] = {
      "invalid k_V = -2e-18 J (-2 pN*um): a finite coefficient >= 0 (in J or pN*um)"},
 };
 
-const ModelParameters& preset_of(int dim) { return find_preset(dim == 2 ? "T4.1-2D" : "T4.1-3D").params; }
+// The presets read literally (per interaction at any N): what the coefficient table's scaling and
+// JSON rows are about. Moduli mode has its own tests (tests/energy/interaction_coefficients_test.cpp).
+ModelParameters preset_of(int dim) {
+  ModelParameters p = find_preset(dim == 2 ? "T4.1-2D" : "T4.1-3D").params;
+  p.mode = CoefficientMode::Literal;
+  return p;
+}
 
 std::vector<const Expected*> expected_rows(int dim) {
   std::vector<const Expected*> out;
@@ -69,16 +75,17 @@ TEST(CoefficientTable, KeysPerDimensionAreTheDocumentedLists) {
   EXPECT_THAT(coefficient_keys(2), ElementsAre("k_l", "k_b", "k_a"));
   EXPECT_THAT(coefficient_keys(3), ElementsAre("k_L", "k_B", "k_A", "k_V"));
   EXPECT_TRUE(coefficient_keys(4).empty());
-  EXPECT_EQ(stiffness_keys(2), coefficient_keys(2));
-  EXPECT_EQ(stiffness_keys(3), coefficient_keys(3));
+  // --scale: the coefficients, then the moduli that scale one term (not K or nu).
+  EXPECT_THAT(stiffness_keys(2), ElementsAre("k_l", "k_b", "k_a", "K_l", "B", "beta_A"));
+  EXPECT_THAT(stiffness_keys(3), ElementsAre("k_L", "k_B", "k_A", "k_V", "mu", "K_A", "kappa", "beta_V"));
   // Every row is one this test knows (a new row needs its expected values here).
   ASSERT_EQ(coefficient_table().size(), std::size(kExpected));
   // The [model] keys with the coefficients in place, as the error of an unknown --set key lists them.
   ModelOverrides o;
   EXPECT_THAT(input_error_message([&] { parse_model_setting("k_X=1", 2, o); }),
-              HasSubstr("allowed: n, radius, R_A, k_l, k_b, k_a, alpha0, scaling"));
+              HasSubstr("allowed: n, radius, R_A, k_l, k_b, k_a, K_l, B, beta_A, alpha0, scaling, coefficients"));
   EXPECT_THAT(input_error_message([&] { parse_model_setting("k_X=1", 3, o); }),
-              HasSubstr("allowed: n, radius, R_V, k_L, k_B, k_A, k_V, alpha0, scaling"));
+              HasSubstr("allowed: n, radius, R_V, k_L, k_B, k_A, k_V, mu, K, K_A, nu, kappa, beta_V, alpha0, scaling, coefficients"));
 }
 
 TEST(CoefficientTable, RowsMatchTheDocumentedUnitsStorageAndScaling) {
@@ -136,10 +143,10 @@ TEST(CoefficientTable, JsonHasTheCoefficientsInDocumentedOrderAndNoOthers) {
     for (const auto& [k, v] : j.items()) keys.push_back(k);
     if (dim == 2)
       EXPECT_THAT(keys, ElementsAre("radius_um", "R_A", "k_l_N_per_m", "k_b_J_per_rad", "k_a_J", "alpha0_deg", "scaling",
-                                    "local_factor"));
+                                    "local_factor", "coefficients", "table_n"));
     else
       EXPECT_THAT(keys, ElementsAre("radius_um", "R_V", "k_L_N_per_m", "k_B_J_per_rad", "k_A_J_per_m4", "k_V_J",
-                                    "alpha0_deg", "scaling", "local_factor"));
+                                    "alpha0_deg", "scaling", "local_factor", "coefficients", "table_n"));
     const nlohmann::ordered_json moduli = physical_moduli_json(physical_moduli(preset_of(dim)));
     std::vector<std::string> per;
     for (const auto& [k, v] : moduli["per_interaction"].items()) per.push_back(k);

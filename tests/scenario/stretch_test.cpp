@@ -22,12 +22,16 @@ struct Cell {
 const Cell& coarse_disc() {
   static const Cell c = [] {
     Cell k;
+    // T6.1's (and T3.3's) coefficients read literally at N = 122: a cheap cell whose sizes the tests
+    // below were chosen for (moduli mode would carry T6.1's N = 1922 moduli to 122 instead).
     k.params = find_preset("T6.1").params;
     k.params.n = 122;
+    k.params.mode = CoefficientMode::Literal;
     RestOptions o;
     o.params = k.params;
     o.start_params = find_preset("T3.3").params;
     o.start_params->n = 122;
+    o.start_params->mode = CoefficientMode::Literal;
     o.snapshot_every = 0;
     k.rest = run_rest(o);
     return k;

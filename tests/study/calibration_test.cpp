@@ -95,7 +95,10 @@ TEST(Calibration, RecoversAKnownSetFromSyntheticTargetsFromAWrongStart) {
   // preset's 0.48). Its own outputs are the targets: the adhered height and the force at 4 depths.
   // (The local-area k_a is not used: the indentation hardly depends on it, elasticity < 0.1, and a
   // fit of it wanders along a flat valley, which the reported log_sd says.)
-  const std::string loading = "--preset T4.1-2D --n 100 --depths 0nm 50nm 100nm 150nm 200nm --no-shapes --quiet";
+  // Read literally (per interaction at N = 100): the regime this test was sized for; the
+  // calibration machinery is the same in moduli mode.
+  const std::string loading =
+      "--preset T4.1-2D --n 100 --coefficients literal --depths 0nm 50nm 100nm 150nm 200nm --no-shapes --quiet";
   const std::string truth_dir = (dir / "truth").string();
   const nlohmann::json truth =
       nlohmann::json::parse(run("indent " + loading + " --set 'k_b=3.2e-14 J/rad' --set 'R_A=0.55' --out " + truth_dir));
@@ -132,6 +135,7 @@ R_A = {{ start = 0.48, lower = 0.3, upper = 1.0 }}
 scenario = "indent"
 preset = "T4.1-2D"
 n = 100
+coefficients = "literal"
 depths = ["0nm", "50nm", "100nm", "150nm", "200nm"]
 no-shapes = true
 [[target]]

@@ -6,8 +6,9 @@
 // PhysicalModuli::entries; docs/studies/moduli.md has the derivations and measured ratios.
 //
 // The moduli are those of the per-interaction coefficients the energy model uses
-// (build_energy_model): the local coefficients (2D k_l, k_b; 3D k_L, k_A, k_B) multiplied by
-// ModelParameters::local_factor() counted for the membrane's particles; k_a, k_V unscaled. They
+// (build_energy_model, energy/interaction_coefficients: the coefficient mode, the k/N switch
+// counted for the membrane's particles, any moduli given), from the element-wise sums (3D K_A =
+// sum k_A A0^2 / sum A0; 2D K_l = sum k_l l0^2 / sum l0, B = sum k_b lb^2 / (4 sum lb)). They
 // are small-deformation moduli about the reference (stress-free) network: the springs at their
 // rest lengths, the hinges at alpha0. Per-interaction fields (InteractionFields) are not included.
 #include <string>
@@ -31,9 +32,12 @@ struct PhysicalModuli {
   int dim = 3;                        // 2 (ring) or 3 (surface)
   int n = 0;                          // particles the per-interaction coefficients were counted for
   double local_factor = 1.0;          // ModelParameters::local_factor() at n (1, n or 1/n)
+  CoefficientMode mode = CoefficientMode::Literal;  // how the coefficients were read (ModelParameters::mode)
+  int table_n = 0;                    // the N they were given for (ModelParameters::coefficient_n)
+  std::vector<std::string> rules;     // per coefficient row: how its per-interaction values were obtained
 
-  // The per-interaction coefficients (per_interaction_coefficients of the parameters counted at n,
-  // config/coefficient_table.hpp), internal units (core/units.hpp): k_L (3D) / k_l (2D) per
+  // The per-interaction coefficients, each the mean over its interactions (mean_coefficients,
+  // energy/interaction_coefficients.hpp), internal units (core/units.hpp): k_L (3D) / k_l (2D) per
   // edge/link, pN/um; k_B / k_b per hinge/particle, pN*um (per rad, tan^2 form); 3D k_A per
   // triangle, pN/um^3; 2D k_a (global), pN*um; 3D k_V (global), pN*um. Its scaling is None.
   ModelParameters per_interaction;

@@ -19,8 +19,13 @@ struct ModelOverrides {
   // Coefficients given, by coefficient-table key (e.g. "k_L"; config/coefficient_table.hpp), each
   // in its row's internal unit. A key of a row of the other dimension is refused by apply_overrides.
   std::map<std::string, double, std::less<>> coefficients;
+  // Physical moduli given, by moduli-table key (e.g. "mu"; config/moduli_table.hpp), internal
+  // units. A modulus and the coefficient of its term (mu and k_L) in one set are refused by
+  // apply_overrides.
+  std::map<std::string, double, std::less<>> moduli;
   std::optional<double> alpha0_deg;
   std::optional<CoefficientScaling> scaling;
+  std::optional<CoefficientMode> mode;  // [model] coefficients = "moduli" | "literal" | "thesis_transfer"
 };
 
 // Run settings a case file may give (all optional; defaults live with the scenario).
@@ -60,8 +65,12 @@ ModelParameters apply_morphology(ModelParameters params, const MorphologySetting
 //   [case]   scenario = "rest", preset = "T3.3"            (both required; scenario: a registry
 //            scenario with case_file, config/scenario_registry.hpp: rest or shape)
 //   [model]  n = 482, radius = "3.3 um", R_V = 0.6, k_L = "2.1e-4 N/m", k_B = "5.3e-15 J/rad",
-//            k_A = "1.4e11 J/m^4", k_V = "7e-10 J", alpha0 = "180 deg", scaling = "none"
-//            (2D: R_A, k_l, k_b, k_a instead; names of the other dimension are refused)
+//            k_A = "1.4e11 J/m^4", k_V = "7e-10 J", alpha0 = "180 deg", scaling = "none",
+//            coefficients = "moduli" (or "literal", "thesis_transfer"), and physical moduli in place
+//            of a term's coefficient: mu = "6 uN/m", K_A = "0.3 N/m" (or K, or nu = 0.99),
+//            kappa = "2e-19 J", beta_V = "1e5 Pa"
+//            (2D: R_A, k_l, k_b, k_a, K_l = "5.7 uN", B = "1.9e-22 J*m", beta_A = "17 N/m" instead;
+//            names of the other dimension are refused)
 //   [morphology] (optional; scenario "shape" or "rest") the MorphologySettings keys above
 //   [run]    refine = 1, minimizer = "fire", force_tolerance = 1e-6, max_iterations = 200000,
 //            seed = 1, perturbation = "1 nm", snapshot_every = 500
@@ -82,17 +91,21 @@ CaseFile load_case_file(const std::filesystem::path& path);
 // "--set KEY" for an unknown key, a key of the other dimension, or a bad value.
 void parse_model_setting(std::string_view assignment, int dim, ModelOverrides& out);
 
-// The stiffness keys that --scale takes: 2D k_l, k_b, k_a; 3D k_L, k_B, k_A, k_V (the coefficient
-// table's keys, coefficient_keys(dim)).
+// The stiffness keys that --scale takes: the coefficient table's keys (2D k_l, k_b, k_a; 3D k_L,
+// k_B, k_A, k_V), then the moduli that scale one term (2D K_l, B, beta_A; 3D mu, K_A, kappa, beta_V).
 std::vector<std::string_view> stiffness_keys(int dim);
 
-// Multiplies one coefficient of params by a factor: "KEY=FACTOR" with KEY one of the stiffness
-// keys of params' dimension (2D k_l, k_b, k_a; 3D k_L, k_B, k_A, k_V), FACTOR a finite number > 0.
-// Used by the parametric studies (thesis Fig. 4.9, 4.10: each coefficient 0.1x-10x).
+// Multiplies one term's stiffness by a factor: "KEY=FACTOR" with KEY one of the stiffness keys of
+// params' dimension, FACTOR a finite number > 0. A term given by its modulus has the modulus
+// scaled (k_L or mu scales mu; k_A or K_A scales K_A; a term given by K or nu is refused: scale
+// needs the local-area share). Used by the parametric studies (thesis Fig. 4.9, 4.10: each
+// coefficient 0.1x-10x).
 void scale_coefficient(ModelParameters& params, std::string_view assignment);
 
 // base with the overrides applied, then validate()d. A coefficient key that is not one of
-// base.dim's rows throws InputError naming it.
+// base.dim's rows throws InputError naming it; so does a modulus given with its term's coefficient
+// (mu with k_L, kappa with k_B, K / K_A / nu with k_A, beta_V with k_V; 2D K_l with k_l, B with
+// k_b, beta_A with k_a). A coefficient given replaces a modulus base had for its term.
 ModelParameters apply_overrides(ModelParameters base, const ModelOverrides& overrides);
 
 }  // namespace erythro

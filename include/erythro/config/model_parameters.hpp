@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 #include <string>
 
 #include "erythro/config/morphology.hpp"
@@ -16,6 +17,42 @@ std::string to_string(CoefficientScaling s);
 // Accepts "none", "multiply_by_n", "divide_by_n"; throws InputError(field, text, allowed).
 CoefficientScaling parse_coefficient_scaling(const std::string& text, const std::string& field);
 
+// How the coefficients given (ModelParameters::k_*) become the per-interaction coefficients of
+// the run's mesh (energy/interaction_coefficients.hpp). A term whose physical modulus is given
+// (MembraneModuli) follows the modulus in every mode.
+//   Literal        : the coefficients are the run's per-interaction coefficients (after `scaling`),
+//                    whatever its N: the thesis's tables read literally.
+//   Moduli         : the coefficients are those of the mesh of table_n particles (the preset's
+//                    table): they are turned into physical moduli there (shear mu, local-area K_A,
+//                    bending kappa, volume stiffness beta_V; 2D K_l, B, beta_A) and the run's
+//                    mesh gets the per-element coefficients of those moduli, so a preset run at
+//                    another N keeps its physics.
+//   ThesisTransfer : the thesis's own rule for reusing a table at another N (T7.1-2D at N = 100 is
+//                    T4.1-2D at N = 400 with k_l, k_b times 100/400): every local coefficient times
+//                    N / table_n, the global ones (k_a, k_V) unchanged.
+enum class CoefficientMode { Literal, Moduli, ThesisTransfer };
+std::string to_string(CoefficientMode m);
+// Accepts "literal", "moduli", "thesis_transfer"; throws InputError(field, text, allowed).
+CoefficientMode parse_coefficient_mode(const std::string& text, const std::string& field);
+
+// Physical moduli given for the membrane's terms, internal units (core/units.hpp); nullopt = not
+// given (the term follows its coefficient and the mode). Keys, units and relations: the moduli
+// table (config/moduli_table.hpp).
+struct MembraneModuli {
+  // 3D surface
+  std::optional<double> mu;      // shear modulus, pN/um (= uN/m); sets k_L = 4 mu / sqrt(3)
+  std::optional<double> K;       // area-compression modulus (springs' share K_L = sqrt(3)/2 k_L plus K_A), pN/um
+  std::optional<double> K_A;     // the local-area term's share of K, pN/um; per triangle k_A = K_A / A0
+  std::optional<double> nu;      // 2D Poisson ratio (K - mu)/(K + mu), dimensionless; sets K
+  std::optional<double> kappa;   // bending modulus, pN*um; sets k_B = 8 kappa / sqrt(3)
+  std::optional<double> beta_V;  // volume stiffness, pN/um^2 (= Pa); k_V = beta_V V_ref
+  // 2D ring
+  std::optional<double> K_l;     // line-stretch modulus (a rod's EA), pN; per link k_l = K_l / l0
+  std::optional<double> B;       // line-bending modulus, pN*um^2; per particle k_b = 4 B / l0 (mean of its links)
+  std::optional<double> beta_A;  // section-area stiffness, pN/um; k_a = beta_A A_ref
+  bool any() const;
+};
+
 // The physical model of one run, in internal units (core/units.hpp).
 struct ModelParameters {
   int dim = 3;                 // 2 (ring) or 3 (surface)
@@ -30,17 +67,27 @@ struct ModelParameters {
   double k_volume = 0.0;       // 3D: k_V, global volume penalty, pN*um (unused in 2D)
   double alpha0_deg = 180.0;   // spontaneous internal angle, degrees, in (0, 360); 180 = flat
   CoefficientScaling scaling = CoefficientScaling::None;
+  // How the coefficients above are read for the run's mesh (Literal: as per-interaction values at
+  // any N, the library default; presets and case files default to Moduli), and the particle count
+  // of the mesh they were given for (a preset's table N; 0 = n).
+  CoefficientMode mode = CoefficientMode::Literal;
+  int table_n = 0;
+  MembraneModuli moduli;       // physical moduli given (each replaces its term's coefficient)
   Morphology morphology;       // spicule regions, leaflet / area-difference terms (none by default)
 
   // Throws InputError naming the offending field (with its thesis symbol, e.g. "k_L"), its
   // value and what is allowed: dim not 2/3; n < 3 (2D) or not a geodesic count (3D);
   // radius not positive/finite; reduction outside (0, 1]; a negative or non-finite coefficient;
-  // alpha0 outside (0, 360); a bad morphology (Morphology::validate). check_count = false skips
-  // the geodesic-count test of n (a mesh read from a file may have any count).
+  // alpha0 outside (0, 360); a bad morphology (Morphology::validate); a modulus of the other
+  // dimension, negative or not finite, nu outside (-1, 1) or below the springs' 1/3, more than one
+  // of K, K_A, nu, or K below the springs' share; table_n < 0 or, 3D, not a geodesic count.
+  // check_count = false skips the geodesic-count test of n (a mesh read from a file may have any count).
   void validate(bool check_count = true) const;
 
-  // Per-interaction coefficients after `scaling` (what the energy terms use).
-  double local_factor() const;  // 1, N, or 1/N
+  // The `scaling` factor of the local coefficients at n: 1, N, or 1/N.
+  double local_factor() const;
+  // The particle count the coefficients were given for: table_n, or n when table_n is 0.
+  int coefficient_n() const { return table_n > 0 ? table_n : n; }
 };
 
 }  // namespace erythro

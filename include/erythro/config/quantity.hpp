@@ -14,6 +14,8 @@ enum class QuantityKind {
   StretchStiffness,  // internal pN/um;     accepts N/m, mN/m, uN/m, pN/um, pN/nm
   AreaStiffness,     // internal pN/um^3;   accepts J/m^4, N/m^3, pN/um^3. (The thesis prints
                      //                     k_A in "N/m^2"; that is refused with an explanation.)
+  Pressure,          // internal pN/um^2;   accepts Pa, kPa, MPa, pN/um^2 (a volume stiffness, a 3D modulus)
+  LineBending,       // internal pN*um^2;   accepts J*m, N*m^2, pN*um^2 (a 2D ring's bending modulus)
   Angle,             // internal degrees;   accepts deg, rad
   Time,              // internal s;         accepts s, ms, us
   Dimensionless,     // a bare number

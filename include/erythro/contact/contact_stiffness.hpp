@@ -5,8 +5,9 @@
 namespace erythro {
 
 // The default penalty stiffness of probe and substrate contact (thesis Eq. 4.2), pN/um:
-// factor * k_b / (l * r), with k_b the per-interaction bending coefficient (params.k_bend times
-// params.local_factor(), pN*um), l the mean edge length of the membrane's current shape (um) and r
+// factor * k_b / (l * r), with k_b the mean per-interaction bending coefficient (pN*um; literal and
+// thesis-transfer coefficients as this membrane gets them, a bending term given by its modulus
+// (Moduli mode, kappa or B given) as the mesh of the table's N gets it), l the mean edge length of the membrane's current shape (um) and r
 // the reference radius (um). Like the thesis's k_con = 1e20 m^-2 * k_b (Sec. 4.2.3) it follows the
 // bending stiffness, so that it stays dominant when the coefficients are varied. It grows as 1/l
 // under refinement, like the load each contacting particle no longer carries (the contact force

@@ -21,8 +21,10 @@ struct InteractionFields {
 // The CGPM energy of the membrane (2D: E_l + E_b + E_a, Eq. 3.4; 3D: E_L + E_A + E_B + E_V,
 // Eq. 3.9). Reference lengths and areas are those of membrane.reference (the initial circle or
 // sphere, as refined); A_ref = R_A * A(reference polygon), V_ref = R_V * V(reference polyhedron),
-// so that R = 1 gives zero energy at the reference state. Local coefficients are multiplied by
-// params.local_factor() (the k/N convention switch). Throws InputError on mismatched sizes.
+// so that R = 1 gives zero energy at the reference state. The per-interaction coefficients are
+// interaction_coefficients(params, reference_geometry(membrane)) (energy/interaction_coefficients:
+// the coefficient mode, the k/N switch and any moduli, on this membrane's own count and geometry),
+// times the fields' factors. Throws InputError on mismatched sizes.
 EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& params,
                                const InteractionFields& fields = {});
 
