@@ -26,7 +26,7 @@ using config_detail::TomlNode;
 
 constexpr std::string_view kMinimizers[] = {"fire", "lbfgs", "damped", "newton"};
 constexpr std::string_view kRunKeys[] = {"refine",  "minimizer", "force_tolerance", "max_iterations",
-                                         "seed",    "perturbation", "snapshot_every"};
+                                         "seed",    "perturbation", "snapshot_every", "start"};
 
 template <std::size_t N>
 bool contains(const std::string_view (&list)[N], std::string_view name) {
@@ -162,6 +162,8 @@ void read_run_table(const TomlNode& table, const std::string& source, RunSetting
     } else if (member.key == "snapshot_every") {
       out.snapshot_every =
           read_int_in(member, field, 0, "an integer >= 0 (iterations between VTK snapshots; 0 = none)");
+    } else if (member.key == "start") {
+      out.start = parse_start(config_detail::read_string(member, field), field);
     } else {
       throw InputError(field, member.text, "unknown key in [run]; allowed: " + join(kRunKeys));
     }

@@ -1,5 +1,6 @@
 #include "erythro/config/presets.hpp"
 
+#include <algorithm>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -20,7 +21,8 @@ using config_detail::TomlNode;
 constexpr std::string_view kTextKeys[] = {"title", "provenance", "notes"};
 
 std::string allowed_keys(int dim) {
-  return fmt::format("title, provenance, notes, dim, {}", config_detail::join(config_detail::model_keys(dim)));
+  return fmt::format("title, provenance, notes, start, expected_shape, dim, {}",
+                     config_detail::join(config_detail::model_keys(dim)));
 }
 
 Preset read_preset(const TomlNode& table, const std::string& source) {
@@ -45,6 +47,12 @@ Preset read_preset(const TomlNode& table, const std::string& source) {
       preset.provenance = config_detail::read_string(member, field);
     } else if (member.key == "notes") {
       preset.notes = config_detail::read_string(member, field);
+    } else if (member.key == "start") {
+      preset.start = parse_start(config_detail::read_string(member, field), field);
+      if (preset.start.kind == StartSpec::Kind::File)
+        throw InputError(field, member.text, "sphere or preset:NAME (a preset's start cannot be a file)");
+    } else if (member.key == "expected_shape") {
+      preset.expected_shape = parse_shape_class(config_detail::read_string(member, field), dim, field);
     } else {
       switch (config_detail::read_model_key(member, dim, field, model)) {
         case ModelKeyStatus::Stored: break;
@@ -64,7 +72,9 @@ Preset read_preset(const TomlNode& table, const std::string& source) {
   for (std::string_view k : required) {
     if (table.find(k) == nullptr)
       throw InputError(prefix + std::string(k), "(missing)",
-                       fmt::format("a required key of a {}D preset (required: dim, {}; optional: scaling)", dim,
+                       fmt::format("a required key of a {}D preset (required: dim, {}; optional: scaling, start, "
+                                   "expected_shape)",
+                                   dim,
                                    config_detail::join(required)));
   }
 
@@ -76,6 +86,26 @@ Preset read_preset(const TomlNode& table, const std::string& source) {
     throw InputError(prefix + e.field(), e.value(), e.allowed());
   }
   return preset;
+}
+
+// A preset's start preset must be another preset of the document with its dimension, radius and
+// reduction (the same reference shape).
+void check_start_presets(const std::vector<Preset>& presets, const std::string& source) {
+  std::string names;
+  for (const Preset& p : presets) names += (names.empty() ? "" : ", ") + p.name;
+  for (const Preset& p : presets) {
+    if (p.start.kind != StartSpec::Kind::Preset) continue;
+    const std::string field = fmt::format("{}: preset {}: start", source, p.name);
+    const auto it = std::find_if(presets.begin(), presets.end(), [&](const Preset& q) { return q.name == p.start.value; });
+    if (it == presets.end())
+      throw InputError(field, p.start.label(), "sphere or preset:NAME with NAME one of: " + names);
+    if (it->name == p.name) throw InputError(field, p.start.label(), "another preset (a preset cannot start from itself)");
+    const ModelParameters &a = p.params, &b = it->params;
+    if (a.dim != b.dim || a.radius_um != b.radius_um || a.reduction != b.reduction)
+      throw InputError(field, p.start.label(),
+                       fmt::format("a preset of the same dimension, radius and reduction ({}D, {} um, {}); {} is {}D, {} um, {}",
+                                   a.dim, a.radius_um, a.reduction, it->name, b.dim, b.radius_um, b.reduction));
+  }
 }
 
 }  // namespace
@@ -90,6 +120,7 @@ std::vector<Preset> parse_presets(std::string_view toml_text, std::string_view s
                        "a preset table such as [\"T3.3\"]; top-level keys are not allowed");
     presets.push_back(read_preset(entry, source));
   }
+  check_start_presets(presets, source);
   return presets;
 }
 

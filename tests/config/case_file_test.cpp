@@ -116,6 +116,15 @@ TEST(CaseFile, ApplyOverridesKeepsPresetValuesNotOverridden) {
               HasSubstr("invalid R_V = 1.2"));
 }
 
+TEST(CaseFile, RunStartParsesAndBadStartRefused) {
+  const CaseFile c = parse_case_toml(make_case("T6.1", "", "start = \"preset:T3.3\""), "case.toml");
+  ASSERT_TRUE(c.run.start);
+  EXPECT_EQ(c.run.start->label(), "preset:T3.3");
+  EXPECT_EQ(parse_case_toml(make_case("T6.1", "", "start = \"sphere\""), "case.toml").run.start->kind, StartSpec::Kind::Sphere);
+  EXPECT_FALSE(parse_case_toml(make_case("T6.1", ""), "case.toml").run.start);
+  EXPECT_THAT(case_error(make_case("T6.1", "", "start = \"T3.3\"")), HasSubstr("invalid case.toml: run.start = T3.3"));
+}
+
 TEST(CaseFile, UnknownKeysAndTablesRefused) {
   EXPECT_THAT(case_error(make_case("T3.3", "k_X = \"1 J\"")),
               HasSubstr("invalid case.toml: model.k_X = 1 J: unknown key in [model]"));

@@ -155,6 +155,52 @@ TEST(Presets, CustomTextParses) {
   EXPECT_DOUBLE_EQ(scaled[0].params.local_factor(), 482.0);
 }
 
+// The start that gives the thesis's shape (issue 15): T4.1-3D from the sphere rests as a triaxial
+// flat disc, T6.1 as a cup; both reach the thesis's biconcave discocyte from T3.3's.
+TEST(Presets, BuiltinStartsAndExpectedShapes) {
+  EXPECT_EQ(find_preset("T4.1-3D").start.label(), "preset:T3.3");
+  EXPECT_EQ(find_preset("T6.1").start.label(), "preset:T3.3");
+  EXPECT_EQ(find_preset("T3.3").start.label(), "sphere");
+  EXPECT_EQ(find_preset("T3.2").start.label(), "sphere");
+  for (const char* name : {"T3.3", "T4.1-3D", "T6.1"}) {
+    ASSERT_TRUE(find_preset(name).expected_shape) << name;
+    EXPECT_EQ(find_preset(name).expected_shape->text(), "biconcave oblate-axisymmetric") << name;
+  }
+  ASSERT_TRUE(find_preset("T3.2").expected_shape);
+  EXPECT_EQ(find_preset("T3.2").expected_shape->text(), "biconcave oblate");
+}
+
+TEST(Presets, StartAndExpectedShapeParseAndDefault) {
+  const std::vector<Preset> plain = parse_presets(kValid3D, "test.toml");
+  EXPECT_EQ(plain[0].start.kind, StartSpec::Kind::Sphere);
+  EXPECT_FALSE(plain[0].expected_shape);
+  const std::string q_from_r = with_line(kValid2D, "title", "title = \"q\"\nstart = \"preset:R\"\nexpected_shape = \"biconcave oblate\"");
+  const std::string r_2d = with_line(kValid2D, "title", "title = \"r\"");
+  std::string r_named = r_2d;
+  r_named.replace(0, 3, "[R]");
+  const std::vector<Preset> two = parse_presets(q_from_r + "\n" + r_named, "test.toml");
+  EXPECT_EQ(two[0].start.label(), "preset:R");
+  ASSERT_TRUE(two[0].expected_shape);
+  EXPECT_EQ(two[0].expected_shape->branch, "oblate");
+}
+
+TEST(Presets, BadStartRefusedAtLoad) {
+  // An unknown start preset: the names are listed.
+  const std::string unknown = preset_error(with_line(kValid3D, "title", "title = \"t\"\nstart = \"preset:T9\""));
+  EXPECT_THAT(unknown, HasSubstr("invalid test.toml: preset P: start = preset:T9"));
+  EXPECT_THAT(unknown, HasSubstr("NAME one of: P"));
+  // A start of another dimension.
+  const std::string other_dim =
+      preset_error(with_line(kValid3D, "title", "title = \"t\"\nstart = \"preset:Q\"") + "\n" + kValid2D);
+  EXPECT_THAT(other_dim, HasSubstr("preset P: start = preset:Q: a preset of the same dimension, radius and reduction"));
+  // Itself, a file, text that is neither, a class of the other dimension.
+  EXPECT_THAT(preset_error(with_line(kValid3D, "title", "title = \"t\"\nstart = \"preset:P\"")), HasSubstr("cannot start from itself"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "title", "title = \"t\"\nstart = \"disc.vtp\"")), HasSubstr("cannot be a file"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "title", "title = \"t\"\nstart = \"T3.3\"")), HasSubstr("preset P: start = T3.3"));
+  EXPECT_THAT(preset_error(with_line(kValid3D, "title", "title = \"t\"\nexpected_shape = \"biconcave oblate\"")),
+              HasSubstr("preset P: expected_shape = biconcave oblate"));
+}
+
 TEST(Presets, UnknownKeyRefused) {
   const std::string msg = preset_error(kValid3D + "k_X = \"1 J\"\n");
   EXPECT_THAT(msg, HasSubstr("invalid test.toml: preset P: k_X = 1 J: unknown key; allowed: "));

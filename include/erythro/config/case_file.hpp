@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "erythro/config/model_parameters.hpp"
+#include "erythro/config/rest_start.hpp"
 
 namespace erythro {
 
@@ -32,6 +33,7 @@ struct RunSettings {
   std::optional<std::uint64_t> seed;         // perturbation seed
   std::optional<double> perturbation_um;     // amplitude of the symmetry-breaking perturbation, >= 0
   std::optional<int> snapshot_every;         // iterations between VTK snapshots, >= 0 (0 = none)
+  std::optional<StartSpec> start;            // "sphere", "preset:NAME" or a mesh file (parse_start); overrides the preset's
 };
 
 // Morphology settings (thesis Ch. 7, App. C) a case file's [morphology] table or the command

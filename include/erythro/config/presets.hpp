@@ -1,9 +1,11 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "erythro/config/model_parameters.hpp"
+#include "erythro/config/rest_start.hpp"
 
 namespace erythro {
 
@@ -14,6 +16,12 @@ struct Preset {
   std::string provenance;  // table, page, and any reading of scrambled text
   std::string notes;       // ambiguities and how erythro reads them
   ModelParameters params;  // validated
+  // The start that gives the thesis's shape (key `start`, default "sphere"): the sphere or
+  // "preset:NAME", another preset of the same dimension, radius and reduction (checked at load).
+  StartSpec start;
+  // The class the thesis's case rests as (key `expected_shape`, e.g. "biconcave
+  // oblate-axisymmetric"); none where the shape is not a discocyte or spicules make it meaningless.
+  std::optional<ShapeClass> expected_shape;
 };
 
 // Parses a presets TOML document (format: data/presets.toml). Every value with a dimension is a
