@@ -10,6 +10,7 @@
 
 #include "erythro/analysis/shape_metrics.hpp"
 #include "erythro/config/model_parameters.hpp"
+#include "erythro/config/rest_start.hpp"
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/minimize/minimizer.hpp"
 #include "erythro/mesh/membrane.hpp"
@@ -81,6 +82,33 @@ struct Snapshot {
   Eigen::VectorXd positions;
 };
 
+// One start tried by the branch control (scenario/rest_branches.hpp).
+struct RestBranch {
+  std::string start;            // "sphere", "preset:T3.3", a file path
+  double energy_J = 0;          // total energy of the final mesh with the run's own coefficients
+  bool converged = false;
+  std::string termination;
+  std::string branch, concavity;  // ShapeMetrics' (analysis/shape_metrics.hpp)
+  double diameter_um = 0, thickness_min_um = 0;
+  double wall_s = 0;
+  bool matches_expected = false;  // converged and of the expected class (or none expected)
+  bool kept = false;
+};
+
+// Which start a resting shape came from and why (run_rest_branches; absent after run_rest alone).
+struct RestStartRecord {
+  StartSpec used;               // the kept start
+  std::string path;             // its label
+  std::string origin;           // "preset default", "--start", "case file", "--start-preset", "--rest-mesh", or
+                                // "branch control" when another start than the requested one was kept
+  std::string requested;        // the start run first
+  std::string requested_origin; // where that came from
+  std::string expected_shape;   // "biconcave oblate-axisymmetric", or empty: none
+  std::vector<RestBranch> branches;
+  std::string kept_reason;
+  std::string warning;          // empty unless the kept shape is not the expected class
+};
+
 struct RestResult {
   Membrane membrane;                    // final shape (and its reference)
   std::vector<RestStage> stages;
@@ -95,6 +123,7 @@ struct RestResult {
   long iterations = 0, evaluations = 0;
   double wall_s = 0;
   int saddle_escapes = 0;
+  std::optional<RestStartRecord> start; // set by run_rest_branches
 };
 
 // Sphere/circle -> resting shape: reduce the enclosed volume/area by R_V/R_A and minimise,

@@ -1,0 +1,128 @@
+// Branch control of the resting shape (see scenario/rest_branches.hpp).
+#include "erythro/scenario/rest_branches.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "erythro/core/error.hpp"
+#include "erythro/core/units.hpp"
+#include "erythro/energy/build_energy_model.hpp"
+
+namespace erythro {
+namespace {
+
+// The record of one start's run: its energy with the run's own coefficients on its final mesh.
+RestBranch describe_branch(const StartSpec& s, const RestResult& r, const ModelParameters& params,
+                           const std::optional<ShapeClass>& expected) {
+  RestBranch b;
+  b.start = s.label();
+  ModelParameters p = params;
+  p.n = r.membrane.num_particles();  // the k/N switch follows the final count, as run_rest's stages
+  const EnergyModel model = build_energy_model(r.membrane, p);
+  b.energy_J = units::to_joule(
+      model.evaluate({r.membrane.positions.data(), static_cast<std::size_t>(r.membrane.positions.size())}, {}));
+  b.converged = r.converged;
+  b.termination = r.termination;
+  b.branch = r.metrics.branch;
+  b.concavity = r.metrics.concavity;
+  b.diameter_um = r.metrics.diameter_um;
+  b.thickness_min_um = r.metrics.thickness_min_um;
+  b.wall_s = r.wall_s;
+  b.matches_expected = r.converged && (!expected || (ShapeClass{b.concavity, b.branch} == *expected));
+  return b;
+}
+
+std::string shape_text(const RestBranch& b) { return b.concavity + " " + b.branch; }
+
+// The start to suggest when the kept shape is off-class: a candidate that matched, else the
+// preset's default, else the sphere (whichever is not the one kept).
+std::string suggestion(const std::vector<RestBranch>& tried, const RestBranchOptions& o, const std::string& kept) {
+  for (const RestBranch& b : tried)
+    if (b.matches_expected && b.start != kept) return b.start;
+  if (o.preset_start.label() != kept) return o.preset_start.label();
+  if (kept != "sphere") return "sphere";
+  return "";
+}
+
+}  // namespace
+
+RestResult run_rest_branches(const RestOptions& base, const RestBranchOptions& o) {
+  const std::vector<StartSpec> candidates = rest_start_candidates(base, o);
+  std::vector<RestResult> results;
+  std::vector<RestBranch> tried;
+  std::string skipped;
+  for (std::size_t i = 0; i < candidates.size(); ++i) {
+    const bool decided = !tried.empty() && (o.explicit_start || !o.expected ||
+                                            std::any_of(tried.begin(), tried.end(), [](const RestBranch& b) { return b.matches_expected; }));
+    if (decided && !o.compare_starts) break;
+    RestOptions ro = base;
+    try {
+      if (i > 0 && o.sphere_n > 0) ro.params.n = o.sphere_n;
+      if (i > 0 || o.start) set_rest_start(ro, candidates[i], i == 0 ? o.origin : "start");
+      results.push_back(run_rest(ro));
+    } catch (const InputError& e) {
+      if (i == 0 && (o.explicit_start || candidates.size() == 1)) throw;
+      skipped += fmt::format("{}{} not tried ({})", skipped.empty() ? "" : "; ", candidates[i].label(), e.what());
+      continue;
+    }
+    tried.push_back(describe_branch(candidates[i], results.back(), base.params, o.expected));
+  }
+  if (results.empty()) throw Error("rest: no start could be run: " + skipped);
+
+  // Which to keep.
+  std::size_t keep = 0;
+  std::string reason;
+  const std::string expected = o.expected ? o.expected->text() : "";
+  if (o.explicit_start) {
+    keep = 0;
+    reason = fmt::format("the start given ({}) is kept as asked", o.origin);
+  } else {
+    std::optional<std::size_t> match, lowest;
+    for (std::size_t k = 0; k < tried.size(); ++k) {
+      if (!match && tried[k].matches_expected) match = k;
+      if (tried[k].converged && std::isfinite(tried[k].energy_J) && (!lowest || tried[k].energy_J < tried[*lowest].energy_J))
+        lowest = k;
+    }
+    if (!o.expected) {
+      keep = 0;
+      reason = "no expected class: the first start is kept";
+    } else if (match) {
+      keep = *match;
+      reason = fmt::format("the first start that rested as the expected {}", expected);
+    } else if (lowest) {
+      keep = *lowest;
+      reason = fmt::format("no start rested as the expected {}: the lowest-energy converged one", expected);
+    } else {
+      keep = 0;
+      reason = "no start converged: the first is kept";
+    }
+  }
+  if (!skipped.empty()) reason += "; " + skipped;
+  tried[keep].kept = true;
+
+  RestResult r = std::move(results[keep]);
+  RestStartRecord rec;
+  rec.used = candidates[0];
+  for (const StartSpec& c : candidates)
+    if (c.label() == tried[keep].start) rec.used = c;
+  rec.path = tried[keep].start;
+  rec.requested = candidates.front().label();
+  rec.requested_origin = o.origin;
+  rec.origin = rec.path == rec.requested ? o.origin : "branch control";
+  rec.expected_shape = expected;
+  rec.kept_reason = reason;
+  if (o.expected && !tried[keep].matches_expected) {
+    const std::string try_start = suggestion(tried, o, rec.path);
+    const std::string what = tried[keep].converged ? "rested as " + shape_text(tried[keep]) : "did not converge (" + tried[keep].termination + ")";
+    rec.warning = fmt::format("{} {}, not the {} of the thesis's case{}", rec.path, what, expected,
+                              try_start.empty() ? std::string() : "; try --start " + try_start);
+  }
+  rec.branches = std::move(tried);
+  r.start = std::move(rec);
+  return r;
+}
+
+}  // namespace erythro
