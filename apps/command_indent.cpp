@@ -49,7 +49,8 @@ std::vector<double> depth_list(const IndentArgs& a) {
 }
 
 int run_indent_command(const IndentArgs& a) {
-  RestOptions rest = rest_options_from(a.rest);
+  RestSetup setup = rest_setup_from(a.rest);
+  RestOptions& rest = setup.rest;
   rest.snapshot_every = 0;
   const int dim = rest.params.dim;
 
@@ -100,10 +101,11 @@ int run_indent_command(const IndentArgs& a) {
   io.validate();  // refuse bad settings before the (longer) rest and adhesion runs
 
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
-  std::fprintf(stderr, "erythro indent: preset %s, %dD, N=%d, %d refinement(s); %s probe at %.3f um, %zu depths to %.0f nm\n",
-               rest.preset.c_str(), dim, rest.params.n, rest.refine, a.probe.c_str(), io.position_um, io.depths_um.size(),
-               io.depths_um.back() * 1e3);
-  const RestResult r = run_rest(rest);
+  std::fprintf(stderr, "erythro indent: preset %s, %dD, N=%d, %d refinement(s), start %s; %s probe at %.3f um, %zu depths to %.0f nm\n",
+               rest.preset.c_str(), dim, rest.params.n, rest.refine, start_text(setup).c_str(), a.probe.c_str(), io.position_um,
+               io.depths_um.size(), io.depths_um.back() * 1e3);
+  const RestResult r = run_rest_branches(rest, setup.branches);
+  print_rest_start("erythro indent", r);
   std::fprintf(stderr, "  rest: %s in %.2f s, N=%d, D %.3f um, %s %s\n", r.termination.c_str(), r.wall_s,
                r.membrane.num_particles(), r.metrics.diameter_um, r.metrics.branch.c_str(), r.metrics.concavity.c_str());
   const AdheredState cell = adhere(r.membrane, rest.params, adhesion);

@@ -9,7 +9,7 @@
 #include "rest_flags.hpp"
 #include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
-#include "erythro/scenario/rest.hpp"
+#include "erythro/scenario/rest_branches.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -21,13 +21,15 @@ struct RestArgs {
 };
 
 int run_rest_command(const RestArgs& a) {
-  RestOptions o = rest_options_from(a.rest);
+  RestSetup setup = rest_setup_from(a.rest);
+  RestOptions& o = setup.rest;
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   o.progress = rest_progress_line(tty);
-  std::fprintf(stderr, "erythro rest: preset %s, %dD, N=%d, %d refinement(s), minimiser %s\n", o.preset.c_str(),
-               o.params.dim, o.params.n, o.refine, to_string(o.minimizer).c_str());
-  const RestResult r = run_rest(o);
+  std::fprintf(stderr, "erythro rest: preset %s, %dD, N=%d, %d refinement(s), minimiser %s, start %s\n", o.preset.c_str(),
+               o.params.dim, o.params.n, o.refine, to_string(o.minimizer).c_str(), start_text(setup).c_str());
+  const RestResult r = run_rest_branches(o, setup.branches);
   if (tty) std::fprintf(stderr, "\r%120s\r", "");
+  print_rest_start("erythro rest", r);
   write_rest_outputs(r, o, a.out);
   std::fputs(rest_summary_json(r, o).c_str(), stdout);
   std::fprintf(stderr, "erythro rest: %s after %ld iterations in %.2f s; D = %.3f um, thickness %.3f / %.3f um (max / centre), %s %s\n",

@@ -21,7 +21,9 @@ struct ShapeArgs {
 
 int run_shape_command(const ShapeArgs& a) {
   ShapeOptions o;
-  o.rest = rest_options_from(a.rest);
+  RestSetup setup = rest_setup_from(a.rest);
+  o.rest = setup.rest;
+  o.branches = setup.branches;
   if (a.no_shapes) o.rest.snapshot_every = 0;
   if (!a.max_tip_radius.empty()) o.detection.max_tip_radius_um = parse_quantity(a.max_tip_radius, QuantityKind::Length, "--max-tip-radius");
   if (!a.separation.empty()) o.detection.separation_um = parse_quantity(a.separation, QuantityKind::Length, "--tip-separation");
@@ -34,6 +36,7 @@ int run_shape_command(const ShapeArgs& a) {
                to_string(o.rest.minimizer).c_str());
   const ShapeResult r = run_shape(o);
   if (tty) std::fprintf(stderr, "\r%120s\r", "");
+  print_rest_start("erythro shape", r.rest);
   write_shape_outputs(r, o, a.out);
   std::fputs(shape_summary_json(r, o).c_str(), stdout);
   std::fprintf(stderr,

@@ -38,7 +38,8 @@ void parse_contact_diameter(const std::string& text, StretchOptions& o) {
 }
 
 int run_stretch_command(const StretchArgs& a) {
-  RestOptions rest = rest_options_from(a.rest);
+  RestSetup setup = rest_setup_from(a.rest);
+  RestOptions& rest = setup.rest;
   rest.snapshot_every = 0;
   require_stretch_dimension(rest.params.dim);  // before the rest run
   StretchOptions so;
@@ -71,10 +72,11 @@ int run_stretch_command(const StretchArgs& a) {
   so.validate();  // refuse bad settings before the rest run
 
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
-  std::fprintf(stderr, "erythro stretch: preset %s, N=%d, %d refinement(s); %.2f um beads, contact %s, %zu stretches to %.2f um\n",
-               rest.preset.c_str(), rest.params.n, rest.refine, so.bead_diameter_um, a.contact_diameter.c_str(),
+  std::fprintf(stderr, "erythro stretch: preset %s, N=%d, %d refinement(s), start %s; %.2f um beads, contact %s, %zu stretches to %.2f um\n",
+               rest.preset.c_str(), rest.params.n, rest.refine, start_text(setup).c_str(), so.bead_diameter_um, a.contact_diameter.c_str(),
                so.stretches_um.size(), so.stretches_um.back());
-  const RestResult r = run_rest(rest);
+  const RestResult r = run_rest_branches(rest, setup.branches);
+  print_rest_start("erythro stretch", r);
   std::fprintf(stderr, "  rest: %s in %.2f s, N=%d, D %.3f um, %s %s\n", r.termination.c_str(), r.wall_s,
                r.membrane.num_particles(), r.metrics.diameter_um, r.metrics.branch.c_str(), r.metrics.concavity.c_str());
   if (tty) {
@@ -93,7 +95,8 @@ int run_stretch_command(const StretchArgs& a) {
   std::fprintf(stderr, "  rest with beads: axial %.3f um, transverse %.3f um (Dao et al.: 7.617, 6.780), load %.2g pN, %zu minimisations in %.2f s\n",
                res.rest.axial_um, res.rest.transverse_um, res.rest.load_pN, res.rest_curve.size(), res.rest_wall_s);
   if (!res.rest_found) std::fprintf(stderr, "  NO UNLOADED STATE: %s\n", res.rest_method.c_str());
-  const StretchRecord rec{rest.preset, rest.start_preset, rest.params, r, so, res};
+  const StretchRecord rec{rest.preset, r.start && r.start->used.kind == StartSpec::Kind::Preset ? r.start->used.value : "",
+                          rest.params, r, so, res};
   write_stretch_outputs(rec, a.out);
   std::fputs(stretch_summary_json(rec).c_str(), stdout);
   if (!res.steps.empty()) {

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "erythro/config/case_file.hpp"
 #include "erythro/config/presets.hpp"
 #include "erythro/config/quantity.hpp"
@@ -16,9 +18,16 @@ namespace erythro::cli {
 void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
   f.command = sub->get_name();
   sub->add_option("--preset", f.preset, "parameter set (erythro presets lists them)");
-  sub->add_option("--start-preset", f.start_preset,
-                  "rest shape: minimise first with this preset's coefficients, then with the run's (continuation to "
-                  "another branch, e.g. --preset T6.1 --start-preset T3.3 for T6.1's biconcave discocyte)");
+  sub->add_option("--start", f.start,
+                  "rest shape: start from sphere (the perturbed circle/sphere), preset:NAME (minimise first with that "
+                  "preset's coefficients, then with the run's: a continuation to another branch) or a mesh FILE (.vtp, "
+                  ".off); default: the preset's own start (erythro presets), which gives the thesis's shape, e.g. "
+                  "preset:T3.3 for T4.1-3D and T6.1. A start given is kept, with a warning when it rests off the "
+                  "thesis's shape class");
+  sub->add_flag("--compare-starts", f.compare_starts,
+                "rest shape: run every candidate start (the one asked for, the preset's default, the sphere) and list "
+                "them in summary.json's start block (the one kept is chosen as without the flag)");
+  sub->add_option("--start-preset", f.start_preset, "rest shape: the same as --start preset:NAME");
   sub->add_option("--case", f.case_file, "TOML case file with [case], [model], [run] (flags override it)");
   sub->add_option("--n", f.n, "particles of the first rest stage (3D: a geodesic count, e.g. 122, 482, 1922)");
   sub->add_option("--refine", f.refine, "adaptive refinements of the resting shape (0-4)");
@@ -36,13 +45,48 @@ void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
                   "morphology value KEY=VALUE with its unit, e.g. N_spic=12, r_spic=0.55um, L_spic=1.42um, N_web=3; "
                   "2D leaflet term N_sec, d0, k_d, dP_ref, L_i; 3D ADE k_r, da0 (repeatable)");
   sub->add_option("--rest-mesh", f.rest_mesh,
-                  "start the rest from this mesh (.vtp, e.g. an earlier run's shape.vtp, or .off) instead of the "
-                  "circle/sphere; it is minimised again with this run's model");
+                  "the same as --start FILE: start the rest from this mesh (.vtp, e.g. an earlier run's shape.vtp, or "
+                  ".off); it is minimised again with this run's model");
   sub->add_option("--seed", f.seed, "seed of the symmetry-breaking perturbation");
   sub->add_option("--perturbation", f.perturbation, "amplitude of the symmetry-breaking perturbation, e.g. 1nm");
 }
 
-RestOptions rest_options_from(const RestFlags& a) {
+namespace {
+
+// The start asked for and where it came from: a flag, the case file's [run] start, else the preset's.
+void choose_start(const RestFlags& a, const CaseFile& cf, const Preset& preset, RestBranchOptions& b) {
+  const int given = !a.start.empty() + !a.start_preset.empty() + !a.rest_mesh.empty();
+  if (given > 1)
+    throw InputError("--start", fmt::format("given {} ways ({}{}{})", given, a.start.empty() ? "" : "--start " + a.start + " ",
+                                            a.start_preset.empty() ? "" : "--start-preset " + a.start_preset + " ",
+                                            a.rest_mesh.empty() ? "" : "--rest-mesh " + a.rest_mesh),
+                     "one start: --start sphere|preset:NAME|FILE, or one of its aliases --start-preset NAME, --rest-mesh FILE");
+  b.preset_start = preset.start;
+  b.expected = preset.expected_shape;
+  b.compare_starts = a.compare_starts;
+  b.start = preset.start;
+  b.origin = "preset default";
+  if (!a.start.empty()) {
+    b.start = parse_start(a.start, "--start");
+    b.origin = "--start";
+  } else if (!a.start_preset.empty()) {
+    b.start = StartSpec{StartSpec::Kind::Preset, a.start_preset};
+    b.origin = "--start-preset";
+  } else if (!a.rest_mesh.empty()) {
+    b.start = StartSpec{StartSpec::Kind::File, a.rest_mesh};
+    b.origin = "--rest-mesh";
+  } else if (cf.run.start) {
+    b.start = *cf.run.start;
+    b.origin = "case file";
+  }
+  b.explicit_start = b.origin != "preset default";
+}
+
+}  // namespace
+
+RestOptions rest_options_from(const RestFlags& a) { return rest_setup_from(a).rest; }
+
+RestSetup rest_setup_from(const RestFlags& a) {
   CaseFile cf;
   if (!a.case_file.empty()) {
     cf = load_case_file(a.case_file);
@@ -55,28 +99,21 @@ RestOptions rest_options_from(const RestFlags& a) {
   if (a.n) ov.n = *a.n;
   if (!a.scaling.empty()) ov.scaling = parse_coefficient_scaling(a.scaling, "--scaling");
   for (const std::string& s : a.sets) parse_model_setting(s, preset.params.dim, ov);
-  RestOptions o;
+  RestSetup setup;
+  RestBranchOptions& b = setup.branches;
+  choose_start(a, cf, preset, b);
+  RestOptions& o = setup.rest;
   o.preset = preset.name;
   o.params = apply_overrides(preset.params, ov);
   for (const std::string& s : a.scales) scale_coefficient(o.params, s);
   MorphologySettings ms = cf.morphology;
   if (!a.stage.empty()) ms.stage = a.stage;
   for (const std::string& s : a.morphology) parse_morphology_setting(s, ms);
-  if (!a.rest_mesh.empty()) {
-    o.start_shape = load_membrane(a.rest_mesh, o.params.dim, o.params.radius_um);
-    o.start_shape_source = a.rest_mesh;
-    o.params.n = o.start_shape->num_particles();
-  }
-  o.params = apply_morphology(o.params, ms, !o.start_shape);
+  o.params = apply_morphology(o.params, ms, b.start->kind != StartSpec::Kind::File);
+  b.sphere_n = o.params.n;
+  set_rest_start(o, *b.start, b.origin);  // the preset found, the file loaded: refused before computing
+  b.start.reset();                        // run_rest_branches starts from o's start first
   o.refine = a.refine.value_or(cf.run.refine.value_or(0));
-  if (!a.start_preset.empty()) {
-    const Preset& start = find_preset(a.start_preset);
-    o.start_preset = start.name;
-    o.start_params = start.params;
-    o.start_params->n = o.params.n;  // the same mesh
-    o.start_params->scaling = o.params.scaling;
-    o.start_params->morphology = o.params.morphology;  // the same cell, other coefficients
-  }
   o.minimizer = parse_minimizer(!a.minimizer.empty() ? a.minimizer : cf.run.minimizer.value_or("lbfgs"), "--minimizer");
   if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) o.minimizer_options.force_tolerance = *t;
   if (auto m = a.max_iterations ? a.max_iterations : cf.run.max_iterations) o.minimizer_options.max_iterations = *m;
@@ -84,7 +121,20 @@ RestOptions rest_options_from(const RestFlags& a) {
   if (!a.perturbation.empty()) o.perturbation_um = parse_quantity(a.perturbation, QuantityKind::Length, "--perturbation");
   else if (cf.run.perturbation_um) o.perturbation_um = *cf.run.perturbation_um;
   if (cf.run.snapshot_every) o.snapshot_every = *cf.run.snapshot_every;
-  return o;
+  return setup;
+}
+
+std::string start_text(const RestSetup& s) { return start_of(s.rest).label() + " (" + s.branches.origin + ")"; }
+
+void print_rest_start(const char* command, const RestResult& r) {
+  if (!r.start) return;
+  std::fprintf(stderr, "%s: %s\n", command, rest_start_account(*r.start).c_str());
+  if (r.start->branches.size() > 1)
+    for (const RestBranch& b : r.start->branches)
+      std::fprintf(stderr, "%s:   %-14s %s %s, E %.6e J, D %.3f um, centre %.3f um%s%s\n", command, b.start.c_str(), b.concavity.c_str(),
+                   b.branch.c_str(), b.energy_J, b.diameter_um, b.thickness_min_um, b.converged ? "" : ", NOT CONVERGED",
+                   b.kept ? "  (kept)" : "");
+  if (!r.start->warning.empty()) std::fprintf(stderr, "%s: WARNING: %s\n", command, r.start->warning.c_str());
 }
 
 std::function<void(const RestProgress&)> rest_progress_line(bool show) {

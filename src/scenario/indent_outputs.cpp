@@ -17,6 +17,7 @@
 #include "erythro/report/report_shapes.hpp"
 #include "erythro/report/run_report.hpp"
 #include "erythro/scenario/loading_records.hpp"
+#include "erythro/scenario/rest_branches.hpp"
 #include "erythro/scenario/run_directory.hpp"
 
 namespace erythro {
@@ -43,6 +44,7 @@ ordered_json indent_settings_json(const IndentRecord& rec) {
   ordered_json j;
   j["scenario"] = "indent";
   j["preset"] = rec.preset;
+  if (rec.rest.start) j["start"] = rest_start_json(*rec.rest.start);
   j["dim"] = rec.params.dim;
   j["n"] = rec.cell.membrane.num_particles();
   ordered_json probe;
@@ -181,6 +183,7 @@ std::string indent_summary_json(const IndentRecord& rec) {
   adh["minimizer"] = minimizer_summary_json(c.summary);
   j["adhesion"] = adh;
   j["rest"] = rest_record_json(rec.rest);
+  if (rec.rest.start) j["start"] = rest_start_json(*rec.rest.start);
   add_loading_model_json(j, rec.params, rec.rest.membrane, rec.options.minimizer, rec.options.minimizer_options);
   j["steps"] = loading_steps_json(r.steps, [](const IndentStep& s, ordered_json& sj) { sj["depth_nm"] = s.depth_um * 1e3; });
   j["evaluations"] = r.evaluations;

@@ -15,12 +15,25 @@
 #include "erythro/report/report_shapes.hpp"
 #include "erythro/report/run_report.hpp"
 #include "erythro/scenario/rest.hpp"
+#include "erythro/scenario/rest_branches.hpp"
 #include "erythro/scenario/run_directory.hpp"
 
 namespace erythro {
 namespace {
 
 using nlohmann::ordered_json;
+
+// The continuation's preset and the start shape's file of the kept start (the branch control's
+// record; run_rest alone: the options').
+void add_start_keys(ordered_json& j, const RestResult& r, const RestOptions& o) {
+  if (r.start) {
+    if (r.start->used.kind == StartSpec::Kind::Preset) j["start_preset"] = r.start->used.value;
+    if (r.start->used.kind == StartSpec::Kind::File) j["start_shape"] = r.start->used.value;
+    return;
+  }
+  if (o.start_params) j["start_preset"] = o.start_preset;
+  if (o.start_shape) j["start_shape"] = o.start_shape_source;
+}
 
 }  // namespace
 
@@ -97,8 +110,8 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   j["mesh"] = o.params.dim == 2 ? fmt::format("ring of {} particles", r.membrane.num_particles())
                                 : describe_sphere_count(r.membrane.num_particles());
   j["preset"] = o.preset;
-  if (o.start_params) j["start_preset"] = o.start_preset;
-  if (o.start_shape) j["start_shape"] = o.start_shape_source;
+  add_start_keys(j, r, o);
+  if (r.start) j["start"] = rest_start_json(*r.start);
   j["minimizer"] = to_string(o.minimizer);
   j["converged"] = r.converged;
   j["termination"] = r.termination;
@@ -210,6 +223,11 @@ void fill_rest_report(RunReport& report, const RestResult& r, const RestOptions&
   t.rows.push_back({"converged", r.converged ? "yes" : "no", nullptr, ""});
   report.tables.push_back(std::move(t));
   report.settings = rest_settings_json(o);
+  if (r.start) {
+    report.settings.erase("start_preset");
+    report.settings.erase("start_shape");
+    report.settings["start"] = rest_start_json(*r.start);
+  }
 }
 
 }  // namespace

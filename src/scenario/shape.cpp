@@ -42,7 +42,7 @@ ShapeResult run_shape(const ShapeOptions& o) {
     r.detection.separation_um = std::max(SpiculeDetectionOptions{}.separation_um,
                                          p.morphology.spicules.active() ? p.morphology.spicules.perimeter_um : 0.0);
   r.detection.validate();
-  r.rest = run_rest(o.rest);
+  r.rest = run_rest_branches(o.rest, o.branches);
   const Membrane& m = r.rest.membrane;
   r.regions = build_spicule_regions(m, p.morphology.spicules);
   r.spicules = measure_spicules(m, r.detection);

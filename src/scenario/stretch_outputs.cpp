@@ -16,6 +16,7 @@
 #include "erythro/report/report_shapes.hpp"
 #include "erythro/report/run_report.hpp"
 #include "erythro/scenario/loading_records.hpp"
+#include "erythro/scenario/rest_branches.hpp"
 #include "erythro/scenario/run_directory.hpp"
 #include "erythro/mesh/generators.hpp"
 
@@ -74,6 +75,7 @@ ordered_json stretch_settings_json(const StretchRecord& rec) {
   j["scenario"] = "stretch";
   j["preset"] = rec.preset;
   if (!rec.start_preset.empty()) j["start_preset"] = rec.start_preset;
+  if (rec.rest.start) j["start"] = rest_start_json(*rec.rest.start);
   j["n"] = rec.result.cell.num_particles();
   j["bead_diameter_um"] = o.bead_diameter_um;
   j["contact_diameter_min_um"] = o.contact_diameter_min_um;
@@ -169,6 +171,7 @@ std::string stretch_summary_json(const StretchRecord& rec) {
   fr["transverse_um"] = r.free_transverse_um;
   fr["thickness_um"] = r.free_thickness_um;
   j["free_rest"] = fr;
+  if (rec.rest.start) j["start"] = rest_start_json(*rec.rest.start);
   add_loading_model_json(j, rec.params, rec.rest.membrane, rec.options.minimizer, rec.options.minimizer_options);
   j["rest_with_beads_minimizer"] = minimizer_summary_json(r.rest_summary);
   j["steps"] = loading_steps_json(r.steps, [](const StretchStep& s, ordered_json& sj) {

@@ -10,11 +10,13 @@
 #include "erythro/analysis/spicule_metrics.hpp"
 #include "erythro/morphology/spicule_regions.hpp"
 #include "erythro/scenario/rest.hpp"
+#include "erythro/scenario/rest_branches.hpp"
 
 namespace erythro {
 
 struct ShapeOptions {
   RestOptions rest;                    // rest.params.morphology: the stage (or explicit regions/terms)
+  RestBranchOptions branches;          // the branch control of the rest (default: rest's own start, kept)
   // Spicule detection; 0 = automatic. separation_um: the spicule size L_spic of the morphology
   // (two curvature maxima closer than one spicule's base are one spicule), at least the
   // detector's default 0.5 um. max_tip_radius_um: 3D 1.0 um (the detector's default, between a
