@@ -14,7 +14,10 @@ nlohmann::ordered_json rest_record_json(const RestResult& rest, const std::strin
   rs["thickness_min_um"] = rest.metrics.thickness_min_um;
   rs["branch"] = rest.metrics.branch;
   rs["concavity"] = rest.metrics.concavity;
-  rs["start_preset"] = start_preset.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(start_preset);
+  // The continuation's preset: given, or the branch control's kept start.
+  std::string preset = start_preset;
+  if (preset.empty() && rest.start && rest.start->used.kind == StartSpec::Kind::Preset) preset = rest.start->used.value;
+  rs["start_preset"] = preset.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(preset);
   rs["wall_s"] = rest.wall_s;
   return rs;
 }

@@ -143,11 +143,12 @@ const std::vector<ValidationCase>& validation_cases() {
         {"rest-2d", "Resting shape, 2D (thesis Ch. 3, T3.2)", "rest", {opt("preset", {"T3.2"})}},
         {"rest-3d", "Resting shape, 3D (thesis Ch. 3, T3.3, N 482 refined once)", "rest",
          {opt("preset", {"T3.3"}), opt("n", {"482"}), opt("refine", {"1"})}},
-        {"indent-3d", "Adhesion and AFM indentation, 3D (thesis Ch. 4, T4.1-3D, N 482 refined once)", "indent",
+        {"indent-3d", "Adhesion and AFM indentation, 3D (thesis Ch. 4, T4.1-3D from T3.3's discocyte, N 482 refined once)", "indent",
          {opt("preset", {"T4.1-3D"}), opt("n", {"482"}), opt("refine", {"1"})}},
         {"indent-2d", "Adhesion and AFM indentation, 2D (thesis Ch. 4, T4.1-2D)", "indent", {opt("preset", {"T4.1-2D"})}},
-        {"stretch-3d", "Optical-tweezer stretching, 3D (thesis Ch. 6, T6.1 from T3.3's discocyte, N 482)", "stretch",
-         {opt("preset", {"T6.1"}), opt("start-preset", {"T3.3"}), opt("n", {"482"})}},
+        // T6.1's (and T4.1-3D's) preset start is T3.3's discocyte (data/presets.toml): the default.
+        {"stretch-3d", "Optical-tweezer stretching, 3D (thesis Ch. 6, T6.1 from T3.3's discocyte, its preset start, N 482)", "stretch",
+         {opt("preset", {"T6.1"}), opt("n", {"482"})}},
     };
     for (const StageReference& s : kStages)
       v.push_back({std::string(s.stage) + "-3d", fmt::format("{}, 3D (thesis Ch. 7, T7.1-3D, Table 7.2)", s.stage), "shape",

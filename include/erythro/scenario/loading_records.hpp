@@ -10,7 +10,8 @@
 namespace erythro {
 
 // The resting shape the loading started from: converged, diameter_um, thickness_max_um,
-// thickness_min_um, branch, concavity, wall_s (and start_preset when it was a continuation).
+// thickness_min_um, branch, concavity, wall_s and start_preset (given, else the branch control's kept
+// start when it is a continuation; null when none).
 nlohmann::ordered_json rest_record_json(const RestResult& rest, const std::string& start_preset = "");
 
 // Adds model (the coefficients, SI), minimizer and force_tolerance_relative of the loading steps,
