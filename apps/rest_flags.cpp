@@ -5,6 +5,7 @@
 #include <memory>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "erythro/config/case_file.hpp"
 #include "erythro/config/presets.hpp"
@@ -55,11 +56,12 @@ namespace {
 
 // The start asked for and where it came from: a flag, the case file's [run] start, else the preset's.
 void choose_start(const RestFlags& a, const CaseFile& cf, const Preset& preset, RestBranchOptions& b) {
-  const int given = !a.start.empty() + !a.start_preset.empty() + !a.rest_mesh.empty();
-  if (given > 1)
-    throw InputError("--start", fmt::format("given {} ways ({}{}{})", given, a.start.empty() ? "" : "--start " + a.start + " ",
-                                            a.start_preset.empty() ? "" : "--start-preset " + a.start_preset + " ",
-                                            a.rest_mesh.empty() ? "" : "--rest-mesh " + a.rest_mesh),
+  std::vector<std::string> given;
+  if (!a.start.empty()) given.push_back("--start " + a.start);
+  if (!a.start_preset.empty()) given.push_back("--start-preset " + a.start_preset);
+  if (!a.rest_mesh.empty()) given.push_back("--rest-mesh " + a.rest_mesh);
+  if (given.size() > 1)
+    throw InputError("--start", fmt::format("{}", fmt::join(given, " and ")),
                      "one start: --start sphere|preset:NAME|FILE, or one of its aliases --start-preset NAME, --rest-mesh FILE");
   b.preset_start = preset.start;
   b.expected = preset.expected_shape;

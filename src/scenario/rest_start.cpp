@@ -82,11 +82,13 @@ std::string rest_start_account(const RestStartRecord& r) {
   for (const RestBranch& b : r.branches)
     if (b.kept) kept = &b;
   std::string line = fmt::format("start: {} ({})", r.path, r.origin);
+  if (r.path != r.requested) line += fmt::format(" after {} ({})", r.requested, r.requested_origin);
   if (kept != nullptr) {
     line += fmt::format("; rested as {} {}", kept->concavity, kept->branch);
     if (!r.expected_shape.empty()) line += kept->matches_expected ? ", the expected class" : ", expected " + r.expected_shape;
   }
   if (r.branches.size() > 1) line += fmt::format("; {} starts tried", r.branches.size());
+  if (r.kept_reason.find("not tried") != std::string::npos) line += "; " + r.kept_reason.substr(r.kept_reason.find("; ") + 2);
   return line;
 }
 

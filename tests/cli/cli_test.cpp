@@ -270,6 +270,55 @@ TEST(Cli, StretchRefusesBadInput) {
   expect_refused("stretch --preset T4.1-2D --quiet --out " + temp("stretch-2d").string(), "3D only");
 }
 
+// --start: its forms, its refusals (exit 2, before computing), its aliases and where a start comes
+// from (flag, case file, the preset's default).
+TEST(Cli, StartFlagFormsAndRefusals) {
+  const std::string base = "rest --preset T3.3 --n 122 --quiet --out " + temp("start-bad").string();
+  expect_refused(base + " --start foo", "invalid --start = foo: sphere");
+  expect_refused(base + " --start preset:T9.9", "T4.1-3D");                      // the names listed
+  expect_refused(base + " --start preset:T3.2", "start preset");                 // a 2D start for a 3D run
+  expect_refused(base + " --start sphere --start-preset T3.2", "one start");     // two starts
+  expect_refused(base + " --start-preset T3.3 --rest-mesh x.vtp", "one start");
+  // A start file of the other dimension.
+  const auto ring_out = temp("start-ring");
+  ASSERT_EQ(run_cli("rest --preset T3.2 --quiet --out " + ring_out.string()).exit_code, 0);
+  expect_refused(base + " --start " + (ring_out / "shape.vtp").string(), "2D");
+}
+
+TEST(Cli, StartComesFromTheFlagTheCaseFileOrThePreset) {
+  const auto summary = [](const std::filesystem::path& dir) {
+    std::ifstream in(dir / "summary.json");
+    return nlohmann::json::parse(in);
+  };
+  // The preset's default: T6.1 starts from T3.3's discocyte.
+  const auto d = temp("start-default");
+  const RunResult rd = run_cli("rest --preset T6.1 --n 122 --quiet --out " + d.string());
+  ASSERT_EQ(rd.exit_code, 0) << rd.output;
+  const auto jd = summary(d);
+  EXPECT_EQ(jd["start"]["path"], "preset:T3.3");
+  EXPECT_EQ(jd["start"]["origin"], "preset default");
+  EXPECT_EQ(jd["start"]["expected_shape"], "biconcave oblate-axisymmetric");
+  EXPECT_EQ(jd["start_preset"], "T3.3");
+  EXPECT_NE(rd.output.find("start: preset:T3.3 (preset default)"), std::string::npos) << rd.output;
+  // A case file's [run] start, and --start over it.
+  const auto cf = temp("start-case.toml");
+  std::ofstream(cf) << "[case]\nscenario = \"rest\"\npreset = \"T6.1\"\n[model]\nn = 122\n[run]\nstart = \"sphere\"\n";
+  const auto c = temp("start-case");
+  ASSERT_EQ(run_cli("rest --case " + cf.string() + " --quiet --out " + c.string()).exit_code, 0);
+  EXPECT_EQ(summary(c)["start"]["origin"], "case file");
+  EXPECT_EQ(summary(c)["start"]["path"], "sphere");
+  EXPECT_FALSE(summary(c).contains("start_preset"));
+  const auto f = temp("start-flag");
+  const RunResult rf = run_cli("rest --case " + cf.string() + " --start preset:T3.3 --quiet --out " + f.string());
+  ASSERT_EQ(rf.exit_code, 0) << rf.output;
+  EXPECT_EQ(summary(f)["start"]["origin"], "--start");
+  EXPECT_EQ(summary(f)["start"]["path"], "preset:T3.3");
+  // The alias names itself as the origin.
+  const auto a = temp("start-alias");
+  ASSERT_EQ(run_cli("rest --preset T6.1 --n 122 --start-preset T3.3 --quiet --out " + a.string()).exit_code, 0);
+  EXPECT_EQ(summary(a)["start"]["origin"], "--start-preset");
+}
+
 TEST(Cli, StretchWritesCurveSummaryAndShapes) {
   const auto out = temp("stretch-122");
   const RunResult r = run_cli("stretch --preset T6.1 --start-preset T3.3 --n 122 --contact-diameter 2.5um --stretch-max 1um "
