@@ -78,9 +78,10 @@ study_contact() {   # Sec. 6.3.4, Fig. 6.12: contact diameter 0.5-2 um (the ring
 study_indentation-set() {   # Sec. 6.3.5, Fig. 6.13: the T4.1 indentation coefficients in stretching. At N = 1922 the
   # rest-with-beads search of T4.1 (k_con 5.6 N/m against T6.1's 0.01) did not finish in 900 s, so
   # this study runs at N = 482, with T6.1 at the same N beside it.
-  { printf 't41-n482\t--preset T4.1-3D --n 482 %s\n' "$S7"
-    printf 't41-disc-n482\t--preset T4.1-3D --start-preset T3.3 --n 482 %s\n' "$S7"
-    printf 't61-disc-n482\t--preset T6.1 --start-preset T3.3 --n 482 %s\n' "$S7"; } | run_cases stretch indentation-set
+  # t41-n482: T4.1-3D from the sphere; the others from their preset start, T3.3's discocyte.
+  { printf 't41-n482\t--preset T4.1-3D --start sphere --n 482 %s\n' "$S7"
+    printf 't41-disc-n482\t--preset T4.1-3D --n 482 %s\n' "$S7"
+    printf 't61-disc-n482\t--preset T6.1 --n 482 %s\n' "$S7"; } | run_cases stretch indentation-set
 }
 study_reproduce() {   # T6.1's force is ~0.6x Dao's: which readings of the model reproduce it (see stretching.md)
   { printf 'all-x2\t%s --scale k_L=2 --scale k_B=2 --scale k_A=2 --scale k_V=2 %s\n' "$DISC" "$S7"   # no 1/2 in every energy
