@@ -2,8 +2,8 @@
 #include "erythro/scenario/rest_branches.hpp"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
-#include <limits>
 
 #include <fmt/format.h>
 
@@ -47,6 +47,45 @@ std::string suggestion(const std::vector<RestBranch>& tried, const RestBranchOpt
   return "";
 }
 
+
+// Which of the starts tried to keep, and why (the rule of run_rest_branches).
+std::pair<std::size_t, std::string> choose_kept(const std::vector<RestBranch>& tried, const RestBranchOptions& o) {
+  if (o.explicit_start) return {0, fmt::format("the start given ({}) is kept as asked", o.origin)};
+  if (!o.expected) return {0, "no expected class: the first start is kept"};
+  const std::string expected = o.expected->text();
+  std::optional<std::size_t> lowest;
+  for (std::size_t k = 0; k < tried.size(); ++k) {
+    if (tried[k].matches_expected) return {k, fmt::format("the first start that rested as the expected {}", expected)};
+    if (tried[k].converged && std::isfinite(tried[k].energy_J) && (!lowest || tried[k].energy_J < tried[*lowest].energy_J)) lowest = k;
+  }
+  if (lowest) return {*lowest, fmt::format("no start rested as the expected {}: the lowest-energy converged one", expected)};
+  return {0, "no start converged: the first is kept"};
+}
+
+// The record of the branch control: the starts tried, the one kept, why, and the warning.
+RestStartRecord start_record(const std::vector<StartSpec>& candidates, std::vector<RestBranch> tried, std::size_t keep,
+                             const std::string& reason, const RestBranchOptions& o) {
+  tried[keep].kept = true;
+  RestStartRecord rec;
+  for (const StartSpec& c : candidates)
+    if (c.label() == tried[keep].start) rec.used = c;
+  rec.path = tried[keep].start;
+  rec.requested = candidates.front().label();
+  rec.requested_origin = o.origin;
+  rec.origin = rec.path == rec.requested ? o.origin : "branch control";
+  rec.expected_shape = o.expected ? o.expected->text() : "";
+  rec.kept_reason = reason;
+  if (o.expected && !tried[keep].matches_expected) {
+    const std::string try_start = suggestion(tried, o, rec.path);
+    const std::string what =
+        tried[keep].converged ? "rested as " + shape_text(tried[keep]) : "did not converge (" + tried[keep].termination + ")";
+    rec.warning = fmt::format("{} {}, not the {} of the thesis's case{}", rec.path, what, rec.expected_shape,
+                              try_start.empty() ? std::string() : "; try --start " + try_start);
+  }
+  rec.branches = std::move(tried);
+  return rec;
+}
+
 }  // namespace
 
 RestResult run_rest_branches(const RestOptions& base, const RestBranchOptions& o) {
@@ -64,6 +103,7 @@ RestResult run_rest_branches(const RestOptions& base, const RestBranchOptions& o
       if (i > 0 || o.start) set_rest_start(ro, candidates[i], i == 0 ? o.origin : "start");
       results.push_back(run_rest(ro));
     } catch (const InputError& e) {
+      // The user's start, or the only one, is refused as it is; another is skipped and named.
       if (i == 0 && (o.explicit_start || candidates.size() == 1)) throw;
       skipped += fmt::format("{}{} not tried ({})", skipped.empty() ? "" : "; ", candidates[i].label(), e.what());
       continue;
@@ -71,57 +111,10 @@ RestResult run_rest_branches(const RestOptions& base, const RestBranchOptions& o
     tried.push_back(describe_branch(candidates[i], results.back(), base.params, o.expected));
   }
   if (results.empty()) throw Error("rest: no start could be run: " + skipped);
-
-  // Which to keep.
-  std::size_t keep = 0;
-  std::string reason;
-  const std::string expected = o.expected ? o.expected->text() : "";
-  if (o.explicit_start) {
-    keep = 0;
-    reason = fmt::format("the start given ({}) is kept as asked", o.origin);
-  } else {
-    std::optional<std::size_t> match, lowest;
-    for (std::size_t k = 0; k < tried.size(); ++k) {
-      if (!match && tried[k].matches_expected) match = k;
-      if (tried[k].converged && std::isfinite(tried[k].energy_J) && (!lowest || tried[k].energy_J < tried[*lowest].energy_J))
-        lowest = k;
-    }
-    if (!o.expected) {
-      keep = 0;
-      reason = "no expected class: the first start is kept";
-    } else if (match) {
-      keep = *match;
-      reason = fmt::format("the first start that rested as the expected {}", expected);
-    } else if (lowest) {
-      keep = *lowest;
-      reason = fmt::format("no start rested as the expected {}: the lowest-energy converged one", expected);
-    } else {
-      keep = 0;
-      reason = "no start converged: the first is kept";
-    }
-  }
+  auto [keep, reason] = choose_kept(tried, o);
   if (!skipped.empty()) reason += "; " + skipped;
-  tried[keep].kept = true;
-
   RestResult r = std::move(results[keep]);
-  RestStartRecord rec;
-  rec.used = candidates[0];
-  for (const StartSpec& c : candidates)
-    if (c.label() == tried[keep].start) rec.used = c;
-  rec.path = tried[keep].start;
-  rec.requested = candidates.front().label();
-  rec.requested_origin = o.origin;
-  rec.origin = rec.path == rec.requested ? o.origin : "branch control";
-  rec.expected_shape = expected;
-  rec.kept_reason = reason;
-  if (o.expected && !tried[keep].matches_expected) {
-    const std::string try_start = suggestion(tried, o, rec.path);
-    const std::string what = tried[keep].converged ? "rested as " + shape_text(tried[keep]) : "did not converge (" + tried[keep].termination + ")";
-    rec.warning = fmt::format("{} {}, not the {} of the thesis's case{}", rec.path, what, expected,
-                              try_start.empty() ? std::string() : "; try --start " + try_start);
-  }
-  rec.branches = std::move(tried);
-  r.start = std::move(rec);
+  r.start = start_record(candidates, std::move(tried), keep, reason, o);
   return r;
 }
 
