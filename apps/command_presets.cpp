@@ -34,12 +34,8 @@ Runner add_presets_command(CLI::App& app) {
                      "their table's N (what --coefficients moduli, the default, keeps at any N)");
   return [] {
     for (const Preset& p : builtin_presets())
-      std::printf("%-14s %dD N=%-5d %s
-               %s
-               start %s, expected shape %s
-"
-                  "               moduli at N=%d: %s
-",
+      std::printf("%-14s %dD N=%-5d %s\n               %s\n               start %s, expected shape %s\n"
+                  "               moduli at N=%d: %s\n",
                   p.name.c_str(), p.params.dim, p.params.n, p.title.c_str(), p.provenance.c_str(), p.start.label().c_str(),
                   p.expected_shape ? p.expected_shape->text().c_str() : "(none)", p.params.coefficient_n(),
                   moduli_line(p.params).c_str());

@@ -10,6 +10,9 @@
 #   MODES    coefficient modes to run (default "literal moduli"); "literal" alone drops the
 #            `coefficients` key (a binary without the moduli mode refuses the key)
 #   ANALYSE_ONLY=1  skip the sweeps, re-export and re-analyse what the databases hold
+#   MAX_CASES  "NAME=K ..." runs only the first K cases of study NAME now (erythro sweep
+#            --max-cases); a later run without it computes the rest (e.g. the N = 30722 cases that
+#            wait for the solver work of the performance issue): MAX_CASES="stretch-3d=6 shape-3d=6"
 #
 # Every sweep resumes: a rerun computes only the cases its database does not hold. The databases
 # sit beside the copies in $OUT/studies, so nothing is written into the source tree.
@@ -19,6 +22,7 @@ ERYTHRO=${ERYTHRO:-build/release/erythro}
 OUT=${OUT:-out/convergence}
 JOBS=${JOBS:-1}
 MODES=${MODES:-literal moduli}
+MAX_CASES=${MAX_CASES:-}
 ANALYSE_ONLY=${ANALYSE_ONLY:-0}
 FULL="rest-3d indent-3d stretch-3d shape-3d shape-3d-echinocyte-I rest-2d indent-2d shape-2d"
 TRIAL="rest-3d indent-3d rest-2d indent-2d"
@@ -78,7 +82,9 @@ for name in $names; do
     echo "== $name ($(tail -n +2 <<< "$listing" | grep -c .) cases, --jobs $JOBS)"
     start=$(date +%s)
     rc=0
-    "$ERYTHRO" sweep "$dst" --jobs "$JOBS" --quiet > "$OUT/$tag/$name.sweep.json" || rc=$?
+    limit=()
+    for item in $MAX_CASES; do [[ ${item%%=*} == "$name" ]] && limit=(--max-cases "${item#*=}"); done
+    "$ERYTHRO" sweep "$dst" --jobs "$JOBS" --quiet "${limit[@]}" > "$OUT/$tag/$name.sweep.json" || rc=$?
     (( rc == 0 || rc == 3 )) || { echo "sweep of $dst failed (exit $rc)" >&2; exit "$rc"; }  # 3: not all ok
     echo "   $(( $(date +%s) - start )) s$( (( rc == 3 )) && echo ', some cases not ok')"
   fi

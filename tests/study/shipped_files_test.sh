@@ -17,6 +17,47 @@ for f in "$src"/studies/*.toml; do
   echo "ok $(basename "$f"): $cases cases"
   n=$((n + 1))
 done
+for f in "$src"/docs/studies/convergence/*.toml; do   # the convergence study (docs/studies/convergence.md)
+  cp "$f" "$dir/"
+  out=$("$erythro" sweep "$dir/$(basename "$f")" --list) || { echo "FAIL: $f refused"; exit 1; }
+  grep -q -- "--coefficients moduli" <<<"$out" || { echo "FAIL: $f has no moduli-mode case"; exit 1; }
+  echo "ok $(basename "$f"): $(grep -c -v '^#' <<<"$out") cases"
+done
+# Physical moduli wherever coefficients are: a study varying set.mu and the mode, a calibration
+# fitting mu and K_A; each case's command line carries them.
+cat > "$dir/moduli-study.toml" <<'TOML'
+[study]
+name = "moduli-study"
+scenario = "indent"
+[fixed]
+preset = "T4.1-3D"
+n = 122
+"set.kappa" = "2e-19 J"
+[vary]
+"set.mu" = ["3 uN/m", "6 uN/m"]
+coefficients = ["moduli", "thesis_transfer"]
+TOML
+out=$("$erythro" sweep "$dir/moduli-study.toml" --list) || { echo "FAIL: a study with moduli refused"; exit 1; }
+grep -qF -- "--set 'mu=6 uN/m'" <<<"$out" && grep -q -- "--coefficients thesis_transfer" <<<"$out" && grep -qF -- "--set 'kappa=2e-19 J'" <<<"$out" ||
+  { echo "FAIL: the moduli study's cases lack their settings"; echo "$out"; exit 1; }
+cat > "$dir/moduli-cal.toml" <<'TOML'
+[calibration]
+name = "moduli-cal"
+[coefficients]
+mu = { start = "6 uN/m", lower = "1 uN/m", upper = "20 uN/m" }
+K_A = { start = "0.005 N/m", lower = "1e-4 N/m", upper = "1 N/m" }
+[loading.indent]
+scenario = "indent"
+preset = "T4.1-3D"
+n = 122
+[[target]]
+loading = "indent"
+key = "height_um"
+value = 2.1
+relative_sigma = 0.1
+TOML
+out=$("$erythro" calibrate "$dir/moduli-cal.toml" --list) || { echo "FAIL: a calibration of moduli refused"; exit 1; }
+grep -qF -- "mu=6 uN/m" <<<"$out" || { echo "FAIL: the calibration's start lacks mu"; echo "$out"; exit 1; }
 for f in "$src"/calibrations/*.toml; do
   cp "$f" "$dir/"
   out=$("$erythro" calibrate "$dir/$(basename "$f")" --list) || { echo "FAIL: $f refused"; exit 1; }
