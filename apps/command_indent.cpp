@@ -101,8 +101,8 @@ int run_indent_command(const IndentArgs& a) {
   io.validate();  // refuse bad settings before the (longer) rest and adhesion runs
 
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
-  std::fprintf(stderr, "erythro indent: preset %s, %dD, N=%d, %d refinement(s), start %s; %s probe at %.3f um, %zu depths to %.0f nm\n",
-               rest.preset.c_str(), dim, rest.params.n, rest.refine, start_text(setup).c_str(), a.probe.c_str(), io.position_um,
+  std::fprintf(stderr, "erythro indent: preset %s, %dD, N=%d, %d refinement(s), %s, start %s; %s probe at %.3f um, %zu depths to %.0f nm\n",
+               rest.preset.c_str(), dim, rest.params.n, rest.refine, coefficients_text(rest.params).c_str(), start_text(setup).c_str(), a.probe.c_str(), io.position_um,
                io.depths_um.size(), io.depths_um.back() * 1e3);
   const RestResult r = run_rest_branches(rest, setup.branches);
   print_rest_start("erythro indent", r);

@@ -25,8 +25,8 @@ int run_rest_command(const RestArgs& a) {
   RestOptions& o = setup.rest;
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   o.progress = rest_progress_line(tty);
-  std::fprintf(stderr, "erythro rest: preset %s, %dD, N=%d, %d refinement(s), minimiser %s, start %s\n", o.preset.c_str(),
-               o.params.dim, o.params.n, o.refine, to_string(o.minimizer).c_str(), start_text(setup).c_str());
+  std::fprintf(stderr, "erythro rest: preset %s, %dD, N=%d, %d refinement(s), %s, minimiser %s, start %s\n", o.preset.c_str(),
+               o.params.dim, o.params.n, o.refine, coefficients_text(o.params).c_str(), to_string(o.minimizer).c_str(), start_text(setup).c_str());
   const RestResult r = run_rest_branches(o, setup.branches);
   if (tty) std::fprintf(stderr, "\r%120s\r", "");
   print_rest_start("erythro rest", r);

@@ -31,8 +31,8 @@ int run_shape_command(const ShapeArgs& a) {
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   o.rest.progress = rest_progress_line(tty);
   const Morphology& mo = o.rest.params.morphology;
-  std::fprintf(stderr, "erythro shape: preset %s, stage %s, %dD, N=%d, %d refinement(s), minimiser %s\n", o.rest.preset.c_str(),
-               mo.stage.empty() ? "(explicit)" : mo.stage.c_str(), o.rest.params.dim, o.rest.params.n, o.rest.refine,
+  std::fprintf(stderr, "erythro shape: preset %s, stage %s, %dD, N=%d, %d refinement(s), %s, minimiser %s\n", o.rest.preset.c_str(),
+               mo.stage.empty() ? "(explicit)" : mo.stage.c_str(), o.rest.params.dim, o.rest.params.n, o.rest.refine, coefficients_text(o.rest.params).c_str(),
                to_string(o.rest.minimizer).c_str());
   const ShapeResult r = run_shape(o);
   if (tty) std::fprintf(stderr, "\r%120s\r", "");

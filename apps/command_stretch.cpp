@@ -72,8 +72,8 @@ int run_stretch_command(const StretchArgs& a) {
   so.validate();  // refuse bad settings before the rest run
 
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
-  std::fprintf(stderr, "erythro stretch: preset %s, N=%d, %d refinement(s), start %s; %.2f um beads, contact %s, %zu stretches to %.2f um\n",
-               rest.preset.c_str(), rest.params.n, rest.refine, start_text(setup).c_str(), so.bead_diameter_um, a.contact_diameter.c_str(),
+  std::fprintf(stderr, "erythro stretch: preset %s, N=%d, %d refinement(s), %s, start %s; %.2f um beads, contact %s, %zu stretches to %.2f um\n",
+               rest.preset.c_str(), rest.params.n, rest.refine, coefficients_text(rest.params).c_str(), start_text(setup).c_str(), so.bead_diameter_um, a.contact_diameter.c_str(),
                so.stretches_um.size(), so.stretches_um.back());
   const RestResult r = run_rest_branches(rest, setup.branches);
   print_rest_start("erythro stretch", r);

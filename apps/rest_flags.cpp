@@ -132,6 +132,13 @@ RestSetup rest_setup_from(const RestFlags& a) {
   return setup;
 }
 
+std::string coefficients_text(const ModelParameters& p) {
+  std::string out = "coefficients " + to_string(p.mode);
+  if (p.mode != CoefficientMode::Literal) out += " (table N=" + std::to_string(p.coefficient_n()) + ")";
+  if (p.moduli.any()) out += ", moduli given";
+  return out;
+}
+
 std::string start_text(const RestSetup& s) { return start_of(s.rest).label() + " (" + s.branches.origin + ")"; }
 
 void print_rest_start(const char* command, const RestResult& r) {

@@ -48,6 +48,8 @@ RestOptions rest_options_from(const RestFlags& flags);  // rest_setup_from(flags
 
 // "preset:T3.3 (preset default)": the start the setup runs first, for a command's first line.
 std::string start_text(const RestSetup& setup);
+// "coefficients moduli (table N=1922)", "coefficients literal", ...: how the run reads its coefficients.
+std::string coefficients_text(const ModelParameters& params);
 
 // The branch control's account on stderr: which start the rest used (and every start tried when
 // there were several), and its warning when the shape is not the expected class.

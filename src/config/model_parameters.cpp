@@ -150,6 +150,8 @@ void ModelParameters::validate(bool check_count) const {
   if (table_n < 0 || (table_n > 0 && (two_d ? table_n < 3 : !is_geodesic_sphere_count(table_n))))
     throw InputError("table_n", std::to_string(table_n),
                      "0 (the run's N) or the particle count of the mesh the coefficients were given for (3D: a geodesic count)");
+  if (!(table_radius_um >= 0.0 && std::isfinite(table_radius_um)))
+    throw InputError("table_radius", fmt::format("{:g} um", table_radius_um), "0 (the run's radius) or a positive, finite length");
   validate_moduli(*this);
   morphology.validate(dim);
 }

@@ -87,6 +87,7 @@ Preset read_preset(const TomlNode& table, const std::string& source) {
   try {
     preset.params = apply_overrides(base, model);
     preset.params.table_n = preset.params.n;
+    preset.params.table_radius_um = preset.params.radius_um;
   } catch (const InputError& e) {
     throw InputError(prefix + e.field(), e.value(), e.allowed());
   }

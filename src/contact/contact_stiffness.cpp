@@ -33,7 +33,7 @@ double default_contact_stiffness(const ModelParameters& params, const Membrane& 
                           (params.dim == 2 ? nt >= 3 : is_geodesic_sphere_count(nt));
   const double k_b = by_modulus
                          ? mean_coefficients(params, interaction_coefficients(params, initial_reference_geometry(
-                                                                                          params.dim, params.coefficient_n(), params.radius_um)))
+                                                                                          params.dim, params.coefficient_n(), params.coefficient_radius_um())))
                                .k_bend
                          : mean_coefficients(params, membrane).k_bend;
   return factor * k_b / (mean_edge_length(membrane) * params.radius_um);

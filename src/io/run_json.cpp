@@ -18,6 +18,7 @@ nlohmann::ordered_json model_parameters_json(const ModelParameters& p) {
   c["local_factor"] = p.local_factor();
   c["coefficients"] = to_string(p.mode);  // how the k_* above are read: moduli, literal, thesis_transfer
   c["table_n"] = p.coefficient_n();        // the N they are given for
+  c["table_radius_um"] = p.coefficient_radius_um();  // and the radius of that mesh
   if (p.moduli.any()) {
     nlohmann::ordered_json g;
     for (const ModulusRow* row : modulus_rows(p.dim))

@@ -143,10 +143,10 @@ TEST(CoefficientTable, JsonHasTheCoefficientsInDocumentedOrderAndNoOthers) {
     for (const auto& [k, v] : j.items()) keys.push_back(k);
     if (dim == 2)
       EXPECT_THAT(keys, ElementsAre("radius_um", "R_A", "k_l_N_per_m", "k_b_J_per_rad", "k_a_J", "alpha0_deg", "scaling",
-                                    "local_factor", "coefficients", "table_n"));
+                                    "local_factor", "coefficients", "table_n", "table_radius_um"));
     else
       EXPECT_THAT(keys, ElementsAre("radius_um", "R_V", "k_L_N_per_m", "k_B_J_per_rad", "k_A_J_per_m4", "k_V_J",
-                                    "alpha0_deg", "scaling", "local_factor", "coefficients", "table_n"));
+                                    "alpha0_deg", "scaling", "local_factor", "coefficients", "table_n", "table_radius_um"));
     const nlohmann::ordered_json moduli = physical_moduli_json(physical_moduli(preset_of(dim)));
     std::vector<std::string> per;
     for (const auto& [k, v] : moduli["per_interaction"].items()) per.push_back(k);

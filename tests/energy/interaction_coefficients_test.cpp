@@ -105,6 +105,19 @@ TEST(InteractionCoefficients, ModuliModeOnARefinedMesh) {
   EXPECT_NEAR(measured_local_area_modulus(p, m), table, 1e-6 * table);
 }
 
+// The table is the preset's own mesh, radius included: a cell of another radius keeps the moduli
+// (K_A = k_A <A0^2>/<A0> on the 3.3 um sphere of 482), where the literal k_A's modulus scales with r^2.
+TEST(InteractionCoefficients, ModuliModeKeepsTheTablesRadius) {
+  const ModelParameters p = find_preset("T3.3").params;
+  const ModelParameters q = with(p, {"radius=3um"});
+  ASSERT_DOUBLE_EQ(q.coefficient_radius_um(), 3.3);
+  const double table = measured_local_area_modulus(p, make_sphere_with_count(482, 3.3));
+  EXPECT_NEAR(measured_local_area_modulus(q, make_sphere_with_count(482, 3.0)), table, 1e-6 * table);
+  ModelParameters lit = q;
+  lit.mode = CoefficientMode::Literal;
+  EXPECT_NEAR(measured_local_area_modulus(lit, make_sphere_with_count(482, 3.0)), table * 9.0 / 10.89, 1e-6 * table);
+}
+
 // 2D: the line-stretch modulus measured by dilating the ring stays the table's at any N in moduli
 // mode; the literal one is k_l l0 (~1/N).
 TEST(InteractionCoefficients, ModuliModeKeepsTheRingModuli) {

@@ -72,6 +72,7 @@ struct ModelParameters {
   // of the mesh they were given for (a preset's table N; 0 = n).
   CoefficientMode mode = CoefficientMode::Literal;
   int table_n = 0;
+  double table_radius_um = 0.0;  // the radius of the mesh they were given for (a preset's); 0 = radius_um
   MembraneModuli moduli;       // physical moduli given (each replaces its term's coefficient)
   Morphology morphology;       // spicule regions, leaflet / area-difference terms (none by default)
 
@@ -88,6 +89,8 @@ struct ModelParameters {
   double local_factor() const;
   // The particle count the coefficients were given for: table_n, or n when table_n is 0.
   int coefficient_n() const { return table_n > 0 ? table_n : n; }
+  // The radius of that mesh: table_radius_um, or radius_um when it is 0.
+  double coefficient_radius_um() const { return table_radius_um > 0 ? table_radius_um : radius_um; }
 };
 
 }  // namespace erythro
