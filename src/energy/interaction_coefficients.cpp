@@ -121,8 +121,10 @@ InteractionCoefficients interaction_coefficients(const ModelParameters& p, const
   const bool moduli_mode = p.mode == CoefficientMode::Moduli;
   // The table's mesh: the initial circle/sphere of table N (a refined mesh of the same count is
   // not it); the mesh itself when no initial mesh has that count (a 3D file mesh of any N, no table).
+  // Built only in moduli mode (the other modes never read it).
   const bool constructible = g.dim == 2 ? nt >= 3 : is_geodesic_sphere_count(nt);
-  const ReferenceGeometry& table = constructible ? initial_reference_geometry(g.dim, nt, p.coefficient_radius_um()) : g;
+  const ReferenceGeometry& table =
+      moduli_mode && constructible ? initial_reference_geometry(g.dim, nt, p.coefficient_radius_um()) : g;
   const std::string table_text = fmt::format("from the table's {{}} at N = {}", nt);
   auto literal_rule = [&](std::string_view key) {
     switch (p.mode) {
