@@ -141,6 +141,22 @@ InteractionCoefficients interaction_coefficients(const ModelParameters& p, const
   const double enclosed_ref = p.reduction * g.enclosed;
   c.reference_enclosed = enclosed_ref;
   const MembraneModuli& given = p.moduli;
+  // A global penalty (3D k_V, 2D k_a; never scaled): k = beta ref (the reference volume / area,
+  // R times the polyhedron's / polygon's), beta given or, in moduli mode, the table's k / ref.
+  auto global_penalty = [&](const std::optional<double>& given_beta, double k, std::optional<double>& beta_out,
+                            const char* key, const char* beta_key, const char* ref_key, const char* ref_unit,
+                            double beta_per_si, const char* beta_unit) {
+    if (!given_beta && !moduli_mode) {
+      c.rules.push_back(fmt::format("{} as given (global)", key));
+      return k;
+    }
+    const double beta = given_beta ? *given_beta : k / (p.reduction * table.enclosed);
+    beta_out = beta;
+    c.rules.push_back(fmt::format("{} = {} {}, {} = {:.6g} {}; {} = {} {}", key, beta_key, ref_key, ref_key, enclosed_ref, ref_unit,
+                                  beta_key, si(beta, beta_per_si, beta_unit),
+                                  given_beta ? "given" : fmt::format(fmt::runtime(table_text), key)));
+    return given_beta ? beta * enclosed_ref : snap(beta * enclosed_ref, k);
+  };
 
   if (g.dim == 3) {
     // Stretch: one k_L for every edge.
@@ -203,18 +219,7 @@ InteractionCoefficients interaction_coefficients(const ModelParameters& p, const
       c.area.assign(g.triangle_area.size(), run_value(p.k_area));
       c.rules.push_back(literal_rule("k_A"));
     }
-    // Volume: global.
-    if (given.beta_V || moduli_mode) {
-      const double table_ref = p.reduction * table.enclosed;
-      const double beta = given.beta_V ? *given.beta_V : p.k_volume / table_ref;
-      c.moduli.beta_V = beta;
-      c.volume = given.beta_V ? beta * enclosed_ref : snap(beta * enclosed_ref, p.k_volume);
-      c.rules.push_back(fmt::format("k_V = beta_V V_ref, V_ref = {:.6g} um^3; beta_V = {} {}", enclosed_ref, si(beta, units::Pa, "Pa"),
-                                    given.beta_V ? "given" : fmt::format(fmt::runtime(table_text), "k_V")));
-    } else {
-      c.volume = p.k_volume;
-      c.rules.push_back("k_V as given (global)");
-    }
+    c.volume = global_penalty(given.beta_V, p.k_volume, c.moduli.beta_V, "k_V", "beta_V", "V_ref", "um^3", units::Pa, "Pa");
     return c;
   }
 
@@ -244,18 +249,7 @@ InteractionCoefficients interaction_coefficients(const ModelParameters& p, const
     c.bend.assign(g.bend_length.size(), run_value(p.k_bend));
     c.rules.push_back(literal_rule("k_b"));
   }
-  // Section area: global.
-  if (given.beta_A || moduli_mode) {
-    const double table_ref = p.reduction * table.enclosed;
-    const double beta = given.beta_A ? *given.beta_A : p.k_area / table_ref;
-    c.moduli.beta_A = beta;
-    c.global_area = given.beta_A ? beta * enclosed_ref : snap(beta * enclosed_ref, p.k_area);
-    c.rules.push_back(fmt::format("k_a = beta_A A_ref, A_ref = {:.6g} um^2; beta_A = {} {}", enclosed_ref, si(beta, kNPerM, "N/m"),
-                                  given.beta_A ? "given" : fmt::format(fmt::runtime(table_text), "k_a")));
-  } else {
-    c.global_area = p.k_area;
-    c.rules.push_back("k_a as given (global)");
-  }
+  c.global_area = global_penalty(given.beta_A, p.k_area, c.moduli.beta_A, "k_a", "beta_A", "A_ref", "um^2", kNPerM, "N/m");
   return c;
 }
 
