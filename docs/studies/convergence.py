@@ -44,6 +44,9 @@ import os
 import subprocess
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_curves import nice_ticks  # noqa: E402  (beside this file in docs/studies)
+
 try:
     import tomllib  # Python >= 3.11
 except ImportError:  # pragma: no cover
@@ -571,18 +574,8 @@ def esc(s):
 
 
 def ticks(lo, hi, n=5):
-    span = hi - lo if hi > lo else 1.0
-    step = 10 ** math.floor(math.log10(span / n))
-    for m in (1, 2, 5, 10):
-        if span / (m * step) <= n:
-            step *= m
-            break
-    t = math.ceil(lo / step) * step
-    out = []
-    while t <= hi + 1e-9 * span:
-        out.append(round(t, 10))
-        t += step
-    return out
+    # plot_curves.nice_ticks (the same rule for every study figure), rounded for the labels
+    return [round(t, 10) for t in nice_ticks(lo, hi, n)]
 
 
 # ----------------------------------------------------------------------------------------------

@@ -12,8 +12,6 @@
 #include "erythro/energy/interaction_coefficients.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/core/units.hpp"
-#include "erythro/energy/ring_terms.hpp"
-#include "erythro/energy/surface_terms.hpp"
 #include "erythro/mesh/generators.hpp"
 
 namespace erythro {
@@ -44,24 +42,20 @@ void add(PhysicalModuli& m, std::string key, std::string symbol, double value, s
   m.entries.push_back({std::move(key), std::move(symbol), value, std::move(relation), std::move(source)});
 }
 
-void surface(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem, const InteractionCoefficients& c) {
-  const auto& topo = *mem.surface;
-  const auto& x = mem.reference;
+void surface(PhysicalModuli& m, const ModelParameters& p, const ReferenceGeometry& g, const InteractionCoefficients& c) {
   double l_sum = 0.0;
-  for (const auto& [a, b] : topo.edges()) l_sum += (x.segment<3>(3 * b) - x.segment<3>(3 * a)).norm();
+  for (double l : g.link_length) l_sum += l;
   double a_sum = 0.0, a2_sum = 0.0, ka2_sum = 0.0;
-  std::size_t t = 0;
-  for (const auto& [i0, i1, i2] : topo.triangles()) {
-    const Eigen::Vector3d p0 = x.segment<3>(3 * i0);
-    const double a = 0.5 * (x.segment<3>(3 * i1) - p0).cross(x.segment<3>(3 * i2) - p0).norm();
+  for (std::size_t t = 0; t < g.triangle_area.size(); ++t) {
+    const double a = g.triangle_area[t];
     a_sum += a;
     a2_sum += a * a;
-    ka2_sum += c.area[t++] * a * a;
+    ka2_sum += c.area[t] * a * a;
   }
-  m.mean_link_length_um = l_sum / topo.num_edges();
+  m.mean_link_length_um = l_sum / static_cast<double>(g.link_length.size());
   m.weighted_triangle_area_um2 = a2_sum / a_sum;
   m.reference_area_um2 = a_sum;
-  m.reference_volume_um3 = p.reduction * SurfaceVolume::enclosed_volume({x.data(), static_cast<std::size_t>(x.size())}, topo);
+  m.reference_volume_um3 = p.reduction * g.enclosed;
 
   m.shear_modulus = kShearPerSpring * m.per_interaction.k_stretch;
   m.area_modulus_stretch = kAreaPerSpring * m.per_interaction.k_stretch;
@@ -120,8 +114,7 @@ void surface(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem, c
         "area-difference elasticity, Lim, Wortis & Mukhopadhyay 2002, PNAS 99, 16766");
 }
 
-void ring(PhysicalModuli& m, const ModelParameters& p, const Membrane& mem, const InteractionCoefficients& c) {
-  const ReferenceGeometry g = reference_geometry(mem);
+void ring(PhysicalModuli& m, const ModelParameters& p, const ReferenceGeometry& g, const InteractionCoefficients& c) {
   double l_sum = 0.0, l2_sum = 0.0, kl2_sum = 0.0, lb_sum = 0.0, kblb2_sum = 0.0;
   for (std::size_t i = 0; i < g.link_length.size(); ++i) {
     const double l = g.link_length[i], lb = g.bend_length[i];
@@ -171,14 +164,15 @@ PhysicalModuli physical_moduli(const ModelParameters& params, const Membrane& me
   counted.n = m.n;
   m.local_factor = counted.local_factor();
   // The coefficients the energy model of this membrane uses (build_energy_model).
-  const InteractionCoefficients c = interaction_coefficients(params, reference_geometry(membrane));
+  const ReferenceGeometry g = reference_geometry(membrane);
+  const InteractionCoefficients c = interaction_coefficients(params, g);
   m.mode = params.mode;
   m.table_n = c.table_n;
   m.rules = c.rules;
   m.per_interaction = mean_coefficients(params, c);
   m.radius_um = membrane.reference_radius > 0 ? membrane.reference_radius : params.radius_um;
-  if (params.dim == 3) surface(m, params, membrane, c);
-  else ring(m, params, membrane, c);
+  if (params.dim == 3) surface(m, params, g, c);
+  else ring(m, params, g, c);
 
   if (std::abs(params.alpha0_deg - 180.0) > 1e-12)
     m.notes.push_back(fmt::format("alpha0 = {} deg: the moduli are the quadratic coefficients about alpha0; the "

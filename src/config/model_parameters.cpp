@@ -156,11 +156,11 @@ void ModelParameters::validate(bool check_count) const {
   morphology.validate(dim);
 }
 
-double ModelParameters::local_factor() const {
+double ModelParameters::local_factor(int count) const {
   switch (scaling) {
     case CoefficientScaling::None: return 1.0;
-    case CoefficientScaling::MultiplyByN: return static_cast<double>(n);
-    case CoefficientScaling::DivideByN: return 1.0 / static_cast<double>(n);
+    case CoefficientScaling::MultiplyByN: return static_cast<double>(count);
+    case CoefficientScaling::DivideByN: return 1.0 / static_cast<double>(count);
   }
   return 1.0;
 }

@@ -1,7 +1,6 @@
 #include "erythro/contact/contact_stiffness.hpp"
 
 #include "erythro/energy/interaction_coefficients.hpp"
-#include "erythro/mesh/generators.hpp"
 
 namespace erythro {
 
@@ -28,14 +27,11 @@ double default_contact_stiffness(const ModelParameters& params, const Membrane& 
   // follows the run's k_b); a bending term given by its modulus (Moduli mode, or kappa / B given)
   // as the table's mesh gets it, so that k_con keeps the same 1/l growth under refinement as a
   // literal run (in 2D k_b = 4 B / l0 itself grows as 1/l).
-  const int nt = params.coefficient_n();
-  const bool by_modulus = (params.mode == CoefficientMode::Moduli || params.moduli.kappa || params.moduli.B) &&
-                          (params.dim == 2 ? nt >= 3 : is_geodesic_sphere_count(nt));
-  const double k_b = by_modulus
-                         ? mean_coefficients(params, interaction_coefficients(params, initial_reference_geometry(
-                                                                                          params.dim, params.coefficient_n(), params.coefficient_radius_um())))
-                               .k_bend
-                         : mean_coefficients(params, membrane).k_bend;
+  const ReferenceGeometry* table = params.mode == CoefficientMode::Moduli || params.moduli.kappa || params.moduli.B
+                                       ? table_reference_geometry(params)
+                                       : nullptr;
+  const double k_b = table != nullptr ? mean_coefficients(params, interaction_coefficients(params, *table)).k_bend
+                                      : mean_coefficients(params, membrane).k_bend;
   return factor * k_b / (mean_edge_length(membrane) * params.radius_um);
 }
 

@@ -31,15 +31,6 @@ double sum_sq(const std::vector<double>& v) {
   return std::accumulate(v.begin(), v.end(), 0.0, [](double s, double x) { return s + x * x; });
 }
 
-double scaling_factor(CoefficientScaling s, int n) {
-  switch (s) {
-    case CoefficientScaling::None: return 1.0;
-    case CoefficientScaling::MultiplyByN: return static_cast<double>(n);
-    case CoefficientScaling::DivideByN: return 1.0 / static_cast<double>(n);
-  }
-  return 1.0;
-}
-
 std::string si(double internal, double internal_per_si, const char* unit) {
   return fmt::format("{:.6g} {}", internal / internal_per_si, unit);
 }
@@ -98,6 +89,12 @@ const ReferenceGeometry& initial_reference_geometry(int dim, int n, double radiu
   return it->second;
 }
 
+const ReferenceGeometry* table_reference_geometry(const ModelParameters& p) {
+  const int nt = p.coefficient_n();
+  const bool constructible = p.dim == 2 ? nt >= 3 : is_geodesic_sphere_count(nt);
+  return constructible ? &initial_reference_geometry(p.dim, nt, p.coefficient_radius_um()) : nullptr;
+}
+
 InteractionCoefficients interaction_coefficients(const ModelParameters& p, const ReferenceGeometry& g) {
   if (p.dim != g.dim)
     throw InputError("dim", std::to_string(p.dim), fmt::format("the mesh's dimension ({})", g.dim));
@@ -109,29 +106,27 @@ InteractionCoefficients interaction_coefficients(const ModelParameters& p, const
   const int nt = c.table_n;
   // The table's per-interaction value of a local coefficient (its scaling counted at table N),
   // and what a Literal / ThesisTransfer run at this mesh's N makes of it.
-  const double table_factor = scaling_factor(p.scaling, nt);
+  const double table_factor = p.local_factor(nt);
   auto run_value = [&](double k) {
     switch (p.mode) {
-      case CoefficientMode::Literal: return k * scaling_factor(p.scaling, g.n);
+      case CoefficientMode::Literal: return k * p.local_factor(g.n);
       case CoefficientMode::ThesisTransfer: return k * table_factor * static_cast<double>(g.n) / static_cast<double>(nt);
       case CoefficientMode::Moduli: return k * table_factor;
     }
     return k;
   };
   const bool moduli_mode = p.mode == CoefficientMode::Moduli;
-  // The table's mesh: the initial circle/sphere of table N (a refined mesh of the same count is
-  // not it); the mesh itself when no initial mesh has that count (a 3D file mesh of any N, no table).
-  // Built only in moduli mode (the other modes never read it).
-  const bool constructible = g.dim == 2 ? nt >= 3 : is_geodesic_sphere_count(nt);
-  const ReferenceGeometry& table =
-      moduli_mode && constructible ? initial_reference_geometry(g.dim, nt, p.coefficient_radius_um()) : g;
+  // The table's mesh (table_reference_geometry), or the mesh itself when no initial mesh has the
+  // table's count. Built only in moduli mode (the other modes never read it).
+  const ReferenceGeometry* table_mesh = moduli_mode ? table_reference_geometry(p) : nullptr;
+  const ReferenceGeometry& table = table_mesh != nullptr ? *table_mesh : g;
   const std::string table_text = fmt::format("from the table's {{}} at N = {}", nt);
   auto literal_rule = [&](std::string_view key) {
     switch (p.mode) {
       case CoefficientMode::Literal:
         return p.scaling == CoefficientScaling::None
                    ? fmt::format("{} per interaction as given (literal)", key)
-                   : fmt::format("{} per interaction as given times {} (literal, scaling {})", key, scaling_factor(p.scaling, g.n), to_string(p.scaling));
+                   : fmt::format("{} per interaction as given times {} (literal, scaling {})", key, p.local_factor(g.n), to_string(p.scaling));
       case CoefficientMode::ThesisTransfer:
         return fmt::format("{} as given times N / N_table = {} / {} (thesis transfer)", key, g.n, nt);
       case CoefficientMode::Moduli: break;

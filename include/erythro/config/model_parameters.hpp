@@ -85,8 +85,9 @@ struct ModelParameters {
   // check_count = false skips the geodesic-count test of n (a mesh read from a file may have any count).
   void validate(bool check_count = true) const;
 
-  // The `scaling` factor of the local coefficients at n: 1, N, or 1/N.
-  double local_factor() const;
+  // The `scaling` factor of the local coefficients at n: 1, N, or 1/N; and at another count.
+  double local_factor() const { return local_factor(n); }
+  double local_factor(int count) const;
   // The particle count the coefficients were given for: table_n, or n when table_n is 0.
   int coefficient_n() const { return table_n > 0 ? table_n : n; }
   // The radius of that mesh: table_radius_um, or radius_um when it is 0.

@@ -38,6 +38,11 @@ ReferenceGeometry reference_geometry(const Membrane& membrane);
 // particles and radius radius_um; cached (thread-safe), as Moduli mode reads every table N's often.
 const ReferenceGeometry& initial_reference_geometry(int dim, int n, double radius_um);
 
+// The mesh the coefficients of params were given for: the initial circle/sphere of
+// coefficient_n() particles and coefficient_radius_um() (a refined mesh of the same count is not
+// it); nullptr when no initial mesh has that count (3D: not a geodesic count).
+const ReferenceGeometry* table_reference_geometry(const ModelParameters& params);
+
 // The per-interaction coefficients of one mesh, internal units (core/units.hpp), before any
 // InteractionFields factors.
 struct InteractionCoefficients {
