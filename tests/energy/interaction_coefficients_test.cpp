@@ -201,6 +201,13 @@ TEST(InteractionCoefficients, RefusesBadModuli) {
   EXPECT_THAT(input_error_message([&] { interaction_coefficients(low, reference_geometry(make_sphere_with_count(122, 3.3))); }),
               HasSubstr("invalid K = 1e-05 N/m: at least the springs' share K_L = sqrt(3)/2 k_L = 1.2e-05 N/m"));
   EXPECT_THAT(input_error_message([&] { with(find_preset("T4.1-2D").params, {"kappa=2e-19J"}); }), HasSubstr("invalid --set kappa"));
+  // The units of the moduli's new kinds (config/quantity.hpp): pressure, line bending modulus.
+  EXPECT_THAT(input_error_message([&] { with(t33, {"beta_V=1e4 N/m"}); }), HasSubstr("but a pressure is expected"));
+  EXPECT_THAT(input_error_message([&] { with(t33, {"beta_V=1e4"}); }), HasSubstr("missing unit"));
+  EXPECT_THAT(input_error_message([&] { with(find_preset("T4.1-2D").params, {"B=1e-22 J"}); }),
+              HasSubstr("but a line bending modulus is expected"));
+  EXPECT_DOUBLE_EQ(*with(find_preset("T4.1-2D").params, {"B=2e-22 J*m"}).moduli.B, 2e-22 * 1e24);  // pN*um^2
+  EXPECT_DOUBLE_EQ(*with(t33, {"beta_V=2 kPa"}).moduli.beta_V, 2000.0);                            // pN/um^2
 }
 
 // --scale scales the modulus of a term given by one, and refuses one given by K or nu.
