@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <tuple>
+#include <vector>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -18,7 +19,18 @@ struct Positioned {
   std::uint32_t column = 0;
 };
 
-TomlNode convert(const toml::node& source, std::string key) {
+// Tables and arrays nest at most this deep in a user's file: erythro's files use 3 levels; the
+// limit keeps the conversion's recursion bounded (a key of 30 000 dotted parts once overflowed it).
+constexpr int kMaxNesting = 32;
+
+TomlNode convert(const toml::node& source, std::string key, int depth, std::string_view source_name) {
+  if (depth > kMaxNesting) {
+    const auto where = source.source().begin;
+    throw InputError(std::string(source_name),
+                     fmt::format("tables or arrays nested {} levels deep at line {}, column {}", depth, where.line,
+                                 where.column),
+                     fmt::format("at most {} levels of nested tables, dotted keys and arrays", kMaxNesting));
+  }
   TomlNode out;
   out.key = std::move(key);
   switch (source.type()) {
@@ -48,7 +60,7 @@ TomlNode convert(const toml::node& source, std::string key) {
       std::vector<Positioned> members;
       for (auto&& [member_key, member] : *source.as_table()) {
         const auto begin = member_key.source().begin;
-        members.push_back({convert(member, std::string(member_key.str())), begin.line, begin.column});
+        members.push_back({convert(member, std::string(member_key.str()), depth + 1, source_name), begin.line, begin.column});
       }
       std::stable_sort(members.begin(), members.end(), [](const Positioned& a, const Positioned& b) {
         return std::tie(a.line, a.column) < std::tie(b.line, b.column);
@@ -60,7 +72,7 @@ TomlNode convert(const toml::node& source, std::string key) {
       out.type = TomlNode::Type::Array;
       std::string text = "[";
       for (auto&& element : *source.as_array()) {
-        out.members.push_back(convert(element, ""));
+        out.members.push_back(convert(element, "", depth + 1, source_name));
         text += (out.members.size() > 1 ? ", " : "") + out.members.back().text;
       }
       out.text = out.members.empty() ? "[]" : text + "]";
@@ -72,6 +84,119 @@ TomlNode convert(const toml::node& source, std::string key) {
       break;
   }
   return out;
+}
+
+// The deepest nesting a TOML text asks for, found by a scan of its keys and brackets before toml++
+// parses it: toml++ builds (and later destroys) nested tables recursively, so a header or key of
+// 50 000 dotted parts overflows the stack inside the library. Strings and comments are skipped;
+// a header [a.b.c] or a key a.b.c = counts its parts, arrays and inline tables count one level
+// each. Invalid TOML is left to toml++'s own errors; this only measures depth.
+struct NestingScan {
+  int depth = 0;
+  std::uint32_t line = 1;
+};
+
+NestingScan deepest_nesting(std::string_view text) {
+  NestingScan worst;
+  std::uint32_t line = 1;
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  // Skips a string starting at i (basic, literal, or their multi-line forms); i ends past it.
+  auto skip_string = [&] {
+    const char q = text[i];
+    const bool multi = i + 2 < n && text[i + 1] == q && text[i + 2] == q;
+    i += multi ? 3 : 1;
+    while (i < n) {
+      if (q == '"' && text[i] == '\\') { i += 2; continue; }
+      if (text[i] == '\n') {
+        if (!multi) return;  // an unterminated one-line string: toml++ reports it
+        ++line;
+      }
+      if (text[i] == q && (!multi || (i + 2 < n && text[i + 1] == q && text[i + 2] == q))) {
+        i += multi ? 3 : 1;
+        return;
+      }
+      ++i;
+    }
+  };
+  // Counts the parts of a key (bare or quoted, dotted) from i up to `stop`; i ends at stop.
+  auto key_parts = [&](char stop) {
+    int parts = 1;
+    while (i < n && text[i] != stop && text[i] != '\n') {
+      if (text[i] == '"' || text[i] == '\'') { skip_string(); continue; }
+      if (text[i] == '.') ++parts;
+      ++i;
+    }
+    return parts;
+  };
+  auto note = [&](int depth) {  // the first level past the limit, else the deepest
+    if (worst.depth <= kMaxNesting && depth > worst.depth) worst = {depth, line};
+  };
+  int table_depth = 0;           // the current [table]'s parts
+  std::vector<int> open;         // the depth at each open [ or { of a value
+  std::vector<char> brackets;    // which one
+  bool expect_key = true;
+  while (i < n) {
+    const char c = text[i];
+    if (c == '\n') {
+      ++line;
+      ++i;
+      // A key = value ends at its line's end unless an array is still open (inline tables are
+      // one line in TOML; an unclosed one is toml++'s error to report).
+      if (std::find(brackets.begin(), brackets.end(), '[') == brackets.end()) {
+        brackets.clear();
+        open.clear();
+        expect_key = true;
+      }
+      continue;
+    }
+    if (c == ' ' || c == '\t' || c == '\r') { ++i; continue; }
+    if (c == '#') {
+      while (i < n && text[i] != '\n') ++i;
+      continue;
+    }
+    const int base = open.empty() ? table_depth : open.back();
+    if (expect_key && brackets.empty() && c == '[') {  // a table header [a.b] or [[a.b]]
+      while (i < n && text[i] == '[') ++i;
+      table_depth = key_parts(']');
+      note(table_depth);
+      while (i < n && text[i] == ']') ++i;
+      continue;
+    }
+    if (expect_key) {  // a key up to its '='
+      const int depth = base + key_parts('=');
+      note(depth);
+      if (i < n && text[i] == '=') ++i;
+      expect_key = false;
+      open.push_back(depth);  // the value's own level, closed at the end of the value
+      brackets.push_back('=');
+      continue;
+    }
+    if (c == '"' || c == '\'') { skip_string(); continue; }
+    if (c == '[' || c == '{') {
+      open.push_back(base + 1);
+      brackets.push_back(c);
+      note(base + 1);
+      if (c == '{') expect_key = true;
+      ++i;
+      continue;
+    }
+    if (c == ']' || c == '}') {
+      // Close the bracket and the key=value pairs opened inside it.
+      while (!brackets.empty() && brackets.back() == '=') { brackets.pop_back(); open.pop_back(); }
+      if (!brackets.empty()) { brackets.pop_back(); open.pop_back(); }
+      ++i;
+      continue;
+    }
+    if (c == ',') {
+      while (!brackets.empty() && brackets.back() == '=') { brackets.pop_back(); open.pop_back(); }
+      if (!brackets.empty() && brackets.back() == '{') expect_key = true;
+      ++i;
+      continue;
+    }
+    ++i;
+  }
+  return worst;
 }
 
 }  // namespace
@@ -96,9 +221,14 @@ const TomlNode* TomlNode::find(std::string_view member_key) const {
 }
 
 TomlNode parse_toml_document(std::string_view text, std::string_view source_name) {
+  const NestingScan deepest = deepest_nesting(text);
+  if (deepest.depth > kMaxNesting)
+    throw InputError(std::string(source_name),
+                     fmt::format("tables or arrays nested {} levels deep at line {}", deepest.depth, deepest.line),
+                     fmt::format("at most {} levels of nested tables, dotted keys and arrays", kMaxNesting));
   try {
     const toml::table table = toml::parse(text, source_name);
-    return convert(table, "");
+    return convert(table, "", 0, source_name);
   } catch (const toml::parse_error& e) {
     throw InputError(std::string(source_name),
                      fmt::format("TOML syntax at line {}, column {}", e.source().begin.line, e.source().begin.column),

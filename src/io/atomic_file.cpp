@@ -1,6 +1,7 @@
 #include "erythro/io/atomic_file.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -39,11 +40,38 @@ std::filesystem::path temp_path_for(const std::filesystem::path& target) {
 
 }  // namespace
 
-void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
-  if (path.empty()) throw Error("cannot write a file with an empty path");
-  if (!path.has_filename())
-    throw Error(fmt::format("cannot write {}: the path names a directory, not a file", path.string()));
+namespace {
 
+// Writes to what is not a regular file (a device such as /dev/null or /dev/full, a FIFO, a
+// socket, the terminal or pipe behind /dev/stdout) in place: a rename would replace the device
+// node or the link with a regular file. Appends, so /dev/stdout redirected to a file keeps it.
+void write_in_place(const std::filesystem::path& target, std::string_view content) {
+  const int fd = ::open(target.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) {
+    const int err = errno;
+    fail(target, {}, -1, fmt::format("cannot open it for writing ({})", errno_text(err)));
+  }
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      const int err = errno;
+      if (err == EINTR) continue;
+      fail(target, {}, fd, fmt::format("write failed ({})", errno_text(err)));  // e.g. /dev/full: ENOSPC
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0) {
+    const int err = errno;
+    fail(target, {}, -1, fmt::format("closing it failed ({})", errno_text(err)));
+  }
+}
+
+// The temporary-file-then-rename write of a regular file (absent or present) at `path`, whose
+// last component is not a symbolic link.
+void replace_regular_file(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path parent = path.parent_path();
   if (!parent.empty()) {
     std::error_code ec;
@@ -89,6 +117,51 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   if (ec)
     fail(path, temp, -1,
          fmt::format("renaming {} over it failed ({})", temp.string(), ec.message()));
+}
+
+// /proc's names (/proc/self/fd/1, where /dev/stdout leads) are the process's open files, not
+// files of a directory: written in place whatever they lead to.
+bool under_proc(const std::filesystem::path& path) {
+  std::error_code ec;
+  const std::filesystem::path abs = std::filesystem::absolute(path, ec).lexically_normal();
+  if (ec) return false;
+  auto it = abs.begin();
+  if (it == abs.end() || ++it == abs.end()) return false;
+  return *it == "proc";
+}
+
+}  // namespace
+
+void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+  if (path.empty()) throw Error("cannot write a file with an empty path");
+  if (!path.has_filename())
+    throw Error(fmt::format("cannot write {}: the path names a directory, not a file", path.string()));
+
+  // The one rule: a regular file (or a new name) is replaced atomically; a symbolic link is
+  // followed (the file it names is replaced, the link stays); anything else - a device, a FIFO,
+  // a socket, /dev/stdout - is written in place.
+  std::filesystem::path target = path;
+  for (int hops = 0;; ++hops) {
+    if (under_proc(target)) return write_in_place(target, content);
+    struct stat link_status {};
+    if (::lstat(target.c_str(), &link_status) != 0) {
+      const int err = errno;
+      if (err == ENOENT) return replace_regular_file(target, content);
+      fail(path, {}, -1, fmt::format("cannot inspect {} ({})", target.string(), errno_text(err)));
+    }
+    if (S_ISLNK(link_status.st_mode)) {
+      if (hops >= 40) fail(path, {}, -1, "more than 40 symbolic links to follow");
+      std::error_code ec;
+      const std::filesystem::path next = std::filesystem::read_symlink(target, ec);
+      if (ec) fail(path, {}, -1, fmt::format("cannot read the link {} ({})", target.string(), ec.message()));
+      target = next.is_absolute() ? next : target.parent_path() / next;
+      continue;
+    }
+    if (S_ISDIR(link_status.st_mode))
+      fail(path, {}, -1, fmt::format("{} is a directory, not a file", target.string()));
+    if (S_ISREG(link_status.st_mode)) return replace_regular_file(target, content);
+    return write_in_place(target, content);
+  }
 }
 
 }  // namespace erythro

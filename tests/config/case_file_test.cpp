@@ -3,7 +3,9 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -241,6 +243,48 @@ TEST(CaseFile, LoadCaseFileReadsFromDisk) {
     EXPECT_THAT(e.what(), HasSubstr(missing.string()));
   }
   std::filesystem::remove_all(dir);
+}
+
+// Nesting: toml++ builds nested tables recursively, so a key of 30 000 dotted parts or a header
+// of 50 000 once overflowed the stack (exit 139). The limit is 32 levels, checked before parsing.
+std::string dotted(int parts) {
+  std::string key = "a";
+  for (int i = 1; i < parts; ++i) key += ".a";
+  return key;
+}
+
+TEST(CaseFile, DeeplyNestedKeysAndHeadersAreRefusedNotACrash) {
+  const std::vector<std::string> texts = {
+      fmt::format("{} = 1\n", dotted(30000)), fmt::format("[{}]\nx = 1\n", dotted(50000)),
+      fmt::format("x = {}1{}\n", std::string(40, '['), std::string(40, ']')),
+      fmt::format("[case]\nx = {{ {} = 1 }}\n", dotted(40))};
+  for (const std::string& text : texts) {
+    const std::string msg = input_error_message([&] { parse_case_toml(text, "deep.toml"); });
+    EXPECT_THAT(msg, HasSubstr("at most 32 levels of nested tables")) << text.substr(0, 80);
+    EXPECT_THAT(msg, HasSubstr("deep.toml")) << msg;
+  }
+}
+
+TEST(CaseFile, NestingLimitIsExact) {
+  // 32 levels (a 32-part key) reach the case reader, which refuses the unknown table by name;
+  // 33 are refused by the depth check.
+  EXPECT_THAT(input_error_message([&] { parse_case_toml(dotted(32) + " = 1\n", "n.toml"); }),
+              HasSubstr("unknown table"));
+  EXPECT_THAT(input_error_message([&] { parse_case_toml(dotted(33) + " = 1\n", "n.toml"); }),
+              HasSubstr("nested 33 levels deep at line 1"));
+}
+
+TEST(CaseFile, NestingScanSkipsStringsCommentsAndMultiLineArrays) {
+  // Dots and brackets in strings, comments and values are not nesting.
+  std::string text = "# " + dotted(40) + " [[[[\n";
+  text += "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n";
+  text += "label = \"" + dotted(60) + " " + std::string(40, '[') + "\"\n";
+  text += "note = '''\n" + dotted(60) + "\n'''\n";
+  text += "list = [\n  \"" + dotted(40) + "\",\n  1.5,\n]\n";
+  text += "[model]\nk_L = \"2.1e-4 N/m\" # " + dotted(50) + "\n";
+  const std::string msg = input_error_message([&] { parse_case_toml(text, "ok.toml"); });
+  EXPECT_THAT(msg, ::testing::Not(HasSubstr("levels of nested"))) << msg;
+  EXPECT_THAT(msg, HasSubstr("label")) << msg;  // the case reader's own refusal of the first unknown key
 }
 
 }  // namespace

@@ -2,6 +2,11 @@
 
 #include <algorithm>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <sys/sysmacros.h>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "erythro/core/error.hpp"
@@ -76,11 +81,91 @@ TEST(AtomicFile, ThrowsWhenTargetIsADirectoryAndRemovesTempFile) {
   } catch (const Error& e) {
     const std::string what = e.what();
     EXPECT_TRUE(contains(what, (dir / "target").string())) << what;
-    EXPECT_TRUE(contains(what, "renaming")) << what;
+    EXPECT_TRUE(contains(what, "is a directory")) << what;
   }
   // The temporary file was cleaned up; the directory is untouched.
   EXPECT_EQ(entries(dir), std::vector<std::string>{"target"});
   EXPECT_EQ(entries(dir / "target"), std::vector<std::string>{"inside"});
+}
+
+// A device node of the kernel's memory devices (1,3 = null, 1,7 = full) in the scratch directory
+// when running as root (CI), so that a regression replaces a copy and not the machine's /dev/null;
+// else the system's own node, which a non-root process cannot replace anyway.
+fs::path device_node(const fs::path& dir, const char* name, unsigned minor) {
+  if (::geteuid() != 0) return fs::path("/dev") / name;
+  const fs::path node = dir / name;
+  EXPECT_EQ(::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, minor)), 0) << node;
+  return node;
+}
+
+bool is_char_device(const fs::path& p) {
+  struct stat st {};
+  return ::lstat(p.c_str(), &st) == 0 && S_ISCHR(st.st_mode);
+}
+
+TEST(AtomicFile, FollowsASymbolicLinkAndKeepsIt) {
+  const fs::path dir = test::scratch_dir();
+  write_file_atomic(dir / "data.txt", "the user's file");
+  fs::create_symlink("data.txt", dir / "link.txt");
+  write_file_atomic(dir / "link.txt", "new content");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "link.txt")));
+  EXPECT_EQ(test::read_raw(dir / "data.txt"), "new content");
+  EXPECT_EQ(entries(dir), (std::vector<std::string>{"data.txt", "link.txt"}));
+}
+
+TEST(AtomicFile, ADanglingLinkCreatesTheFileItNames) {
+  const fs::path dir = test::scratch_dir();
+  fs::create_symlink("made.txt", dir / "link.txt");
+  write_file_atomic(dir / "link.txt", "content");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir / "link.txt")));
+  EXPECT_EQ(test::read_raw(dir / "made.txt"), "content");
+}
+
+TEST(AtomicFile, WritesAFifoInPlace) {
+  const fs::path fifo = test::scratch_dir() / "pipe";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  // The read end first (non-blocking: no writer yet), so the write neither blocks nor hangs the
+  // test when a regression renames a regular file over the FIFO.
+  const int fd = ::open(fifo.c_str(), O_RDONLY | O_NONBLOCK);
+  ASSERT_GE(fd, 0);
+  write_file_atomic(fifo, "through the pipe");
+  char buf[64] = {};
+  const ssize_t n = ::read(fd, buf, sizeof buf - 1);
+  ::close(fd);
+  EXPECT_EQ(std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0), "through the pipe");
+  struct stat st {};
+  ASSERT_EQ(::lstat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode)) << "the FIFO was replaced by a regular file";
+}
+
+TEST(AtomicFile, ADeviceStaysADevice) {
+  const fs::path dir = test::scratch_dir();
+  const fs::path null = device_node(dir, "null", 3);
+  EXPECT_NO_THROW(write_file_atomic(null, "discarded"));
+  EXPECT_TRUE(is_char_device(null)) << null << " was replaced by a regular file";
+}
+
+TEST(AtomicFile, AFullDeviceIsAnError) {
+  const fs::path dir = test::scratch_dir();
+  const fs::path full = device_node(dir, "full", 7);
+  try {
+    write_file_atomic(full, "no room");
+    FAIL() << "expected erythro::Error: writing to a full device succeeded";
+  } catch (const Error& e) {
+    EXPECT_TRUE(contains(e.what(), "No space left on device")) << e.what();
+  }
+  EXPECT_TRUE(is_char_device(full)) << full << " was replaced by a regular file";
+}
+
+TEST(AtomicFile, WritesTheProcessesOpenFileBehindProcSelfFd) {
+  int fds[2];
+  ASSERT_EQ(::pipe(fds), 0);
+  write_file_atomic(fs::path("/proc/self/fd") / std::to_string(fds[1]), "to the pipe");
+  ::close(fds[1]);
+  char buf[64] = {};
+  const ssize_t n = ::read(fds[0], buf, sizeof buf - 1);
+  ::close(fds[0]);
+  EXPECT_EQ(std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0), "to the pipe");
 }
 
 TEST(AtomicFile, ThrowsOnEmptyPath) { EXPECT_THROW(write_file_atomic("", "x"), Error); }
