@@ -8,6 +8,7 @@
 #include "study_flags.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/study/calibration.hpp"
+#include "erythro/io/output_path.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -41,6 +42,8 @@ int list_calibration(const CalibrationSpec& spec) {
 int run_calibrate_command(const CalibrateArgs& a) {
   const CalibrationSpec spec = load_calibration_file(a.file, scenario_has_option);
   if (a.list) return list_calibration(spec);
+  const std::filesystem::path out = a.out.empty() ? spec.directory / (spec.name + ".out") : std::filesystem::path(a.out);
+  check_output_directory(out, a.out.empty() ? "calibration output directory" : "--out");
   CalibrationOptions o;
   o.sweep = sweep_options_from(a.flags);
   if (!a.flags.quiet)
@@ -50,7 +53,6 @@ int run_calibrate_command(const CalibrateArgs& a) {
     };
   const auto r = run_calibration(spec, o);
   if (!r) return kExitOk;  // an MPI rank other than 0
-  const std::filesystem::path out = a.out.empty() ? spec.directory / (spec.name + ".out") : std::filesystem::path(a.out);
   std::string csv = "target,x,model,reference,sigma,residual\n";
   for (const TargetResidual& t : r->points)
     csv += fmt::format("\"{}\",{:.10g},{:.10g},{:.10g},{:.10g},{:.6g}\n", t.target, t.x, t.model, t.reference, t.sigma, t.residual);

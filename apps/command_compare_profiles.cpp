@@ -9,6 +9,7 @@
 #include "erythro/analysis/discocyte_reference.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/io/atomic_file.hpp"
+#include "erythro/io/output_path.hpp"
 #include "erythro/io/csv_table.hpp"
 #include "erythro/io/svg_plot.hpp"
 
@@ -26,6 +27,7 @@ Runner add_compare_profiles_command(CLI::App& app) {
   sub->add_option("--title", a->title, "plot title");
   sub->add_option("--labels", a->labels, "legend labels, one per run (default: preset, dim, N)")->delimiter(',');
   return [a] {
+    check_output_file(a->out, "--out");
     const char* palette[] = {"#1f77b4", "#9467bd", "#ff7f0e", "#8c564b", "#17becf", "#e377c2"};
     if (!a->labels.empty() && a->labels.size() != a->runs.size())
       throw InputError("--labels", std::to_string(a->labels.size()) + " labels", "one label per run (" + std::to_string(a->runs.size()) + ")");

@@ -1,5 +1,6 @@
 // erythro hertz-fit: Hertz-family fits of any force-depth curve (simulated or measured).
 #include <cstdio>
+#include <tuple>
 #include <optional>
 
 #include <fmt/format.h>
@@ -9,9 +10,11 @@
 #include "erythro/analysis/hertz.hpp"
 #include "erythro/config/quantity.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
+#include "erythro/io/output_path.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -64,6 +67,7 @@ double unit_of(const std::string& column, bool depth) {
 }
 
 int run_hertz_fit(const HertzFitArgs& a) {
+  if (!a.out.empty()) check_output_file(a.out, "--out");
   const CsvTable t = read_csv(a.curve);
   const std::string dcol = pick(t, a.depth_column, {"depth_nm", "depth_um", "depth_m"}, a.curve, "depth");
   const std::string fcol =
@@ -80,8 +84,24 @@ int run_hertz_fit(const HertzFitArgs& a) {
   if (!a.radius.empty()) g.radius_um = parse_quantity(a.radius, QuantityKind::Length, "--radius");
   if (!a.height.empty()) g.height_um = parse_quantity(a.height, QuantityKind::Length, "--height");
   if (!a.half_angle.empty()) g.half_angle_deg = parse_quantity(a.half_angle, QuantityKind::Angle, "--half-angle");
+  // A probe (or effective) radius and a sample height of an AFM experiment: 1 nm to 1 mm.
+  constexpr double kMinLengthUm = 1e-3;
+  for (const auto& [flag, text, value] : {std::tuple{"--radius", a.radius, g.radius_um}, std::tuple{"--height", a.height, g.height_um}})
+    if (!text.empty() && !(value >= kMinLengthUm && value <= limits::kMaxProbeLengthUm))
+      throw InputError(flag, text, fmt::format("a length from 1 nm to {} um (1 mm)", limits::kMaxProbeLengthUm));
   const double dmin = a.depth_min.empty() ? 0.0 : parse_quantity(a.depth_min, QuantityKind::Length, "--depth-min");
   const double dmax = a.depth_max.empty() ? 1e300 : parse_quantity(a.depth_max, QuantityKind::Length, "--depth-max");
+  // An indentation curve pushes back: the probe's force is compressive (> 0) where it is deepest.
+  double deepest_force = 0, deepest = -1;
+  for (std::size_t i = 0; i < depths.size(); ++i)
+    if (depths[i] >= dmin && depths[i] <= dmax && depths[i] > deepest) {
+      deepest = depths[i];
+      deepest_force = forces[i];
+    }
+  if (deepest >= 0 && !(deepest_force > 0))
+    throw InputError(fcol, fmt::format("{:g} at the deepest point ({:g} um)", deepest_force / fu, deepest),
+                     "a compressive force, > 0 where the probe is deepest: an indentation curve (forces "
+                     "measured as the push of the probe into the cell; check the sign convention)");
   std::vector<HertzModel> models;
   for (const std::string& m : a.models) models.push_back(parse_hertz_model(m, "--model"));
   if (models.empty()) {
@@ -101,6 +121,10 @@ int run_hertz_fit(const HertzFitArgs& a) {
   std::fprintf(stderr, "%-22s %12s %12s %10s %7s %s\n", "model", "E (kPa)", "rms (nN)", "rms/rms(F)", "points", "depths (nm)");
   for (HertzModel m : models) {
     const HertzFit f = fit_hertz(m, g, depths, forces, dmin, dmax);
+    if (!(f.youngs_modulus > 0) || !std::isfinite(f.youngs_modulus))
+      throw Error(fmt::format("{}: model {} fits E = {:g} kPa, not a positive modulus: the curve in the fit's range "
+                              "does not grow like an indentation; check --depth-min/--depth-max and the columns",
+                              a.curve, to_string(m), units::to_kilopascal(f.youngs_modulus)));
     nlohmann::ordered_json e;
     e["E_kPa"] = units::to_kilopascal(f.youngs_modulus);
     e["rms_nN"] = units::to_nanonewton(f.rms_pN);

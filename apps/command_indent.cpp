@@ -13,9 +13,12 @@
 #include "erythro/config/quantity.hpp"
 #include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 #include "erythro/core/units.hpp"
 #include "erythro/contact/contact_stiffness.hpp"
 #include "erythro/scenario/indent_outputs.hpp"
+#include "erythro/scenario/loading.hpp"
+#include "erythro/io/output_path.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -24,7 +27,7 @@ struct IndentArgs {
   RestFlags rest;
   LoadingFlags loading;
   std::string out = "out/indent", probe = "sphere";
-  std::string probe_diameter, tip_radius, half_angle, position = "0um", depth_max = "200nm", depth_step = "10nm";
+  std::string probe_diameter, tip_radius, half_angle, position = "0um", depth_max, depth_step;  // empty: 200nm, 10nm
   std::vector<std::string> depths;
   std::string contact_diameter, contact_length;
   std::optional<double> adhered_fraction;
@@ -34,21 +37,22 @@ struct IndentArgs {
 std::vector<double> depth_list(const IndentArgs& a) {
   std::vector<double> d;
   if (!a.depths.empty()) {
+    if (!a.depth_max.empty() || !a.depth_step.empty())
+      throw InputError("--depths", "given with --depth-max/--depth-step", "either a list or a maximum and step");
+    if (a.depths.size() > static_cast<std::size_t>(limits::kMaxLoadSteps))
+      throw InputError("--depths", fmt::format("{} depths", a.depths.size()),
+                       fmt::format("at most {} depths", limits::kMaxLoadSteps));
     for (const std::string& s : a.depths) d.push_back(parse_quantity(s, QuantityKind::Length, "--depths"));
     return d;  // checked (increasing, >= 0) by IndentOptions::validate
   }
-  const double max = parse_quantity(a.depth_max, QuantityKind::Length, "--depth-max");
-  const double step = parse_quantity(a.depth_step, QuantityKind::Length, "--depth-step");
-  if (!(max > 0)) throw InputError("--depth-max", a.depth_max, "a depth > 0, e.g. 200nm");
-  if (!(step > 0) || step > max)
-    throw InputError("--depth-step", a.depth_step, fmt::format("a step in (0, depth-max = {}]", a.depth_max));
-  const long count = std::lround(max / step);
-  for (long k = 0; k <= count; ++k) d.push_back(std::min(max, static_cast<double>(k) * step));
-  if (d.empty() || d.back() < max - 1e-12) d.push_back(max);
-  return d;
+  const std::string max_text = a.depth_max.empty() ? "200nm" : a.depth_max;
+  const double max = parse_quantity(max_text, QuantityKind::Length, "--depth-max");
+  const double step = parse_quantity(a.depth_step.empty() ? "10nm" : a.depth_step, QuantityKind::Length, "--depth-step");
+  return evenly_spaced_steps(max, step, "--depth-max", "--depth-step");
 }
 
 int run_indent_command(const IndentArgs& a) {
+  check_output_directory(a.out, "--out");
   RestSetup setup = rest_setup_from(a.rest);
   RestOptions& rest = setup.rest;
   rest.snapshot_every = 0;
@@ -99,6 +103,7 @@ int run_indent_command(const IndentArgs& a) {
   io.contact_factor = adhesion.contact_factor = ls.contact_factor;
   if (io.contact_stiffness > 0) adhesion.substrate_stiffness = io.contact_stiffness;
   io.validate();  // refuse bad settings before the (longer) rest and adhesion runs
+  adhesion.validate(dim);
 
   const bool tty = !a.quiet && isatty(STDERR_FILENO);
   std::fprintf(stderr, "erythro indent: preset %s, %dD, N=%d, %d refinement(s), %s, start %s; %s probe at %.3f um, %zu depths to %.0f nm\n",

@@ -6,6 +6,7 @@
 #include "erythro/config/quantity.hpp"
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/mesh/generators.hpp"
+#include "erythro/io/output_path.hpp"
 
 namespace erythro::cli {
 
@@ -21,6 +22,7 @@ Runner add_mesh_command(CLI::App& app) {
   sub->add_option("--dim", a->dim, "2 or 3")->capture_default_str();
   sub->add_option("--out", a->out, "output file (.off or .vtp)")->capture_default_str();
   return [a] {
+    check_output_file(a->out, "--out");
     const double r = parse_quantity(a->radius, QuantityKind::Length, "--radius");
     if (a->dim != 2 && a->dim != 3) throw InputError("--dim", std::to_string(a->dim), "2 or 3");
     const Membrane m = a->dim == 2 ? make_ring(a->n, r) : make_sphere_with_count(a->n, r);

@@ -1,11 +1,15 @@
 // erythro render: pictures (SVG) of shapes from mesh files, side by side at one scale.
 #include <cstdio>
 
+#include <fmt/format.h>
+
 #include "commands.hpp"
 #include "erythro/analysis/shape_metrics.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/io/shape_render.hpp"
+#include "erythro/io/output_path.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -19,6 +23,9 @@ struct RenderArgs {
 };
 
 int run_render_command(const RenderArgs& a) {
+  check_output_file(a.out, "--out");
+  if (a.width < 1 || a.width > limits::kMaxRenderWidthPx)
+    throw InputError("--width", std::to_string(a.width), fmt::format("a column width of 1 to {} px", limits::kMaxRenderWidthPx));
   if (!a.labels.empty() && a.labels.size() != a.files.size())
     throw InputError("--labels", std::to_string(a.labels.size()) + " labels", "one label per file (" + std::to_string(a.files.size()) + ")");
   std::vector<std::pair<std::string, Membrane>> shapes;

@@ -10,6 +10,7 @@
 #include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/scenario/rest_branches.hpp"
+#include "erythro/io/output_path.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -21,6 +22,7 @@ struct RestArgs {
 };
 
 int run_rest_command(const RestArgs& a) {
+  check_output_directory(a.out, "--out");
   RestSetup setup = rest_setup_from(a.rest);
   RestOptions& o = setup.rest;
   const bool tty = !a.quiet && isatty(STDERR_FILENO);

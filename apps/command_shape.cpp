@@ -8,6 +8,7 @@
 #include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/scenario/shape.hpp"
+#include "erythro/io/output_path.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -20,6 +21,7 @@ struct ShapeArgs {
 };
 
 int run_shape_command(const ShapeArgs& a) {
+  check_output_directory(a.out, "--out");
   ShapeOptions o;
   RestSetup setup = rest_setup_from(a.rest);
   o.rest = setup.rest;

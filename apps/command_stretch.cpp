@@ -10,7 +10,10 @@
 #include "erythro/config/quantity.hpp"
 #include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
+#include "erythro/scenario/loading.hpp"
 #include "erythro/scenario/stretch_outputs.hpp"
+#include "erythro/io/output_path.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -38,6 +41,7 @@ void parse_contact_diameter(const std::string& text, StretchOptions& o) {
 }
 
 int run_stretch_command(const StretchArgs& a) {
+  check_output_directory(a.out, "--out");
   RestSetup setup = rest_setup_from(a.rest);
   RestOptions& rest = setup.rest;
   rest.snapshot_every = 0;
@@ -49,15 +53,15 @@ int run_stretch_command(const StretchArgs& a) {
   if (!a.stretches.empty()) {
     if (!a.stretch_max.empty() || !a.stretch_step.empty())
       throw InputError("--stretches", "given with --stretch-max/--stretch-step", "either a list or a maximum and step");
+    if (a.stretches.size() > static_cast<std::size_t>(limits::kMaxLoadSteps))
+      throw InputError("--stretches", fmt::format("{} stretches", a.stretches.size()),
+                       fmt::format("at most {} stretches", limits::kMaxLoadSteps));
     for (const std::string& s : a.stretches) so.stretches_um.push_back(parse_quantity(s, QuantityKind::Length, "--stretches"));
   } else {
     const std::string max_text = a.stretch_max.empty() ? "7um" : a.stretch_max;
     const double max = parse_quantity(max_text, QuantityKind::Length, "--stretch-max");
     const double step = parse_quantity(a.stretch_step.empty() ? "0.5um" : a.stretch_step, QuantityKind::Length, "--stretch-step");
-    if (!(max > 0)) throw InputError("--stretch-max", a.stretch_max, "a distance > 0, e.g. 7um");
-    if (!(step > 0) || step > max)
-      throw InputError("--stretch-step", a.stretch_step, fmt::format("a step in (0, stretch-max = {}]", max_text));
-    so.stretches_um = default_stretches(max, step);
+    so.stretches_um = evenly_spaced_steps(max, step, "--stretch-max", "--stretch-step");
   }
   if (!a.rest_scan_step.empty()) {
     so.rest.scan_step_um = parse_quantity(a.rest_scan_step, QuantityKind::Length, "--rest-scan-step");

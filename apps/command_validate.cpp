@@ -8,6 +8,7 @@
 #include "commands.hpp"
 #include "study_flags.hpp"
 #include "erythro/study/validation.hpp"
+#include "erythro/io/output_path.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -27,6 +28,7 @@ int run_validate_command(const ValidateArgs& a) {
     }
     return kExitOk;
   }
+  check_output_directory(a.out, "--out");
   ValidationOptions o;
   o.executable = own_executable();
   o.out = a.out;

@@ -14,7 +14,17 @@ inline constexpr int kExitBadInput = 2;     // an input was refused
 inline constexpr int kExitNotConverged = 3; // a minimisation did not converge (limits, stagnation)
 inline constexpr int kExitDiverged = 4;     // a minimisation diverged (NaN/Inf, runaway energy)
 
+// The loosest --force-tolerance / --loading-force-tolerance (relative to the force scale) a run
+// takes: beyond it a minimisation "converges" before the shape has formed.
+inline constexpr double kMaxForceTolerance = 1e-3;
+
 using Runner = std::function<int()>;
+
+// Whether the command's computation has begun (its first minimisation has started): an
+// InputError or MeshError after that is no refused input (exit 2 means "refused before
+// computing") but a failure of the run (exit 1). sweep, calibrate and validate run their cases
+// as child processes, whose own exit codes follow the same rule.
+bool computation_begun();
 Runner add_rest_command(CLI::App& app);
 Runner add_mesh_command(CLI::App& app);
 Runner add_energy_command(CLI::App& app);

@@ -1,5 +1,7 @@
 #include "loading_flags.hpp"
 
+#include "commands.hpp"
+
 #include <cmath>
 
 #include <fmt/format.h>
@@ -26,9 +28,9 @@ LoadingSettings loading_settings_from(const LoadingFlags& f, MinimizerKind defau
   LoadingSettings s{!f.loading_minimizer.empty() ? parse_minimizer(f.loading_minimizer, "--loading-minimizer") : default_kind,
                     std::move(defaults)};
   if (f.loading_force_tolerance) {
-    if (!(*f.loading_force_tolerance > 0) || !std::isfinite(*f.loading_force_tolerance))
+    if (!(*f.loading_force_tolerance > 0) || !(*f.loading_force_tolerance <= kMaxForceTolerance))
       throw InputError("--loading-force-tolerance", fmt::format("{}", *f.loading_force_tolerance),
-                       "a finite number > 0 (relative to the bending force scale)");
+                       fmt::format("a number in (0, {:g}] (relative to the bending force scale)", kMaxForceTolerance));
     s.options.force_tolerance = *f.loading_force_tolerance;
   }
   if (f.lbfgs_memory) {

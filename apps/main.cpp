@@ -7,6 +7,23 @@
 #include "scenario_commands.hpp"
 #include "erythro/core/error.hpp"
 
+namespace {
+
+// Exit 2 only for an input refused before computing; the same error raised by the computation
+// (a shape the run produced that cannot be measured, ...) is a failure of the run: exit 1.
+int refused_or_failed(const erythro::Error& e) {
+  using namespace erythro::cli;
+  if (!computation_begun()) {
+    std::fprintf(stderr, "erythro: %s\n", e.what());
+    return kExitBadInput;
+  }
+  std::fprintf(stderr, "erythro: error: %s (found by the computation, after the inputs were accepted)\n",
+               e.what());
+  return kExitError;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace erythro::cli;
   CLI::App app{"erythro " ERYTHRO_VERSION ": coarse-grained particle model of red blood cell membrane mechanics"};
@@ -33,11 +50,9 @@ int main(int argc, char** argv) {
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();
   } catch (const erythro::InputError& e) {
-    std::fprintf(stderr, "erythro: %s\n", e.what());
-    return kExitBadInput;
+    return refused_or_failed(e);
   } catch (const erythro::MeshError& e) {
-    std::fprintf(stderr, "erythro: %s\n", e.what());
-    return kExitBadInput;
+    return refused_or_failed(e);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "erythro: error: %s\n", e.what());
     return kExitError;

@@ -1,5 +1,7 @@
 #include "rest_flags.hpp"
 
+#include "commands.hpp"
+
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -123,7 +125,15 @@ RestSetup rest_setup_from(const RestFlags& a) {
   b.start.reset();                        // run_rest_branches starts from o's start first
   o.refine = a.refine.value_or(cf.run.refine.value_or(0));
   o.minimizer = parse_minimizer(!a.minimizer.empty() ? a.minimizer : cf.run.minimizer.value_or("lbfgs"), "--minimizer");
-  if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) o.minimizer_options.force_tolerance = *t;
+  if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) {
+    // Looser tolerances stop before the resting shape has formed: T3.2 at 1e-2 "converged" on a
+    // round ring of D = 4.5 um (its rest: 8.2 um), at 1 after 5 iterations on the start circle.
+    if (!(*t > 0 && *t <= kMaxForceTolerance))
+      throw InputError(a.force_tolerance ? "--force-tolerance" : "run.force_tolerance", fmt::format("{}", *t),
+                       fmt::format("a tolerance in (0, {:g}] (max particle force / force scale; default 1e-6): a looser "
+                                   "one stops before the resting shape has formed", kMaxForceTolerance));
+    o.minimizer_options.force_tolerance = *t;
+  }
   if (auto m = a.max_iterations ? a.max_iterations : cf.run.max_iterations) o.minimizer_options.max_iterations = *m;
   if (auto s = a.seed ? a.seed : cf.run.seed) o.seed = *s;
   if (!a.perturbation.empty()) o.perturbation_um = parse_quantity(a.perturbation, QuantityKind::Length, "--perturbation");

@@ -202,10 +202,13 @@ ShapeMetrics measure_3d(const Membrane& m) {
   out.frame_rotation.row(2) = ez.transpose();
 
   auto loops = section_at_y0(q, tris, kPlaneEpsRel * size);
-  if (loops.empty() || loops.front().size() < 3)
-    throw MeshError("measure_shape: the principal plane y = 0 does not cut the surface in a closed loop");
-  out.section_loops = static_cast<int>(loops.size());
-  out.section = std::move(loops.front());
+  const bool have_section = !loops.empty() && loops.front().size() >= 3;
+  if (have_section) {
+    out.section_loops = static_cast<int>(loops.size());
+    out.section = std::move(loops.front());
+  } else {
+    out.section_failure = "the principal plane y = 0 does not cut the surface in a closed loop";
+  }
 
   if (nearly_equal(l1, l3)) {
     out.branch = "spherical";
@@ -216,7 +219,18 @@ ShapeMetrics measure_3d(const Membrane& m) {
   } else {
     out.branch = "triaxial";
   }
-  measure_section(out.section, out);
+  if (have_section) {
+    measure_section(out.section, out);
+  } else {
+    double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin;
+    for (const Vector3d& p : q) {
+      xmin = std::min(xmin, p.x());
+      xmax = std::max(xmax, p.x());
+    }
+    out.diameter_um = xmax - xmin;
+    out.thickness_max_um = out.thickness_min_um = std::numeric_limits<double>::quiet_NaN();
+    out.concavity = "unmeasured";
+  }
   return out;
 }
 
@@ -340,6 +354,10 @@ Membrane to_principal_frame(const Membrane& membrane, const ShapeMetrics& metric
 
 ProfileDeviation compare_to_reference(const std::vector<Eigen::Vector2d>& section,
                                       const DiscocyteProfile& reference) {
+  if (section.empty()) {  // not measured (ShapeMetrics::section_failure)
+    constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan};
+  }
   if (section.size() < 3)
     throw InputError("section", fmt::format("{} points", section.size()), "a closed polyline of at least 3 points");
   for (const auto& p : section)

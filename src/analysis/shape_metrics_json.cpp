@@ -18,6 +18,7 @@ void add_shape_metrics_json(nlohmann::ordered_json& j, const ShapeMetrics& mt, c
   j["reduced_volume"] = mt.reduced_volume;
   j["branch"] = mt.branch;
   j["concavity"] = mt.concavity;
+  if (!mt.section_failure.empty()) j["section_failure"] = mt.section_failure;
   j["gyration_eigenvalues_um2"] = {mt.gyration_eigenvalues[0], mt.gyration_eigenvalues[1], mt.gyration_eigenvalues[2]};
   j["evans_fung"] = {{"rms_um", evans_fung.rms_um}, {"max_um", evans_fung.max_um}};
   j["ponder"] = {{"rms_um", ponder.rms_um}, {"max_um", ponder.max_um}};

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cstdlib>
 #include <utility>
+#include <cerrno>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <fmt/format.h>
@@ -216,13 +218,20 @@ CaseFile parse_case_toml(std::string_view text, std::string_view source_name) {
 
 CaseFile load_case_file(const std::filesystem::path& path) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw Error(fmt::format("cannot read case file {}: it is a directory", path.string()));
+  // A case file that cannot be read is an input refused before computing (exit 2), as a
+  // missing mesh or study file is.
+  if (std::filesystem::is_directory(path, ec)) throw InputError("case file", path.string(), "a file, not a directory");
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("cannot open case file {}: no such readable file", path.string()));
+  if (!in) {
+    const int err = errno;
+    throw InputError("case file", path.string(),
+                     fmt::format("an existing, readable file ({})",
+                                 err != 0 ? std::generic_category().message(err) : std::string("cannot open")));
+  }
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw Error(fmt::format("cannot read case file {}", path.string()));
+  if (in.bad()) throw InputError("case file", path.string(), "a readable file (read error)");
   return parse_case_toml(text.str(), path.string());
 }
 

@@ -9,6 +9,7 @@
 #include "erythro/config/coefficient_table.hpp"
 #include "erythro/config/moduli_table.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 #include "erythro/mesh/generators.hpp"
 
 namespace erythro {
@@ -115,6 +116,8 @@ void ModelParameters::validate(bool check_count) const {
   if (dim != 2 && dim != 3) throw InputError("dim", std::to_string(dim), "2 (ring) or 3 (surface)");
   const bool two_d = dim == 2;
 
+  if (n > limits::kMaxParticles)
+    throw InputError("n", std::to_string(n), fmt::format("at most {} particles", limits::kMaxParticles));
   if (two_d) {
     if (n < 3) throw InputError("n", std::to_string(n), "an integer >= 3 (a 2D ring needs at least 3 particles)");
   } else if (check_count && !is_geodesic_sphere_count(n)) {

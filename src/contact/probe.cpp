@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 
 namespace erythro {
 namespace {
@@ -33,6 +34,9 @@ void ProbeGeometry::validate() const {
     throw InputError("probe radius", fmt::format("{} um", radius_um), "a finite length > 0 (the sphere's diameter / 2)");
   if (shape == ProbeShape::Cone && !(radius_um >= 0 && std::isfinite(radius_um)))
     throw InputError("tip radius", fmt::format("{} um", radius_um), "a finite length >= 0");
+  if (radius_um > limits::kMaxProbeLengthUm)
+    throw InputError(shape == ProbeShape::Sphere ? "probe radius" : "tip radius", fmt::format("{} um", radius_um),
+                     fmt::format("at most {} um (1 mm): a probe beyond it is no AFM probe", limits::kMaxProbeLengthUm));
   if (shape != ProbeShape::Sphere && !(half_angle_deg > 0 && half_angle_deg < 90))
     throw InputError("half-angle", fmt::format("{} deg", half_angle_deg),
                      "an angle between the probe axis and its side/face in (0, 90) deg");

@@ -1,15 +1,30 @@
 #include "mesh_validation.hpp"
 
+#include <cmath>
 #include <string>
 
 #include <fmt/format.h>
 
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 
 namespace erythro::io_detail {
+namespace {
+
+// Coordinates beyond limits::kMaxCoordinateUm are no cell (um): refused, not computed with.
+void check_coordinates(const std::filesystem::path& path, const Eigen::VectorXd& positions, int dim) {
+  for (Eigen::Index k = 0; k < positions.size(); ++k)
+    if (!(std::abs(positions[k]) <= limits::kMaxCoordinateUm))
+      throw MeshError(fmt::format("{}: vertex {} has coordinate {} = {:g} um: coordinates within +-{:g} um "
+                                  "(lengths are in um; a red blood cell is about 8 um across)",
+                                  path.string(), k / dim, "xyz"[k % dim], positions[k], limits::kMaxCoordinateUm));
+}
+
+}  // namespace
 
 MeshData make_surface_mesh(const std::filesystem::path& path, int num_vertices,
                            std::vector<std::array<int, 3>> triangles, Eigen::VectorXd positions) {
+  check_coordinates(path, positions, 3);
   std::shared_ptr<const SurfaceTopology> surface;
   try {
     surface = std::make_shared<const SurfaceTopology>(num_vertices, std::move(triangles));
@@ -40,6 +55,7 @@ MeshData make_surface_mesh(const std::filesystem::path& path, int num_vertices,
 
 MeshData make_ring_mesh(const std::filesystem::path& path, Eigen::VectorXd positions) {
   const Eigen::Index n = positions.size() / 2;
+  check_coordinates(path, positions, 2);
   if (n < 3)
     throw MeshError(fmt::format("{}: a ring needs at least 3 points, the file has {}", path.string(), n));
   // Shoelace formula: positive for a counter-clockwise ring.

@@ -1,4 +1,5 @@
 // OFF reader (3D surfaces only).
+#include <algorithm>
 #include <limits>
 #include <string>
 
@@ -60,9 +61,14 @@ MeshData read_off(const std::filesystem::path& path) {
   const int nv = static_cast<int>(*nv_read);
   const int nf = static_cast<int>(*nf_read);
   ++i;
+  // Every vertex and face takes a line: the arrays are sized by what the file can hold, not by
+  // the counts alone (a header claiming 715 827 882 vertices once allocated gigabytes); a file
+  // shorter than its counts ends in the reading loops' "end of file after ..." error.
+  const std::size_t lines_left = lines.size() - std::min(lines.size(), i);
+  const auto capacity = [lines_left](int count) { return std::min(static_cast<std::size_t>(count), lines_left); };
 
   // Vertices: exactly 3 finite coordinates (um) per line.
-  Eigen::VectorXd positions(3 * static_cast<Eigen::Index>(nv));
+  Eigen::VectorXd positions(3 * static_cast<Eigen::Index>(capacity(nv)));
   for (int v = 0; v < nv; ++v, ++i) {
     if (!next_tokens(tokens))
       throw input_error(lines.size() - 1, fmt::format("end of file after {} of {} vertices", v, nv),
@@ -81,7 +87,7 @@ MeshData read_off(const std::filesystem::path& path) {
 
   // Faces: "3 a b c" with indices in 0..nv-1.
   std::vector<std::array<int, 3>> triangles;
-  triangles.reserve(static_cast<std::size_t>(nf));
+  triangles.reserve(capacity(nf));
   for (int f = 0; f < nf; ++f, ++i) {
     if (!next_tokens(tokens))
       throw input_error(lines.size() - 1, fmt::format("end of file after {} of {} faces", f, nf),

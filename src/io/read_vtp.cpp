@@ -143,7 +143,10 @@ class VtpReader {
   }
 
   MeshData read() {
-    const std::string text = io_detail::read_text_file(path_, "VTP file");
+    std::string text = io_detail::read_text_file(path_, "VTP file");
+    // A UTF-8 byte-order mark before the XML declaration (as some editors save), as in OFF, CSV
+    // and TOML files: skipped.
+    if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
     const XmlElement root = io_detail::parse_xml(path_, text, {"AppendedData"}, kAsciiOnly);
     if (root.name != "VTKFile")
       throw error(root, fmt::format("root element <{}>", root.name), "a VTK XML file (<VTKFile>)");

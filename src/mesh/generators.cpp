@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 
 namespace erythro {
 namespace {
@@ -127,6 +128,8 @@ void sqrt3_subdivide(std::vector<V3>& verts, std::vector<Tri>& tris) {
 
 Membrane make_ring(int n, double radius_um) {
   if (n < 3) throw InputError("n", std::to_string(n), "a 2D ring needs at least 3 particles");
+  if (n > limits::kMaxParticles)
+    throw InputError("n", std::to_string(n), fmt::format("at most {} particles", limits::kMaxParticles));
   if (!(radius_um > 0) || !std::isfinite(radius_um))
     throw InputError("radius", fmt::format("{} um", radius_um), "a positive, finite length");
   Membrane m;
@@ -180,6 +183,10 @@ std::string describe_sphere_count(int num_vertices) {
 }
 
 Membrane make_sphere_with_count(int num_vertices, double radius_um) {
+  if (num_vertices > limits::kMaxParticles)
+    throw InputError("n", std::to_string(num_vertices),
+                     fmt::format("at most {} particles (the geodesic spheres up to it: ..., 122882, 491522, "
+                                 "1966082)", limits::kMaxParticles));
   int r = 0;
   if (num_vertices > 2 && (num_vertices - 2) % 30 == 0 && perfect_square_of((num_vertices - 2) / 30, r))
     return make_icosphere(GeodesicClass::II, r, radius_um);

@@ -1,5 +1,7 @@
 #include "erythro/minimize/minimizer.hpp"
 
+#include <atomic>
+
 #include <cmath>
 #include <random>
 
@@ -83,10 +85,17 @@ void MinimizerOptions::validate() const {
   if (callback_every < 0) throw InputError("callback_every", std::to_string(callback_every), ">= 0");
 }
 
+namespace {
+std::atomic<long> g_minimizations{0};
+}  // namespace
+
+long minimizations_started() { return g_minimizations.load(std::memory_order_relaxed); }
+
 MinimizerSummary minimize(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& options) {
   options.validate();
   if (x.size() != model.num_dofs())
     throw Error(fmt::format("minimize: {} coordinates given for a model of {} degrees of freedom", x.size(), model.num_dofs()));
+  g_minimizations.fetch_add(1, std::memory_order_relaxed);
   switch (kind) {
     case MinimizerKind::Fire: return detail::run_fire(model, x, options);
     case MinimizerKind::Lbfgs: return detail::run_lbfgs(model, x, options);

@@ -130,7 +130,26 @@ std::vector<Eigen::Vector2d> lab_section(const Membrane& m) {
   return loops.front();
 }
 
+void AdhesionOptions::validate(int dim) const {
+  switch (mode) {
+    case AdhesionMode::Fraction:
+      if (!(value > 0 && value < 1))
+        throw InputError("adhered fraction", fmt::format("{}", value), "a fraction of the particles in (0, 1)");
+      break;
+    case AdhesionMode::ContactLength:
+      if (dim != 2)
+        throw InputError("contact length", fmt::format("{} um", value),
+                         "a 2D setting; for a 3D cell give a contact diameter or an adhered fraction");
+      [[fallthrough]];
+    default:
+      if (!(value > 0) || !std::isfinite(value))
+        throw InputError(mode == AdhesionMode::ContactLength ? "contact length" : "contact diameter",
+                         fmt::format("{} um", value), "a finite length > 0");
+  }
+}
+
 AdheredState adhere(const Membrane& rest, const ModelParameters& params, const AdhesionOptions& o) {
+  o.validate(rest.dim);
   const ShapeMetrics metrics = measure_shape(rest);
   Membrane m = to_principal_frame(rest, metrics);
   const int d = m.dim, v = d - 1, n = m.num_particles();

@@ -281,6 +281,11 @@ IndentResult run_indent(const AdheredState& cell, const ModelParameters& params,
   engine.run(sweep, x);
   r.evaluations = engine.evaluations();
   r.diverged = engine.diverged();
+  // A force or tip height that is not finite is no result: the run diverged, whatever the
+  // minimiser said.
+  for (const IndentStep& s : r.steps)
+    if (!std::isfinite(s.tip_height_um) || !std::isfinite(s.resultant_pN) || !std::isfinite(s.vertical_pN))
+      r.diverged = true;
   r.converged = engine.all_converged() && !r.diverged;
   detect_slip_and_tip_through(mem, o, r);
   r.fits = fit_curve(r, cell, o);

@@ -1,6 +1,12 @@
 #include "erythro/scenario/loading.hpp"
 
 #include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 
 namespace erythro {
 
@@ -51,6 +57,26 @@ MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, 
     fire.max_iterations = std::min(options.max_iterations, kFallbackIterations);
     s = chain(s, minimize(MinimizerKind::Fire, model, x, fire));
   }
+  return s;
+}
+
+std::vector<double> evenly_spaced_steps(double max_um, double step_um, std::string_view max_field,
+                                        std::string_view step_field) {
+  if (!(max_um > 0) || !std::isfinite(max_um))
+    throw InputError(std::string(max_field), fmt::format("{} um", max_um), "a finite length > 0");
+  if (!(step_um > 0) || !(step_um <= max_um))
+    throw InputError(std::string(step_field), fmt::format("{} um", step_um),
+                     fmt::format("a length in (0, {} = {} um]", max_field, max_um));
+  const double steps = std::ceil(max_um / step_um - 1e-9);
+  if (!(steps <= static_cast<double>(limits::kMaxLoadSteps)))
+    throw InputError(std::string(step_field), fmt::format("{} um", step_um),
+                     fmt::format("at most {} steps to {} = {} um ({:.3g} asked for): a step >= {:.3g} um",
+                                 limits::kMaxLoadSteps, max_field, max_um, steps,
+                                 max_um / static_cast<double>(limits::kMaxLoadSteps)));
+  std::vector<double> s;
+  const long count = std::lround(max_um / step_um);
+  for (long k = 0; k <= count; ++k) s.push_back(std::min(max_um, static_cast<double>(k) * step_um));
+  if (s.back() < max_um - 1e-12) s.push_back(max_um);
   return s;
 }
 

@@ -13,6 +13,7 @@
 #include "erythro/contact/bead_attachment.hpp"
 #include "erythro/contact/contact_stiffness.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 #include "erythro/mesh/hop_distance.hpp"
 #include "erythro/scenario/loading_engine.hpp"
 
@@ -332,19 +333,13 @@ MinimizerOptions stretch_minimizer_defaults() {
 }
 
 std::vector<double> default_stretches(double max_um, double step_um) {
-  if (!(max_um > 0) || !std::isfinite(max_um)) throw InputError("stretch max", fmt::format("{} um", max_um), "a length > 0");
-  if (!(step_um > 0) || !(step_um <= max_um))
-    throw InputError("stretch step", fmt::format("{} um", step_um), fmt::format("a length in (0, stretch max = {} um]", max_um));
-  std::vector<double> s;
-  const long count = std::lround(max_um / step_um);
-  for (long k = 0; k <= count; ++k) s.push_back(std::min(max_um, static_cast<double>(k) * step_um));
-  if (s.back() < max_um - 1e-12) s.push_back(max_um);
-  return s;
+  return evenly_spaced_steps(max_um, step_um, "stretch max", "stretch step");
 }
 
 void StretchOptions::validate() const {
-  if (!(bead_diameter_um > 0) || !std::isfinite(bead_diameter_um))
-    throw InputError("bead diameter", fmt::format("{} um", bead_diameter_um), "a diameter > 0");
+  if (!(bead_diameter_um > 0) || !std::isfinite(bead_diameter_um) || bead_diameter_um > limits::kMaxProbeLengthUm)
+    throw InputError("bead diameter", fmt::format("{} um", bead_diameter_um),
+                     fmt::format("a diameter in (0, {}] um", limits::kMaxProbeLengthUm));
   if (!(contact_diameter_min_um > 0) || !std::isfinite(contact_diameter_min_um))
     throw InputError("contact diameter", fmt::format("{} um", contact_diameter_min_um), "a diameter > 0");
   if (!(contact_diameter_max_um >= contact_diameter_min_um) || !std::isfinite(contact_diameter_max_um))

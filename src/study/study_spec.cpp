@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -15,6 +16,7 @@
 #include "erythro/config/scenario_registry.hpp"
 #include "study_toml.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 
 namespace erythro {
 namespace {
@@ -77,7 +79,10 @@ StudyValue value_of(const TomlNode& node, const std::string& key, const std::str
 
 // A number with an optional unit, "1e-6 N/m" -> (1e-6, "N/m").
 std::pair<double, std::string> number_and_unit(const TomlNode& node, const std::string& field) {
-  if (node.type == TomlNode::Type::Integer || node.type == TomlNode::Type::Float) return {node.number, ""};
+  if (node.type == TomlNode::Type::Integer || node.type == TomlNode::Type::Float) {
+    if (!std::isfinite(node.number)) throw InputError(field, node.text, "a finite number (nan and inf are no range end)");
+    return {node.number, ""};
+  }
   if (node.type != TomlNode::Type::String)
     throw InputError(field, node.text, fmt::format("a number, or a string \"<number> <unit>\"; {} was given", node.type_name()));
   const std::string& s = node.text;
@@ -145,6 +150,46 @@ std::vector<StudyValue> range_values(const TomlNode& table, const std::string& f
   return out;
 }
 
+// A set.KEY / scale.KEY / morphology.KEY value is read as the case will read it, so that a bad
+// one (a bare number for a quantity with a unit, a factor that is no number) is refused with the
+// study file, not as a failed case after the sweep began.
+void check_family_value(const std::string& key, const StudyValue& value, const std::string& field) {
+  std::string family, sub;
+  if (!is_family(key, &family, &sub) || value.args.size() != 1) return;
+  const std::string assignment = sub + "=" + value.args[0];
+  auto refuse = [&](const InputError& e) {
+    throw InputError(field, value.args[0], fmt::format("a value the case can read: {}", e.what()));
+  };
+  if (family == "set") {
+    std::optional<InputError> last;
+    for (int dim : {2, 3}) {
+      const auto keys = config_detail::model_keys(dim);
+      if (std::find(keys.begin(), keys.end(), sub) == keys.end()) continue;
+      try {
+        ModelOverrides ov;
+        parse_model_setting(assignment, dim, ov);
+        return;
+      } catch (const InputError& e) {
+        last = e;
+      }
+    }
+    if (last) refuse(*last);
+  } else if (family == "morphology") {
+    try {
+      MorphologySettings ms;
+      parse_morphology_setting(assignment, ms);
+    } catch (const InputError& e) {
+      refuse(e);
+    }
+  } else if (family == "scale") {
+    const char* begin = value.args[0].c_str();
+    char* end = nullptr;
+    const double f = std::strtod(begin, &end);
+    if (end == begin || *end != '\0' || !std::isfinite(f) || !(f > 0))
+      throw InputError(field, value.args[0], "a factor: a finite number > 0 (no unit), e.g. 0.5");
+  }
+}
+
 void check_parameter(const std::string& scenario, const std::string& key, const std::string& field,
                      const OptionValidator& validator) {
   std::string family, sub;
@@ -169,6 +214,10 @@ void check_parameter(const std::string& scenario, const std::string& key, const 
       throw InputError(field, key, fmt::format("{}.KEY with KEY one of: {}", family, join(allowed)));
     return;
   }
+  if (std::find(kFamilies.begin(), kFamilies.end(), key) != kFamilies.end())
+    throw InputError(field, key,
+                     fmt::format("one parameter per key: \"{0}.KEY\" = VALUE (e.g. \"{0}.k_b\"), so that [fixed] and "
+                                 "[vary] cannot both set it", key));
   if (std::find(kReserved.begin(), kReserved.end(), key) != kReserved.end())
     throw InputError(field, key, "not a study parameter: the sweep sets --out and --quiet of every case itself");
   if (key.empty() || key.front() == '-')
@@ -317,7 +366,15 @@ StudySpec parse_study_toml(std::string_view text, std::string_view source_name, 
       have_scenario = true;
     } else if (m.key == "name") {
       spec.name = config_detail::read_string(m, field);
-      if (spec.name.empty()) throw InputError(field, "\"\"", "a non-empty name");
+      // The name makes the study's file names (NAME.sqlite, NAME.runs/) beside the study file:
+      // one plain file name, never a path out of the study's folder.
+      const bool plain = !spec.name.empty() && spec.name.size() <= 200 && spec.name.front() != '.' &&
+                         spec.name.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") ==
+                             std::string::npos;
+      if (!plain)
+        throw InputError(field, "\"" + spec.name + "\"",
+                         "a plain name of letters, digits, '.', '_' and '-' (at most 200, not starting with '.'): it "
+                         "names the study's database and runs folder beside the study file");
     } else if (m.key == "combine") {
       const std::string c = config_detail::read_string(m, field);
       if (c == "grid") spec.combine = StudyCombine::Grid;
@@ -352,6 +409,7 @@ StudySpec parse_study_toml(std::string_view text, std::string_view source_name, 
       check_parameter(spec.scenario, m.key, field, validator);
       keys.insert(m.key);
       spec.fixed.push_back({m.key, {value_of(m, m.key, field)}});
+      study_detail::check_family_value(m.key, spec.fixed.back().values.front(), field);
     }
   }
   const TomlNode* vary = doc.find("vary");
@@ -370,6 +428,8 @@ StudySpec parse_study_toml(std::string_view text, std::string_view source_name, 
     } else {
       throw InputError(field, m.text, "a list [a, b, ...] or a range {from, to, count, spacing}; a single value belongs in [fixed]");
     }
+    for (std::size_t i = 0; i < p.values.size(); ++i)
+      study_detail::check_family_value(m.key, p.values[i], fmt::format("{}[{}]", field, i + 1));
     if (spec.combine != StudyCombine::OneAtATime && keys.count(m.key))
       throw InputError(field, m.key, "a parameter in [fixed] or [vary], not both");
     spec.varied.push_back(std::move(p));
@@ -380,6 +440,23 @@ StudySpec parse_study_toml(std::string_view text, std::string_view source_name, 
         throw InputError(source + ": vary." + p.key, fmt::format("{} values", p.values.size()),
                          fmt::format("combine = \"zip\" needs lists of one length ({} has {})", spec.varied.front().key,
                                      spec.varied.front().values.size()));
+  // The number of cases, bounded before any is made (two ranges of 100 000 values each once
+  // exhausted the memory while listing).
+  long double cases = spec.combine == StudyCombine::Grid ? 1 : 0;
+  for (const StudyParameter& p : spec.varied) {
+    const auto count = static_cast<long double>(p.values.size());
+    if (spec.combine == StudyCombine::Grid) cases *= count;
+    else if (spec.combine == StudyCombine::Zip) cases = count;
+    else cases += count;
+  }
+  if (cases > static_cast<long double>(limits::kMaxStudyCases)) {
+    std::string sizes;
+    for (const StudyParameter& p : spec.varied)
+      sizes += fmt::format("{}{} ({})", sizes.empty() ? "" : " x ", p.values.size(), p.key);
+    throw InputError(source + ": vary", fmt::format("{:.0Lf} cases: {}", cases, sizes),
+                     fmt::format("at most {} cases in one study; use fewer values, or split the study",
+                                 limits::kMaxStudyCases));
+  }
   if (spec.combine == StudyCombine::OneAtATime) {
     // A varied key that is also fixed: the fixed value is the base, replaced in its own cases.
     for (const StudyParameter& p : spec.varied)

@@ -39,6 +39,16 @@ void expect_refused(const std::string& args, const std::string& fragment) {
   EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\nexpected '" << fragment << "' in:\n" << r.output;
 }
 
+// An input that only the computed shape shows to be wrong (a depth below the substrate, a patch
+// larger than the resting cell): the exit-code contract keeps 2 for inputs refused before any
+// computation, so these fail the run (exit 1) with the same message naming the field.
+void expect_failed_after_computing(const std::string& args, const std::string& fragment) {
+  const RunResult r = run_cli(args);
+  EXPECT_EQ(r.exit_code, 1) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find(fragment), std::string::npos) << args << "\nexpected '" << fragment << "' in:\n" << r.output;
+  EXPECT_NE(r.output.find("found by the computation"), std::string::npos) << args << "\n" << r.output;
+}
+
 TEST(Cli, RefusesUnrealisableParticleCount) { expect_refused("rest --preset T3.3 --n 500 --out " + temp("x").string(), "invalid n = 500"); }
 TEST(Cli, RefusesUnknownPreset) { expect_refused("rest --preset T9.9 --out " + temp("x").string(), "T3.3"); }
 TEST(Cli, RefusesUnknownMinimizer) { expect_refused("rest --preset T3.3 --minimizer simplex --out " + temp("x").string(), "--minimizer"); }
@@ -166,15 +176,61 @@ TEST(Cli, NonConvergenceGivesNonZeroExit) {
   EXPECT_EQ(j["termination"], "max_iterations");
 }
 
+// Hardening (each of these once failed as the comment says): refused before any computation,
+// exit 2, naming the field and the limit.
+TEST(Cli, HardeningRefusesBeforeComputing) {
+  const std::string out = " --quiet --out " + temp("hard").string();
+  const auto file = temp("hard-file");
+  std::ofstream(file) << "x";
+  const auto curve = temp("hard-curve.csv");
+  {
+    std::ofstream c(curve);
+    c << "depth_nm,force_nN\n";
+    for (int d = 0; d <= 200; d += 10) c << d << "," << -0.001 * d << "\n";
+  }
+  const auto deep = temp("hard-deep.toml");
+  {
+    std::ofstream t(deep);
+    for (int i = 0; i < 30000; ++i) t << (i ? ".a" : "a");
+    t << " = 1\n";
+  }
+  expect_refused("indent --preset T4.1-2D --n 100 --depth-step 1e-12nm" + out, "at most 10000 steps");  // allocated gigabytes
+  expect_refused("indent --preset T4.1-2D --n 100 --depth-step 1e-20nm" + out, "at most 10000 steps");  // ran one depth, exit 0
+  expect_refused("indent --preset T4.1-2D --n 100 --depths 0nm 50nm --depth-step 5nm" + out, "either a list");  // step ignored
+  expect_refused("mesh --n 1000000002 --out " + temp("m.off").string(), "at most 2000000 particles");  // ran for minutes
+  expect_refused("rest --preset T3.3 --out " + file.string(), "an existing file");                        // failed after the run
+  expect_refused("rest --preset T3.3 --out ''", "invalid --out = \"\"");
+  expect_refused("rest --preset T3.3 --out /proc/erythro-out", "where files can be written");
+  expect_refused("rest --preset T3.3 --out " + temp(std::string(300, 'x')).string(), "names of at most 255");
+  expect_refused("indent --preset T4.1-2D --n 100 --probe-diameter 1e20um" + out, "at most 1000 um");   // force 0, tip inf, exit 0
+  expect_refused("hertz-fit " + curve.string() + " --radius 2.5um", "a compressive force");               // E < 0, exit 0
+  expect_refused("hertz-fit " + curve.string() + " --radius 1e-300um", "from 1 nm to 1000 um");           // E = 1.8e150 kPa
+  expect_refused("rest --preset T3.2 --force-tolerance 1" + out, "a tolerance in (0, 0.001]");            // "converged" on a circle
+  expect_refused("rest --case /nonexistent/case.toml" + out, "invalid case file = /nonexistent/case.toml");  // exit 1
+  expect_refused("render " + temp("none.off").string() + " --width 2000000000 --out " + temp("r.svg").string(),
+                 "a column width of 1 to 20000 px");                                                      // librsvg failure
+  expect_refused("sweep --list " + deep.string(), "at most 32 levels");                                   // segfault (139)
+  expect_refused("rest --case " + deep.string() + out, "at most 32 levels");
+}
+
+// A shape the run produced whose cross-section cannot be cut is part of the result (exit 0,
+// summary written), not a refused input after the run (it once exited 2 with no output).
+TEST(Cli, AMeasurementFailureAfterTheRunIsPartOfTheResult) {
+  const auto dir = temp("rv-small");
+  const RunResult r = run_cli("rest --preset T3.3 --n 122 --set R_V=0.001 --quiet --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(dir / "summary.json")) << r.output;
+}
+
 }  // namespace
 
 // ---- indent and hertz-fit ----
 
 TEST(Cli, IndentRefusesBadInput) {
   const std::string out = " --quiet --out " + temp("indent-bad").string();
-  expect_refused("indent --preset T4.1-2D --n 100 --depth-max 5um" + out, "substrate");            // probe below the substrate
+  expect_failed_after_computing("indent --preset T4.1-2D --n 100 --depth-max 5um" + out, "substrate");            // probe below the substrate
   expect_refused("indent --preset T4.1-2D --n 100 --depths 0nm 50nm 20nm" + out, "strictly increasing");
-  expect_refused("indent --preset T4.1-3D --n 122 --contact-diameter 20um" + out, "contact diameter");
+  expect_failed_after_computing("indent --preset T4.1-3D --n 122 --contact-diameter 20um" + out, "contact diameter");
   expect_refused("indent --preset T4.1-2D --probe needle" + out, "--probe");
   expect_refused("indent --preset T4.1-2D --tip-radius 10nm" + out, "--tip-radius");
   expect_refused("indent --preset T4.1-2D --half-angle 95deg --probe cone" + out, "half-angle");
@@ -250,7 +306,7 @@ TEST(Cli, IndentRefusesEveryBadSetting) {
   expect_refused(two + " --lbfgs-memory 0", "--lbfgs-memory");
   expect_refused(two + " --probe-diameter 0um", "probe radius");
   expect_refused(two + " --probe cone --tip-radius -5nm", "tip radius");
-  expect_refused(two + " --position 30um", "position");
+  expect_failed_after_computing(two + " --position 30um", "position");
   expect_refused(two + " --contact-diameter 5um --adhered-fraction 0.5", "at most one way");
   expect_refused(three + " --adhered-fraction 1.5", "adhered fraction");
   expect_refused(three + " --contact-length 8um", "a 2D setting");
@@ -275,12 +331,12 @@ TEST(Cli, StretchRefusesBadInput) {
   const std::string base = "stretch --preset T6.1 --n 122 --quiet --out " + temp("stretch-bad").string();
   expect_refused(base + " --contact-diameter 2um:1um", "--contact-diameter");
   expect_refused(base + " --contact-diameter 1.5", "--contact-diameter");          // no unit
-  expect_refused(base + " --contact-diameter 0.2um", "at least one edge");         // below one edge (N = 122: ~1.1 um)
-  expect_refused(base + " --contact-diameter 20um", "far half");                  // larger than the cell
+  expect_failed_after_computing(base + " --contact-diameter 0.2um", "at least one edge");         // below one edge (N = 122: ~1.1 um)
+  expect_failed_after_computing(base + " --contact-diameter 20um", "far half");                  // larger than the cell
   expect_refused(base + " --bead-diameter -1um", "--bead-diameter");
   expect_refused(base + " --stretches 0um 1um 1um", "strictly increasing");
   expect_refused(base + " --stretches 2um 1um", "strictly increasing");
-  expect_refused(base + " --contact-diameter 2.5um --stretches -9um 0um", "far side");  // beads through the cell
+  expect_failed_after_computing(base + " --contact-diameter 2.5um --stretches -9um 0um", "far side");  // beads through the cell
   expect_refused(base + " --stretch-step 0um", "--stretch-step");
   expect_refused(base + " --stretch-max -1um", "--stretch-max");
   expect_refused(base + " --stretches 1um --stretch-max 3um", "--stretches");

@@ -342,5 +342,37 @@ TEST(MeshIo, WriteRefusesMismatchedSizes) {
   EXPECT_FALSE(fs::exists(dir / "bad.vtp"));
 }
 
+// Hardening: counts beyond the file's lines end in the reading loop's message (with arrays sized
+// by the file, not by the counts); a vertex beyond limits::kMaxCoordinateUm is refused; a VTP
+// file with a UTF-8 byte-order mark is read like OFF, CSV and TOML files with one.
+TEST(MeshIo, OffCountsBeyondTheFileAndFarVerticesAreRefused) {
+  const fs::path dir = test::scratch_dir();
+  for (const auto& [header, message] : {std::pair{"OFF\n715827882 4 6\n", "4 values for vertex 4"},
+                                         std::pair{"OFF\n4 715827882 6\n", "end of file after 4 of 715827882 faces"}}) {
+    test::write_raw(dir / "big.off", std::string(header) + kTetVertices + kTetFaces);
+    const InputError e = expect_throw<InputError>([&] { read_off(dir / "big.off"); });
+    EXPECT_TRUE(contains(e.value(), message)) << e.what();
+  }
+  test::write_raw(dir / "far.off", std::string("OFF\n4 4 6\n0 0 0\n1 0 0\n0 1 0\n0 0 1e23\n") + kTetFaces);
+  std::string what = "(no MeshError thrown)";
+  try {
+    read_off(dir / "far.off");
+  } catch (const MeshError& m) {
+    what = m.what();
+  }
+  EXPECT_TRUE(contains(what, "vertex 3 has coordinate z = 1e+23 um")) << what;
+  EXPECT_TRUE(contains(what, "within +-100000 um")) << what;
+}
+
+TEST(MeshIo, VtpWithAByteOrderMarkIsRead) {
+  const fs::path dir = test::scratch_dir();
+  const Membrane s = make_sphere_with_count(122, 3.3);
+  write_vtp(dir / "plain.vtp", 3, s.surface.get(), s.positions);
+  test::write_raw(dir / "bom.vtp", "\xEF\xBB\xBF" + test::read_raw(dir / "plain.vtp"));
+  const MeshData d = read_mesh(dir / "bom.vtp");
+  EXPECT_EQ(d.positions.size(), s.positions.size());
+  EXPECT_EQ(d.positions, read_mesh(dir / "plain.vtp").positions);
+}
+
 }  // namespace
 }  // namespace erythro

@@ -148,4 +148,28 @@ TEST(StudySpec, RefusesBadStudyFiles) {
 }
 
 }  // namespace
+// Hardening: a study's name makes file names beside the study file, never a path out of it; a
+// range end must be finite; a set.KEY value is read as its case will read it; a family's option
+// ("scale" = "k_b=2") is refused, so [fixed] and [vary] cannot both scale one coefficient.
+TEST(StudySpec, RefusesNamesValuesAndKeysThatEscapeTheChecks) {
+  auto msg = [](const std::string& text) { return input_error_message([&] { parse(text); }); };
+  const std::string vary = "[vary]\n\"scale.k_B\" = [1, 2]\n";
+  for (const char* name : {"../escape", "/tmp/abs", "a/b", ".hidden", "sp ace"})
+    EXPECT_NE(msg(std::string("[study]\nscenario = \"rest\"\nname = \"") + name + "\"\n" + vary).find("a plain name"),
+              std::string::npos)
+        << name;
+  EXPECT_EQ(parse("[study]\nscenario = \"rest\"\nname = \"map-2d_v1.2\"\n" + vary).name, "map-2d_v1.2");
+  const std::string head = "[study]\nscenario = \"rest\"\n";
+  EXPECT_NE(msg(head + "[vary]\n\"scale.k_B\" = { from = nan, to = 10, count = 3, spacing = \"log\" }\n").find("a finite number"),
+            std::string::npos);
+  EXPECT_NE(msg(head + "[vary]\n\"scale.k_B\" = { from = 1, to = inf, count = 3 }\n").find("a finite number"), std::string::npos);
+  const std::string bare = msg(head + "[vary]\n\"set.k_b\" = [\"1e-10 J/rad\", \"3e-10 pN*um/rad\", 5]\n");
+  EXPECT_NE(bare.find("vary.set.k_b[3] = 5"), std::string::npos) << bare;
+  EXPECT_NE(bare.find("missing unit"), std::string::npos) << bare;
+  EXPECT_NE(msg(head + "[vary]\n\"scale.k_B\" = [1, \"two\"]\n").find("vary.scale.k_B[2]"), std::string::npos);
+  EXPECT_NE(msg(head + "[fixed]\n\"set.k_L\" = \"2\"\n" + vary).find("fixed.set.k_L"), std::string::npos);
+  EXPECT_NE(msg(head + "[fixed]\nscale = \"k_B=2\"\n" + vary).find("one parameter per key"), std::string::npos);
+  EXPECT_NE(msg(head + "[vary]\nset = [\"k_B=1e-15 J/rad\"]\n").find("one parameter per key"), std::string::npos);
+}
+
 }  // namespace erythro

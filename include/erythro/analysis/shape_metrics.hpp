@@ -57,6 +57,11 @@ struct ShapeMetrics {
   // 2D: the ring itself; 3D: the intersection with the x-z principal plane.
   std::vector<Eigen::Vector2d> section;
   int section_loops = 0;         // 3D: closed loops in the y = 0 cut (section = the longest); 2D: 1
+  // 3D: why the principal plane's cut gave no closed loop ("" when it did: the usual case). Then
+  // the measurement is part of the result, not an error: section is empty, the thicknesses are
+  // NaN (null in JSON), concavity is "unmeasured"; diameters, area, volume, reduced volume,
+  // gyration and branch are measured as usual.
+  std::string section_failure;
   // The principal frame in lab coordinates: a lab point p maps to frame_rotation * (p - frame_origin).
   // Rows of frame_rotation are the frame's x, y, z axes (2D: x, z in the upper-left 2x2 block).
   Eigen::Vector3d frame_origin{0, 0, 0};
@@ -81,6 +86,7 @@ Membrane to_principal_frame(const Membrane& membrane, const ShapeMetrics& metric
 // direction the mean of d^2 is arc-length weighted (trapezoid), so it does not depend on how
 // densely either curve is sampled; rms_um = sqrt((mean_ours + mean_theirs) / 2); max_um = max
 // of d over all samples. Throws InputError for fewer than 3 points or non-finite points.
+// An empty section (ShapeMetrics::section_failure) compares as NaN, NaN: not measured.
 struct ProfileDeviation {
   double rms_um = 0;
   double max_um = 0;

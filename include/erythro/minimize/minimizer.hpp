@@ -117,6 +117,10 @@ struct MinimizerSummary {
 
 // Minimises model's energy from x (updated in place). Never throws for numerical trouble:
 // divergence, stagnation and limits are reported in the summary.
+// How many minimisations this process has started (every minimiser, through minimize()): the CLI
+// tells an input refused before any computation (exit 2) from an error found by it (exit 1).
+long minimizations_started();
+
 MinimizerSummary minimize(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x,
                           const MinimizerOptions& options);
 

@@ -32,6 +32,10 @@ struct AdhesionOptions {
   // tolerance is relative to the bending force scale; started with L-BFGS (minimize_loading).
   MinimizerKind minimizer = loading_minimizer_default(3);             // see loading.hpp
   MinimizerOptions minimizer_options = loading_minimizer_defaults(3);
+  // The checks that need no cell (a fraction in (0, 1), a contact length in 2D only, lengths
+  // finite and > 0), so a command can refuse them before computing the rest shape; the rest
+  // (a patch the resting cell can hold) is checked by adhere().
+  void validate(int dim) const;
 };
 
 // The adhered cell, in the lab frame: substrate plane at height 0 (vertical axis = last

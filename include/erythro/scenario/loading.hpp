@@ -1,6 +1,9 @@
 #pragma once
 // Minimiser settings shared by the loading scenarios (adhesion, indentation, stretching); the
 // loading engine (loading_engine.hpp) applies them.
+#include <string_view>
+#include <vector>
+
 #include "erythro/energy/energy_model.hpp"
 #include "erythro/minimize/minimizer.hpp"
 
@@ -26,5 +29,12 @@ MinimizerOptions loading_minimizer_defaults(int dim);
 // message).
 MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x,
                                   const MinimizerOptions& options, bool start_with_lbfgs = false);
+
+// The load steps 0, step, 2 step, ..., max (um; the last exactly max): indentation depths,
+// bead separations. Refuses (InputError naming max_field / step_field) a max that is not finite
+// and > 0, a step outside (0, max], and more than limits::kMaxLoadSteps steps - checked before
+// any step is made, so a step of 1e-12 nm is refused, not a list of 2e14 depths.
+std::vector<double> evenly_spaced_steps(double max_um, double step_um, std::string_view max_field,
+                                        std::string_view step_field);
 
 }  // namespace erythro
