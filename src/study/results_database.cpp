@@ -1,30 +1,46 @@
 #include "erythro/study/results_database.hpp"
 
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <chrono>
 #include <cstdint>
+#include <ctime>
+#include <fstream>
+#include <sstream>
 #include <utility>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
 
 #include "erythro/core/error.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
 namespace erythro {
 namespace {
 
+constexpr int kSchemaVersion = 2;
+// Every table is created in one transaction (concurrent sweeps may open a new database at once).
 constexpr const char* kSchema = R"sql(
-PRAGMA journal_mode = WAL;
-PRAGMA synchronous = FULL;
 CREATE TABLE IF NOT EXISTS meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS cases(
   hash TEXT PRIMARY KEY, position INTEGER NOT NULL, label TEXT NOT NULL, scenario TEXT NOT NULL,
   inputs_json TEXT NOT NULL, args_json TEXT NOT NULL, status TEXT NOT NULL, exit_code INTEGER NOT NULL,
-  message TEXT NOT NULL, summary_json TEXT NOT NULL, erythro_version TEXT NOT NULL);
-CREATE TABLE IF NOT EXISTS scalars(hash TEXT NOT NULL, key TEXT NOT NULL, value REAL, PRIMARY KEY(hash, key));
-CREATE TABLE IF NOT EXISTS curves(hash TEXT NOT NULL, name TEXT NOT NULL, csv TEXT NOT NULL, PRIMARY KEY(hash, name));
+  message TEXT NOT NULL, summary_json TEXT NOT NULL, erythro_version TEXT NOT NULL, checksum TEXT);
+CREATE TABLE IF NOT EXISTS scalars(hash TEXT NOT NULL, key TEXT NOT NULL, value REAL, checksum TEXT, PRIMARY KEY(hash, key));
+CREATE TABLE IF NOT EXISTS curves(hash TEXT NOT NULL, name TEXT NOT NULL, csv TEXT NOT NULL, checksum TEXT, PRIMARY KEY(hash, name));
 CREATE TABLE IF NOT EXISTS timing(hash TEXT PRIMARY KEY, wall_s REAL, started_utc TEXT, finished_utc TEXT,
-  worker TEXT, timing_json TEXT);
+  worker TEXT, timing_json TEXT, checksum TEXT);
+CREATE TABLE IF NOT EXISTS claims(hash TEXT PRIMARY KEY, host TEXT NOT NULL, pid INTEGER NOT NULL, pid_start TEXT NOT NULL,
+  claimed_utc TEXT NOT NULL, lease_until REAL NOT NULL);
 )sql";
+// The tables a study database has (claims is added by schema 2 and not required to read).
+constexpr std::array<const char*, 5> kContentTables = {"meta", "cases", "scalars", "curves", "timing"};
+constexpr std::array<const char*, 4> kChecksummedTables = {"cases", "scalars", "curves", "timing"};
 
 // A prepared statement, finalised on scope exit.
 class Statement {
@@ -116,7 +132,105 @@ struct Fnv {
   }
 };
 
+std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
+std::string real_text(double v) { return fmt::format("{:.17g}", v); }
+
+// The checksums of a row of each table, over its own columns.
+std::string case_checksum(const CaseRecord& r) {
+  Fnv f;
+  for (const std::string& v : {r.hash, std::to_string(r.position), r.label, r.scenario, r.inputs_json, r.args_json,
+                               to_string(r.status), std::to_string(r.exit_code), r.message, r.summary_json, r.erythro_version})
+    f.feed(v);
+  return hex(f.h);
+}
+std::string scalar_checksum(const std::string& hash, const std::string& key, double value) {
+  Fnv f;
+  for (const std::string& v : {hash, key, real_text(value)}) f.feed(v);
+  return hex(f.h);
+}
+std::string curve_checksum(const std::string& hash, const std::string& name, const std::string& csv) {
+  Fnv f;
+  for (const std::string& v : {hash, name, csv}) f.feed(v);
+  return hex(f.h);
+}
+std::string timing_checksum(const CaseRecord& r) {
+  Fnv f;
+  for (const std::string& v : {r.hash, real_text(r.wall_s), r.started_utc, r.finished_utc, r.worker, r.timing_json}) f.feed(v);
+  return hex(f.h);
+}
+
+// "file:" URI of a path (percent-encoding what is not a plain path character).
+std::string file_uri(const std::filesystem::path& p) {
+  const std::string s = std::filesystem::absolute(p).string();
+  std::string out = "file:";
+  for (unsigned char c : s) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '_' || c == '.' || c == '~') out += static_cast<char>(c);
+    else out += fmt::format("%{:02X}", static_cast<unsigned>(c));
+  }
+  return out;
+}
+
+std::string utc_text(std::time_t t) {
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string host_name() {
+  char buf[256] = {};
+  if (gethostname(buf, sizeof buf - 1) != 0) return "localhost";
+  return buf;
+}
+
+// State (field 3) and start time (field 22) of /proc/<pid>/stat; false when it cannot be read.
+bool process_stat(const std::string& pid, char& state, std::string& start) {
+  std::ifstream in("/proc/" + pid + "/stat");
+  std::string text;
+  if (!in || !std::getline(in, text)) return false;
+  const std::size_t paren = text.rfind(')');
+  if (paren == std::string::npos) return false;
+  std::istringstream fields(text.substr(paren + 1));
+  std::vector<std::string> f;
+  for (std::string w; fields >> w;) f.push_back(w);
+  if (f.size() < 20) return false;
+  state = f[0].empty() ? '?' : f[0][0];
+  start = f[19];
+  return true;
+}
+
+constexpr const char* kWhatToDo =
+    "remove the database (and its -wal, -shm files) and run `erythro sweep` again, which recomputes every case, or "
+    "restore it from a copy";
+
 }  // namespace
+
+ClaimOwner this_process() {
+  ClaimOwner o;
+  o.host = host_name();
+  o.pid = static_cast<long>(getpid());
+  char state = 0;
+  if (!process_stat("self", state, o.pid_start)) o.pid_start.clear();
+  return o;
+}
+
+double unix_now() {
+  return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+
+bool claim_is_live(const CaseClaim& c, double now_unix) {
+  if (c.owner.host != host_name()) return c.lease_until > now_unix;
+  if (c.owner.pid <= 0) return false;
+  if (kill(static_cast<pid_t>(c.owner.pid), 0) != 0 && errno == ESRCH) return false;
+  char state = 0;
+  std::string start;
+  if (process_stat(std::to_string(c.owner.pid), state, start)) {
+    if (state == 'Z' || state == 'X') return false;                      // dead, not reaped yet
+    if (!c.owner.pid_start.empty() && start != c.owner.pid_start) return false;  // the pid was reused
+  }
+  return true;
+}
 
 std::string to_string(CaseStatus s) {
   switch (s) {
@@ -148,17 +262,138 @@ SplitSummary split_summary(const std::string& summary_json) {
   return out;
 }
 
-ResultsDatabase::ResultsDatabase(const std::filesystem::path& path) : path_(path) {
+ResultsDatabase::ResultsDatabase(const std::filesystem::path& path, Mode mode) : path_(path), mode_(mode) {
+  if (mode == Mode::ReadOnly) {
+    if (!std::filesystem::is_regular_file(path))
+      throw InputError("study database", path.string(), "an existing erythro study database (the .sqlite of a swept study)");
+    open(file_uri(path) + "?mode=ro", SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
+    // A WAL database whose -shm cannot be created or used (read-only directory): with no -wal
+    // file, or an empty one, there is nothing but the file to read, so it is read as immutable.
+    const int rc = sqlite3_exec(db_, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr);
+    const int primary = rc & 0xff;
+    std::error_code ec;
+    const auto wal_size = std::filesystem::file_size(path.string() + "-wal", ec);
+    if ((primary == SQLITE_CANTOPEN || primary == SQLITE_READONLY) && (ec || wal_size == 0)) {
+      sqlite3_close(db_);
+      db_ = nullptr;
+      open(file_uri(path) + "?mode=ro&immutable=1", SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
+    }
+    check_integrity();
+    check_tables(false);
+    for (const char* t : kChecksummedTables) {
+      Statement s(db_, fmt::format("SELECT 1 FROM pragma_table_info('{}') WHERE name = 'checksum'", t).c_str(), path_);
+      if (!s.step(path_)) checksums_ = false;
+      else while (s.step(path_)) {}
+    }
+    verify_content();
+    return;
+  }
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  if (sqlite3_open_v2(path.string().c_str(), &db_, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) != SQLITE_OK) {
+  open(path.string(), SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  check_integrity();
+  check_tables(true);
+  create_or_migrate();
+  verify_content();
+}
+
+long ResultsDatabase::unverified_rows() const {
+  long n = 0;
+  for (const char* t : kChecksummedTables) {
+    Statement s(db_, fmt::format("SELECT count(*) FROM {}{}", t, checksums_ ? " WHERE checksum IS NULL" : "").c_str(), path_);
+    if (s.step(path_)) n += s.integer(0);
+    while (s.step(path_)) {}
+  }
+  return n;
+}
+
+void ResultsDatabase::verify_content() const {
+  (void)content_digest();  // cases, scalars, curves
+  (void)read_cases();      // cases and timing
+}
+
+void ResultsDatabase::open(const std::string& uri, int flags) {
+  if (sqlite3_open_v2(uri.c_str(), &db_, flags, nullptr) != SQLITE_OK) {
     const std::string msg = db_ ? sqlite3_errmsg(db_) : "out of memory";
     sqlite3_close(db_);
     db_ = nullptr;
-    throw Error(fmt::format("results database {}: cannot open: {}", path.string(), msg));
+    throw Error(fmt::format("results database {}: cannot open: {}", path_.string(), msg));
   }
-  sqlite3_busy_timeout(db_, 30000);
-  exec(kSchema);
-  set_meta("schema_version", "1");
+  // Writers wait for each other (BEGIN IMMEDIATE and every write) instead of failing at once.
+  sqlite3_busy_timeout(db_, 60000);
+}
+
+void ResultsDatabase::check_integrity() {
+  sqlite3_stmt* st = nullptr;
+  int rc = sqlite3_prepare_v2(db_, "PRAGMA quick_check(5)", -1, &st, nullptr);
+  std::vector<std::string> problems;
+  if (rc == SQLITE_OK)
+    while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+      const unsigned char* t = sqlite3_column_text(st, 0);
+        std::istringstream lines(t ? reinterpret_cast<const char*>(t) : "");
+      for (std::string line; std::getline(lines, line);)
+        if (line != "ok" && line.rfind("*** in database", 0) != 0) problems.push_back(line);
+    }
+  const std::string msg = sqlite3_errmsg(db_);
+  sqlite3_finalize(st);
+  const int primary = rc & 0xff;
+  if (primary == SQLITE_NOTADB)
+    throw InputError("study database", path_.string(),
+                     "not an erythro study database (not an SQLite file: " + msg + "); give the .sqlite that `erythro sweep` wrote");
+  if (primary == SQLITE_CORRUPT)
+    throw DamagedDatabaseError(fmt::format("results database {} is damaged (SQLite: {}): {}", path_.string(), msg, kWhatToDo));
+  if (rc != SQLITE_DONE && rc != SQLITE_OK)
+    throw Error(fmt::format("results database {}: cannot read: {}", path_.string(), msg));
+  if (!problems.empty())
+    throw DamagedDatabaseError(fmt::format("results database {} is damaged (SQLite quick_check: {}): {}", path_.string(),
+                                           fmt::join(problems, "; "), kWhatToDo));
+}
+
+void ResultsDatabase::check_tables(bool allow_empty) const {
+  std::set<std::string> tables;
+  {
+    Statement s(db_, "SELECT name FROM sqlite_master WHERE type = 'table'", path_);
+    while (s.step(path_)) tables.insert(s.text(0));
+  }
+  if (allow_empty && tables.empty()) return;  // a new database
+  for (const char* t : kContentTables)
+    if (!tables.count(t))
+      throw InputError("study database", path_.string(),
+                       fmt::format("not an erythro study database (no table {}); give the .sqlite that `erythro sweep` or "
+                                   "`erythro calibrate` wrote",
+                                   t));
+}
+
+void ResultsDatabase::create_or_migrate() {
+  exec("PRAGMA journal_mode = WAL");
+  exec("PRAGMA synchronous = FULL");
+  exec("BEGIN IMMEDIATE");
+  try {
+    exec(kSchema);
+    // Schema 1 (no checksums): the columns are added; the rows stored before stay unverified.
+    for (const char* t : kChecksummedTables) {
+      bool has = false;
+      {
+        Statement s(db_, fmt::format("SELECT 1 FROM pragma_table_info('{}') WHERE name = 'checksum'", t).c_str(), path_);
+        while (s.step(path_)) has = true;
+      }
+      if (!has) exec(fmt::format("ALTER TABLE {} ADD COLUMN checksum TEXT", t).c_str());
+    }
+    set_meta("schema_version", std::to_string(kSchemaVersion));
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+void ResultsDatabase::verify(const std::string& table, const std::string& hash, const std::string& what,
+                             const std::string& stored, const std::string& computed) const {
+  if (stored.empty()) return;  // stored before schema 2: unverified (unverified_rows())
+  if (stored == computed) return;
+  throw DamagedDatabaseError(fmt::format(
+      "results database {} is damaged: case {}{}: its row in table {} does not match the checksum stored with it "
+      "(the file was changed outside erythro or by a disk fault); {}",
+      path_.string(), hash, what.empty() ? "" : " (" + what + ")", table, kWhatToDo));
 }
 
 ResultsDatabase::~ResultsDatabase() { sqlite3_close(db_); }
@@ -182,14 +417,18 @@ void ResultsDatabase::set_meta(const std::string& key, const std::string& value)
 std::optional<std::string> ResultsDatabase::meta(const std::string& key) const {
   Statement s(db_, "SELECT value FROM meta WHERE key = ?", path_);
   s.bind(1, key);
-  if (s.step(path_)) return s.text(0);
+  if (s.step(path_)) {
+    std::string v = s.text(0);
+    while (s.step(path_)) {}
+    return v;
+  }
   return std::nullopt;
 }
 
 void ResultsDatabase::store(const CaseRecord& r) {
   exec("BEGIN IMMEDIATE");
   try {
-    for (const char* sql : {"DELETE FROM scalars WHERE hash = ?", "DELETE FROM curves WHERE hash = ?"}) {
+    for (const char* sql : {"DELETE FROM scalars WHERE hash = ?", "DELETE FROM curves WHERE hash = ?", "DELETE FROM claims WHERE hash = ?"}) {
       Statement d(db_, sql, path_);
       d.bind(1, r.hash);
       d.step(path_);
@@ -197,7 +436,7 @@ void ResultsDatabase::store(const CaseRecord& r) {
     {
       Statement s(db_,
                   "INSERT OR REPLACE INTO cases(hash, position, label, scenario, inputs_json, args_json, status, "
-                  "exit_code, message, summary_json, erythro_version) VALUES(?,?,?,?,?,?,?,?,?,?,?)",
+                  "exit_code, message, summary_json, erythro_version, checksum) VALUES(?,?,?,?,?,?,?,?,?,?,?,?)",
                   path_);
       s.bind(1, r.hash);
       s.bind(2, r.position);
@@ -210,32 +449,35 @@ void ResultsDatabase::store(const CaseRecord& r) {
       s.bind(9, r.message);
       s.bind(10, r.summary_json);
       s.bind(11, r.erythro_version);
+      s.bind(12, case_checksum(r));
       s.step(path_);
     }
     if (!r.summary_json.empty()) {
       // Scalars from the stored (timing-free) summary.
       const SplitSummary sp = split_summary(r.summary_json);
-      Statement s(db_, "INSERT INTO scalars(hash, key, value) VALUES(?,?,?)", path_);
+      Statement s(db_, "INSERT INTO scalars(hash, key, value, checksum) VALUES(?,?,?,?)", path_);
       for (const auto& [k, v] : sp.scalars) {
         s.bind(1, r.hash);
         s.bind(2, k);
         s.bind(3, v);
+        s.bind(4, scalar_checksum(r.hash, k, v));
         s.step(path_);
       }
     }
     {
-      Statement s(db_, "INSERT INTO curves(hash, name, csv) VALUES(?,?,?)", path_);
+      Statement s(db_, "INSERT INTO curves(hash, name, csv, checksum) VALUES(?,?,?,?)", path_);
       for (const auto& [name, csv] : r.curves) {
         s.bind(1, r.hash);
         s.bind(2, name);
         s.bind(3, csv);
+        s.bind(4, curve_checksum(r.hash, name, csv));
         s.step(path_);
       }
     }
     {
       Statement s(db_,
-                  "INSERT OR REPLACE INTO timing(hash, wall_s, started_utc, finished_utc, worker, timing_json) "
-                  "VALUES(?,?,?,?,?,?)",
+                  "INSERT OR REPLACE INTO timing(hash, wall_s, started_utc, finished_utc, worker, timing_json, checksum) "
+                  "VALUES(?,?,?,?,?,?,?)",
                   path_);
       s.bind(1, r.hash);
       s.bind(2, r.wall_s);
@@ -243,6 +485,7 @@ void ResultsDatabase::store(const CaseRecord& r) {
       s.bind(4, r.finished_utc);
       s.bind(5, r.worker);
       s.bind(6, r.timing_json);
+      s.bind(7, timing_checksum(r));
       s.step(path_);
     }
     exec("COMMIT");
@@ -252,81 +495,223 @@ void ResultsDatabase::store(const CaseRecord& r) {
   }
 }
 
-std::map<std::string, CaseStatus> ResultsDatabase::finished() const {
-  std::map<std::string, CaseStatus> out;
-  Statement s(db_, "SELECT hash, status FROM cases", path_);
-  while (s.step(path_)) out[s.text(0)] = case_status_from_string(s.text(1));
+ClaimResult ResultsDatabase::claim(const std::string& hash, const std::set<CaseStatus>& retry, double lease_s,
+                                   CaseClaim* holder) {
+  const ClaimOwner me = this_process();
+  const double now = unix_now();
+  exec("BEGIN IMMEDIATE");
+  try {
+    ClaimResult result = ClaimResult::Claimed;
+    {
+      Statement s(db_, "SELECT status FROM cases WHERE hash = ?", path_);
+      s.bind(1, hash);
+      if (s.step(path_)) {
+        if (!retry.count(case_status_from_string(s.text(0)))) result = ClaimResult::Stored;
+        while (s.step(path_)) {}
+      }
+    }
+    if (result == ClaimResult::Claimed) {
+      Statement s(db_, "SELECT host, pid, pid_start, claimed_utc, lease_until FROM claims WHERE hash = ?", path_);
+      s.bind(1, hash);
+      if (s.step(path_)) {
+        CaseClaim c{hash, ClaimOwner{s.text(0), s.integer(1), s.text(2)}, s.text(3), s.number(4)};
+        while (s.step(path_)) {}
+        if (!(c.owner == me) && claim_is_live(c, now)) {
+          result = ClaimResult::Busy;
+          if (holder) *holder = c;
+        }
+      }
+    }
+    if (result == ClaimResult::Claimed) {
+      Statement s(db_,
+                  "INSERT OR REPLACE INTO claims(hash, host, pid, pid_start, claimed_utc, lease_until) VALUES(?,?,?,?,?,?)",
+                  path_);
+      s.bind(1, hash);
+      s.bind(2, me.host);
+      s.bind(3, me.pid);
+      s.bind(4, me.pid_start);
+      s.bind(5, utc_text(std::time(nullptr)));
+      s.bind(6, now + lease_s);
+      s.step(path_);
+    }
+    exec("COMMIT");
+    return result;
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+void ResultsDatabase::renew_claims(double lease_s) {
+  const ClaimOwner me = this_process();
+  Statement s(db_, "UPDATE claims SET lease_until = ? WHERE host = ? AND pid = ? AND pid_start = ?", path_);
+  s.bind(1, unix_now() + lease_s);
+  s.bind(2, me.host);
+  s.bind(3, me.pid);
+  s.bind(4, me.pid_start);
+  s.step(path_);
+}
+
+void ResultsDatabase::release_claims() {
+  const ClaimOwner me = this_process();
+  Statement s(db_, "DELETE FROM claims WHERE host = ? AND pid = ? AND pid_start = ?", path_);
+  s.bind(1, me.host);
+  s.bind(2, me.pid);
+  s.bind(3, me.pid_start);
+  s.step(path_);
+}
+
+std::vector<CaseClaim> ResultsDatabase::claims() const {
+  std::vector<CaseClaim> out;
+  Statement s(db_, "SELECT hash, host, pid, pid_start, claimed_utc, lease_until FROM claims ORDER BY hash", path_);
+  while (s.step(path_)) out.push_back(CaseClaim{s.text(0), ClaimOwner{s.text(1), s.integer(2), s.text(3)}, s.text(4), s.number(5)});
   return out;
 }
 
-std::vector<CaseRecord> ResultsDatabase::cases(bool with_curves) const {
+std::vector<CaseRecord> ResultsDatabase::read_cases() const {
   std::vector<CaseRecord> out;
-  Statement s(db_,
-              "SELECT c.hash, c.position, c.label, c.scenario, c.inputs_json, c.args_json, c.status, c.exit_code, "
-              "c.message, c.summary_json, c.erythro_version, t.wall_s, t.started_utc, t.finished_utc, t.worker, "
-              "t.timing_json FROM cases c LEFT JOIN timing t ON t.hash = c.hash ORDER BY c.position, c.hash",
-              path_);
+  const char* ck = checksums_ ? "c.checksum" : "NULL";
+  const char* tk = checksums_ ? "t.checksum" : "NULL";
+  const std::string sql = fmt::format(
+      "SELECT c.hash, c.position, c.label, c.scenario, c.inputs_json, c.args_json, c.status, c.exit_code, "
+      "c.message, c.summary_json, c.erythro_version, t.wall_s, t.started_utc, t.finished_utc, t.worker, "
+      "t.timing_json, {}, t.hash, {} FROM cases c LEFT JOIN timing t ON t.hash = c.hash ORDER BY c.position, c.hash",
+      ck, tk);
+  Statement s(db_, sql.c_str(), path_);
   while (s.step(path_)) {
     CaseRecord r;
     r.hash = s.text(0);
+    const std::string status = s.text(6);
+    // the checksum first: a damaged status is reported as damage, not as an unknown status
+    {
+      CaseRecord probe;
+      probe.hash = r.hash;
+      probe.position = s.integer(1);
+      probe.label = s.text(2);
+      probe.scenario = s.text(3);
+      probe.inputs_json = s.text(4);
+      probe.args_json = s.text(5);
+      probe.exit_code = static_cast<int>(s.integer(7));
+      probe.message = s.text(8);
+      probe.summary_json = s.text(9);
+      probe.erythro_version = s.text(10);
+      const std::string stored = s.text(16);
+      Fnv f;
+      for (const std::string& v : {probe.hash, std::to_string(probe.position), probe.label, probe.scenario, probe.inputs_json,
+                                   probe.args_json, status, std::to_string(probe.exit_code), probe.message, probe.summary_json,
+                                   probe.erythro_version})
+        f.feed(v);
+      verify("cases", r.hash, probe.label, stored, hex(f.h));
+    }
     read_case_columns(s, 1, r);
     r.wall_s = s.number(11);
     r.started_utc = s.text(12);
     r.finished_utc = s.text(13);
     r.worker = s.text(14);
     r.timing_json = s.text(15);
+    if (!s.text(17).empty()) verify("timing", r.hash, r.label, s.text(18), timing_checksum(r));
     out.push_back(std::move(r));
   }
+  return out;
+}
+
+std::map<std::string, CaseStatus> ResultsDatabase::finished() const {
+  std::map<std::string, CaseStatus> out;
+  for (const CaseRecord& r : read_cases()) out[r.hash] = r.status;
+  return out;
+}
+
+std::vector<CaseRecord> ResultsDatabase::cases(bool with_curves) const {
+  std::vector<CaseRecord> out = read_cases();
   if (with_curves) {
-    Statement c(db_, "SELECT name, csv FROM curves WHERE hash = ? ORDER BY name", path_);
+    const std::string sql =
+        fmt::format("SELECT name, csv, {} FROM curves WHERE hash = ? ORDER BY name", checksums_ ? "checksum" : "NULL");
+    Statement c(db_, sql.c_str(), path_);
     for (CaseRecord& r : out) {
       c.bind(1, r.hash);
-      while (c.step(path_)) r.curves[c.text(0)] = c.text(1);
+      while (c.step(path_)) {
+        const std::string name = c.text(0), csv = c.text(1);
+        verify("curves", r.hash, r.label + ", " + name, c.text(2), curve_checksum(r.hash, name, csv));
+        r.curves[name] = csv;
+      }
     }
   }
   return out;
 }
 
 std::optional<CaseRecord> ResultsDatabase::find(const std::string& hash) const {
-  const std::string sql = std::string("SELECT ") + kCaseColumns + " FROM cases WHERE hash = ?";
+  const std::string sql = fmt::format("SELECT {}, {} FROM cases WHERE hash = ?", kCaseColumns, checksums_ ? "checksum" : "NULL");
   Statement s(db_, sql.c_str(), path_);
   s.bind(1, hash);
   if (!s.step(path_)) return std::nullopt;
   CaseRecord r;
   r.hash = hash;
+  {
+    Fnv f;
+    f.feed(hash);
+    for (int i = 0; i < 10; ++i) f.feed(s.text(i));
+    verify("cases", hash, s.text(1), s.text(10), hex(f.h));
+  }
   read_case_columns(s, 0, r);
-  Statement c(db_, "SELECT name, csv FROM curves WHERE hash = ? ORDER BY name", path_);
+  while (s.step(path_)) {}
+  const std::string csql =
+      fmt::format("SELECT name, csv, {} FROM curves WHERE hash = ? ORDER BY name", checksums_ ? "checksum" : "NULL");
+  Statement c(db_, csql.c_str(), path_);
   c.bind(1, hash);
-  while (c.step(path_)) r.curves[c.text(0)] = c.text(1);
+  while (c.step(path_)) {
+    const std::string name = c.text(0), csv = c.text(1);
+    verify("curves", hash, r.label + ", " + name, c.text(2), curve_checksum(hash, name, csv));
+    r.curves[name] = csv;
+  }
   return r;
 }
 
 std::map<std::string, std::map<std::string, double>> ResultsDatabase::scalars() const {
   std::map<std::string, std::map<std::string, double>> out;
-  Statement s(db_, "SELECT hash, key, value FROM scalars", path_);
-  while (s.step(path_)) out[s.text(0)][s.text(1)] = s.number(2);
+  const std::string sql = fmt::format("SELECT hash, key, value, {} FROM scalars", checksums_ ? "checksum" : "NULL");
+  Statement s(db_, sql.c_str(), path_);
+  while (s.step(path_)) {
+    const std::string hash = s.text(0), key = s.text(1);
+    const double v = s.number(2);
+    verify("scalars", hash, key, s.text(3), scalar_checksum(hash, key, v));
+    out[hash][key] = v;
+  }
   return out;
 }
 
 std::string ResultsDatabase::content_digest() const {
   Fnv f;
+  const char* ck = checksums_ ? "checksum" : "NULL";
   {
-    Statement s(db_,
-                "SELECT hash, position, label, scenario, inputs_json, args_json, status, exit_code, message, "
-                "summary_json, erythro_version FROM cases ORDER BY hash",
-                path_);
-    while (s.step(path_))
-      for (int i = 0; i < 11; ++i) f.feed(s.text(i));
+    const std::string sql = fmt::format(
+        "SELECT hash, position, label, scenario, inputs_json, args_json, status, exit_code, message, "
+        "summary_json, erythro_version, {} FROM cases ORDER BY hash",
+        ck);
+    Statement s(db_, sql.c_str(), path_);
+    while (s.step(path_)) {
+      Fnv row;
+      for (int i = 0; i < 11; ++i) {
+        f.feed(s.text(i));
+        row.feed(s.text(i));
+      }
+      verify("cases", s.text(0), s.text(2), s.text(11), hex(row.h));
+    }
   }
   {
-    Statement s(db_, "SELECT hash, key, quote(value) FROM scalars ORDER BY hash, key", path_);
-    while (s.step(path_))
+    const std::string sql = fmt::format("SELECT hash, key, quote(value), value, {} FROM scalars ORDER BY hash, key", ck);
+    Statement s(db_, sql.c_str(), path_);
+    while (s.step(path_)) {
       for (int i = 0; i < 3; ++i) f.feed(s.text(i));
+      verify("scalars", s.text(0), s.text(1), s.text(4), scalar_checksum(s.text(0), s.text(1), s.number(3)));
+    }
   }
   {
-    Statement s(db_, "SELECT hash, name, csv FROM curves ORDER BY hash, name", path_);
-    while (s.step(path_))
+    const std::string sql = fmt::format("SELECT hash, name, csv, {} FROM curves ORDER BY hash, name", ck);
+    Statement s(db_, sql.c_str(), path_);
+    while (s.step(path_)) {
       for (int i = 0; i < 3; ++i) f.feed(s.text(i));
+      verify("curves", s.text(0), s.text(1), s.text(3), curve_checksum(s.text(0), s.text(1), s.text(2)));
+    }
   }
   return fmt::format("{:016x}", f.h);
 }
