@@ -38,6 +38,7 @@ int run_sweep_command(const SweepArgs& a) {
   if (s.rank != 0) return kExitOk;
   nlohmann::json j = {{"study", spec.name},        {"scenario", spec.scenario}, {"database", s.database.string()},
                       {"cases", s.total},          {"stored_before", s.skipped}, {"ran", s.ran},
+                      {"stored_by_others", s.by_others},
                       {"complete", s.complete},    {"all_ok", s.all_ok()},     {"wall_s", s.wall_s},
                       {"ranks", s.ranks},          {"mpi", mpi}};
   nlohmann::json by = nlohmann::json::object();
@@ -46,8 +47,9 @@ int run_sweep_command(const SweepArgs& a) {
   const std::filesystem::path report = write_study_report(ResultsDatabase(s.database), spec.directory / (spec.name + ".report"));
   j["report"] = report.string();
   std::puts(j.dump(2).c_str());
-  std::fprintf(stderr, "erythro sweep %s: %ld cases, %ld stored before, %ld run in %.1f s%s; %s\n", spec.name.c_str(), s.total,
+  std::fprintf(stderr, "erythro sweep %s: %ld cases, %ld stored before, %ld run in %.1f s%s%s; %s\n", spec.name.c_str(), s.total,
                s.skipped, s.ran, s.wall_s, mpi ? fmt::format(" on {} ranks", s.ranks).c_str() : "",
+               s.by_others > 0 ? fmt::format(", {} run by another sweep of the study", s.by_others).c_str() : "",
                s.all_ok() ? "all ok" : (s.complete ? "some cases did not end ok (see `erythro results`)" : "incomplete"));
   return s.all_ok() ? kExitOk : kExitNotConverged;
 }

@@ -49,6 +49,7 @@ SweepOptions sweep_options_from(const SweepFlags& f) {
   o.jobs = f.jobs;
   o.max_cases = f.max_cases;
   for (const std::string& s : f.retry) o.retry.insert(case_status_from_string(s));
+  if (!f.quiet) o.log = [](const std::string& m) { std::fprintf(stderr, "erythro sweep: %s\n", m.c_str()); };
   o.validate();
   return o;
 }

@@ -11,7 +11,10 @@
 // runs one batch per step), and are answered with kStop when the runner is destroyed.
 #include "erythro/study/case_runner.hpp"
 
+#include <chrono>
 #include <deque>
+#include <set>
+#include <thread>
 #include <list>
 #include <string>
 
@@ -68,26 +71,135 @@ OwnedBatchCase batch_case_from_json(const std::string& text) {
 
 namespace {
 
-class LocalRunner final : public CaseRunner {
+// The cases of a batch that this process runs, each claimed in the database just before it is
+// handed out; a case another live process has claimed is deferred and rechecked every second
+// (stored by its claimant: done; its claimant gone: claimed and run here).
+class ClaimQueue {
  public:
-  explicit LocalRunner(const SweepOptions& o)
-      : pool_(o.executable, sweep_detail::resolve_jobs(o.jobs), "local") {}
-  void run(const std::vector<BatchCase>& batch, ResultsDatabase& db,
-           const std::function<void(const CaseRecord&, long)>& on_done) override {
-    std::size_t next = 0;
-    while (next < batch.size() || pool_.running() > 0) {
-      while (pool_.has_free_slot() && next < batch.size()) {
-        const BatchCase& b = batch[next++];
-        pool_.start(*b.spec, b.c, b.position, case_directory(*b.spec, b.c));
+  static constexpr double kLeaseS = 120;   // a claim holds this long on another host without renewal
+  static constexpr double kRenewS = 20;    // this process renews its claims this often
+
+  ClaimQueue(const std::vector<BatchCase>& batch, ResultsDatabase& db, const SweepOptions& o)
+      : db_(db), retry_(o.retry), log_(o.log) {
+    for (const BatchCase& b : batch) queue_.push_back(&b);
+  }
+
+  // The next case to run now (claimed), or nullptr when none is (the rest are stored or deferred).
+  const BatchCase* next() {
+    while (!queue_.empty()) {
+      const BatchCase* b = queue_.front();
+      queue_.pop_front();
+      CaseClaim holder;
+      switch (db_.claim(b->c.hash, retry_, kLeaseS, &holder)) {
+        case ClaimResult::Claimed: return b;
+        case ClaimResult::Stored: ++by_others_; break;
+        case ClaimResult::Busy: deferred_.push_back(Deferred{b, holder}); break;
       }
-      for (const CaseRecord& r : pool_.collect(200)) {
-        db.store(r);
-        on_done(r, pool_.running());
+    }
+    return nullptr;
+  }
+  bool has_queued() const { return !queue_.empty(); }
+  bool waiting() const { return !deferred_.empty(); }
+  long by_others() const { return by_others_; }
+
+  // At most once a second: renews this process's claims (every kRenewS) and rechecks the
+  // deferred cases.
+  void poll() {
+    const auto now = std::chrono::steady_clock::now();
+    if (now < next_poll_) return;
+    next_poll_ = now + std::chrono::seconds(1);
+    if (now >= next_renew_) {
+      db_.renew_claims(kLeaseS);
+      next_renew_ = now + std::chrono::seconds(static_cast<int>(kRenewS));
+    }
+    if (deferred_.empty()) return;
+    std::vector<Deferred> still;
+    for (Deferred& d : deferred_) {
+      CaseClaim holder;
+      switch (db_.claim(d.b->c.hash, retry_, kLeaseS, &holder)) {
+        case ClaimResult::Claimed:
+          say(fmt::format("case {} ({}): its claimant {} pid {} is gone; running it here", d.b->c.hash, d.b->c.label,
+                          d.holder.owner.host, d.holder.owner.pid));
+          queue_.push_front(d.b);
+          break;
+        case ClaimResult::Stored: ++by_others_; break;
+        case ClaimResult::Busy:
+          d.holder = holder;
+          still.push_back(d);
+          break;
       }
+    }
+    deferred_ = std::move(still);
+    if (!deferred_.empty() && (deferred_.size() != last_said_ || now >= next_say_)) {
+      std::string list;
+      for (std::size_t i = 0; i < deferred_.size() && i < 5; ++i)
+        list += fmt::format("{}{} ({} pid {})", i ? ", " : "", deferred_[i].b->c.hash, deferred_[i].holder.owner.host,
+                            deferred_[i].holder.owner.pid);
+      say(fmt::format("waiting for {} case{} claimed by another sweep of this study: {}{}", deferred_.size(),
+                      deferred_.size() == 1 ? "" : "s", list, deferred_.size() > 5 ? ", ..." : ""));
+      last_said_ = deferred_.size();
+      next_say_ = now + std::chrono::seconds(30);
+    }
+  }
+
+  // After an error: this process's claims go (its cases have been killed).
+  void release() noexcept {
+    try {
+      db_.release_claims();
+    } catch (...) {
     }
   }
 
  private:
+  struct Deferred {
+    const BatchCase* b;
+    CaseClaim holder;
+  };
+  void say(const std::string& m) const {
+    if (log_) log_(m);
+  }
+  ResultsDatabase& db_;
+  std::set<CaseStatus> retry_;
+  std::function<void(const std::string&)> log_;
+  std::deque<const BatchCase*> queue_;
+  std::vector<Deferred> deferred_;
+  long by_others_ = 0;
+  std::size_t last_said_ = 0;
+  std::chrono::steady_clock::time_point next_poll_{}, next_renew_{}, next_say_{};
+};
+
+class LocalRunner final : public CaseRunner {
+ public:
+  explicit LocalRunner(const SweepOptions& o)
+      : options_(o), pool_(o.executable, sweep_detail::resolve_jobs(o.jobs), "local") {}
+  long run(const std::vector<BatchCase>& batch, ResultsDatabase& db,
+           const std::function<void(const CaseRecord&, long)>& on_done) override {
+    ClaimQueue q(batch, db, options_);
+    try {
+      while (q.has_queued() || pool_.running() > 0 || q.waiting()) {
+        while (pool_.has_free_slot()) {
+          const BatchCase* b = q.next();
+          if (!b) break;
+          pool_.start(*b->spec, b->c, b->position, case_directory(*b->spec, b->c));
+        }
+        for (const CaseRecord& r : pool_.collect(200)) {
+          db.store(r);
+          on_done(r, pool_.running());
+        }
+        q.poll();
+        if (pool_.running() == 0 && !q.has_queued() && q.waiting())
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));  // only other processes' cases are left
+      }
+    } catch (...) {
+      pool_.kill_all();
+      q.release();
+      throw;
+    }
+    return q.by_others();
+  }
+
+ private:
+  SweepOptions options_;
   CasePool pool_;
 };
 
@@ -112,7 +224,8 @@ void receive_empty(int source, int tag) { MPI_Recv(nullptr, 0, MPI_CHAR, source,
 
 class MpiRunner final : public CaseRunner {
  public:
-  MpiRunner(const SweepOptions& o, int size) : pool_(o.executable, sweep_detail::resolve_jobs(o.jobs), "rank 0"), size_(size) {}
+  MpiRunner(const SweepOptions& o, int size)
+      : options_(o), pool_(o.executable, sweep_detail::resolve_jobs(o.jobs), "rank 0"), size_(size) {}
   ~MpiRunner() override {
     for (int src : waiting_) send_empty(src, kStop);
     waiting_.clear();
@@ -134,55 +247,66 @@ class MpiRunner final : public CaseRunner {
   }
   int ranks() const override { return size_; }
 
-  void run(const std::vector<BatchCase>& batch, ResultsDatabase& db,
+  long run(const std::vector<BatchCase>& batch, ResultsDatabase& db,
            const std::function<void(const CaseRecord&, long)>& on_done) override {
-    std::deque<const BatchCase*> queue;
-    for (const BatchCase& b : batch) queue.push_back(&b);
+    ClaimQueue q(batch, db, options_);
     long remote = 0;
-    auto give = [&](int dest) {
-      const BatchCase* b = queue.front();
-      queue.pop_front();
-      send_text(batch_case_to_json(*b), dest, kCase);
-      ++remote;
-    };
-    while (!queue.empty() || pool_.running() > 0 || remote > 0) {
-      while (pool_.has_free_slot() && !queue.empty()) {
-        const BatchCase* b = queue.front();
-        queue.pop_front();
-        pool_.start(*b->spec, b->c, b->position, case_directory(*b->spec, b->c));
-      }
-      while (!waiting_.empty() && !queue.empty()) {
-        give(waiting_.front());
-        waiting_.pop_front();
-      }
-      bool any = false;
-      for (;;) {
-        int flag = 0;
-        MPI_Status st;
-        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
-        if (!flag) break;
-        any = true;
-        if (st.MPI_TAG == kRequest) {
-          receive_empty(st.MPI_SOURCE, kRequest);
-          if (!queue.empty()) give(st.MPI_SOURCE);
-          else waiting_.push_back(st.MPI_SOURCE);
-        } else if (st.MPI_TAG == kResult) {
-          const CaseRecord r = record_from_json(receive_text(st.MPI_SOURCE, kResult));
-          --remote;
+    try {
+      while (q.has_queued() || pool_.running() > 0 || remote > 0 || q.waiting()) {
+        while (pool_.has_free_slot()) {
+          const BatchCase* b = q.next();
+          if (!b) break;
+          pool_.start(*b->spec, b->c, b->position, case_directory(*b->spec, b->c));
+        }
+        while (!waiting_.empty()) {
+          const BatchCase* b = q.next();
+          if (!b) break;
+          send_text(batch_case_to_json(*b), waiting_.front(), kCase);
+          ++remote;
+          waiting_.pop_front();
+        }
+        bool any = false;
+        for (;;) {
+          int flag = 0;
+          MPI_Status st;
+          MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+          if (!flag) break;
+          any = true;
+          if (st.MPI_TAG == kRequest) {
+            receive_empty(st.MPI_SOURCE, kRequest);
+            if (const BatchCase* b = q.next()) {
+              send_text(batch_case_to_json(*b), st.MPI_SOURCE, kCase);
+              ++remote;
+            } else {
+              waiting_.push_back(st.MPI_SOURCE);
+            }
+          } else if (st.MPI_TAG == kResult) {
+            const CaseRecord r = record_from_json(receive_text(st.MPI_SOURCE, kResult));
+            --remote;
+            db.store(r);
+            on_done(r, pool_.running() + remote);
+          } else {
+            throw Error(fmt::format("sweep (MPI): unexpected message tag {} from rank {}", st.MPI_TAG, st.MPI_SOURCE));
+          }
+        }
+        for (const CaseRecord& r : pool_.collect(any ? 0 : 20)) {
           db.store(r);
           on_done(r, pool_.running() + remote);
-        } else {
-          throw Error(fmt::format("sweep (MPI): unexpected message tag {} from rank {}", st.MPI_TAG, st.MPI_SOURCE));
         }
+        q.poll();
+        if (pool_.running() == 0 && remote == 0 && !q.has_queued() && q.waiting())
+          std::this_thread::sleep_for(std::chrono::milliseconds(200));
       }
-      for (const CaseRecord& r : pool_.collect(any ? 0 : 20)) {
-        db.store(r);
-        on_done(r, pool_.running() + remote);
-      }
+    } catch (...) {
+      pool_.kill_all();
+      q.release();
+      throw;
     }
+    return q.by_others();
   }
 
  private:
+  SweepOptions options_;
   CasePool pool_;
   int size_;
   std::deque<int> waiting_;  // ranks whose request awaits a case

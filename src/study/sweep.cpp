@@ -97,7 +97,7 @@ SweepSummary run_sweep(const StudySpec& spec, const SweepOptions& options) {
     if (options.max_cases > 0 && static_cast<long>(batch.size()) >= options.max_cases) break;
     batch.push_back(BatchCase{&spec, cases[static_cast<std::size_t>(i)], i});
   }
-  runner->run(batch, db, [&](const CaseRecord& r, long running) {
+  summary.by_others = runner->run(batch, db, [&](const CaseRecord& r, long running) {
     ++summary.ran;
     ++p.finished;
     if (r.status != CaseStatus::Ok) ++p.failed;

@@ -29,7 +29,11 @@ class CaseRunner {
   static std::unique_ptr<CaseRunner> create(const SweepOptions& options);
   virtual ~CaseRunner() = default;
   // Runs every case of the batch, calling on_done (after storing it in db) as each finishes.
-  virtual void run(const std::vector<BatchCase>& batch, ResultsDatabase& db,
+  // Each case is claimed in db before it starts (ResultsDatabase::claim): a case another live
+  // process has claimed is not run but waited for, so that on return every case of the batch is
+  // stored (by this process or another); a claim whose process has died (or whose lease has
+  // expired, on another host) is taken over. Returns the cases another process stored.
+  virtual long run(const std::vector<BatchCase>& batch, ResultsDatabase& db,
                    const std::function<void(const CaseRecord&, long running)>& on_done) = 0;
   virtual int ranks() const { return 1; }
 };

@@ -30,11 +30,15 @@ struct SweepOptions {
   std::set<CaseStatus> retry;         // stored statuses to run again (e.g. error, timeout)
   long max_cases = -1;                // stop after starting this many cases (-1 = all): a partial sweep
   std::function<void(const SweepProgress&)> progress;  // after every finished case
+  // Messages about other processes' work (cases claimed by another sweep of the same study that
+  // this one waits for or takes over); none when unset.
+  std::function<void(const std::string&)> log;
   void validate() const;              // throws InputError naming the field
 };
 
 struct SweepSummary {
   long total = 0, skipped = 0, ran = 0;
+  long by_others = 0;     // cases another process (a concurrent sweep of the study) stored meanwhile
   std::map<CaseStatus, long> by_status;  // of the cases this sweep ran
   double wall_s = 0;
   int ranks = 1;
