@@ -36,9 +36,18 @@ std::filesystem::path database_of(const std::string& study) {
 }
 
 int run_results_command(const ResultsArgs& a) {
-  const ResultsDatabase db(database_of(a.study));
+  // Reading never writes: the database is opened read-only (and must be an erythro study database).
+  const ResultsDatabase db(database_of(a.study), ResultsDatabase::Mode::ReadOnly);
+  const auto unverified = [&db] {
+    if (db.unverified_rows() > 0)
+      std::fprintf(stderr,
+                   "erythro results: %ld rows of %s were stored without checksums (by an erythro before schema 2) and are "
+                   "unverified; `erythro sweep --retry ok not_converged diverged refused error timeout` stores them anew\n",
+                   db.unverified_rows(), db.path().string().c_str());
+  };
   if (a.digest) {
     std::printf("%s\n", db.content_digest().c_str());
+    unverified();
     return kExitOk;
   }
   if (!a.csv.empty()) {
@@ -54,7 +63,10 @@ int run_results_command(const ResultsArgs& a) {
     const auto path = write_study_report(db, a.report, a.columns);
     std::fprintf(stderr, "erythro results: report %s\n", path.string().c_str());
   }
-  if (!a.csv.empty() || !a.curves.empty() || !a.report.empty()) return kExitOk;
+  if (!a.csv.empty() || !a.curves.empty() || !a.report.empty()) {
+    unverified();
+    return kExitOk;
+  }
   // The listing.
   const auto cases = db.cases();
   const auto scalars = db.scalars();
@@ -82,6 +94,7 @@ int run_results_command(const ResultsArgs& a) {
     }
     std::printf("\t%s%s\n", c.label.c_str(), c.message.empty() ? "" : ("  [" + c.message + "]").c_str());
   }
+  unverified();
   return kExitOk;
 }
 
