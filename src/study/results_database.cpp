@@ -8,6 +8,7 @@
 #include <ctime>
 #include <fstream>
 #include <sstream>
+#include <thread>
 #include <utility>
 
 #include <fmt/format.h>
@@ -135,28 +136,24 @@ struct Fnv {
 std::string hex(std::uint64_t h) { return fmt::format("{:016x}", h); }
 std::string real_text(double v) { return fmt::format("{:.17g}", v); }
 
-// The checksums of a row of each table, over its own columns.
-std::string case_checksum(const CaseRecord& r) {
+// The checksum of a row: FNV-1a 64 over its columns (as text, numbers as stored), in hex.
+std::string checksum_of(std::initializer_list<std::string_view> columns) {
   Fnv f;
-  for (const std::string& v : {r.hash, std::to_string(r.position), r.label, r.scenario, r.inputs_json, r.args_json,
-                               to_string(r.status), std::to_string(r.exit_code), r.message, r.summary_json, r.erythro_version})
-    f.feed(v);
+  for (std::string_view v : columns) f.feed(v);
   return hex(f.h);
+}
+std::string case_checksum(const CaseRecord& r, const std::string& status) {
+  return checksum_of({r.hash, std::to_string(r.position), r.label, r.scenario, r.inputs_json, r.args_json, status,
+                      std::to_string(r.exit_code), r.message, r.summary_json, r.erythro_version});
 }
 std::string scalar_checksum(const std::string& hash, const std::string& key, double value) {
-  Fnv f;
-  for (const std::string& v : {hash, key, real_text(value)}) f.feed(v);
-  return hex(f.h);
+  return checksum_of({hash, key, real_text(value)});
 }
 std::string curve_checksum(const std::string& hash, const std::string& name, const std::string& csv) {
-  Fnv f;
-  for (const std::string& v : {hash, name, csv}) f.feed(v);
-  return hex(f.h);
+  return checksum_of({hash, name, csv});
 }
 std::string timing_checksum(const CaseRecord& r) {
-  Fnv f;
-  for (const std::string& v : {r.hash, real_text(r.wall_s), r.started_utc, r.finished_utc, r.worker, r.timing_json}) f.feed(v);
-  return hex(f.h);
+  return checksum_of({r.hash, real_text(r.wall_s), r.started_utc, r.finished_utc, r.worker, r.timing_json});
 }
 
 // "file:" URI of a path (percent-encoding what is not a plain path character).
@@ -364,7 +361,29 @@ void ResultsDatabase::check_tables(bool allow_empty) const {
 }
 
 void ResultsDatabase::create_or_migrate() {
-  exec("PRAGMA journal_mode = WAL");
+  // Switching to WAL needs the file to itself and SQLite does not wait for that (no busy
+  // handler): with another process reading it (a concurrent sweep opening the same new
+  // database) it is retried until the busy timeout.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (;;) {
+    std::string mode;
+    char* err = nullptr;
+    const int rc = sqlite3_exec(
+        db_, "PRAGMA journal_mode = WAL",
+        [](void* out, int n, char** values, char**) {
+          if (n > 0 && values[0]) *static_cast<std::string*>(out) = values[0];
+          return 0;
+        },
+        &mode, &err);
+    const std::string msg = err ? err : "";
+    sqlite3_free(err);
+    if (rc == SQLITE_OK && mode == "wal") break;
+    const bool busy = (rc & 0xff) == SQLITE_BUSY || (rc & 0xff) == SQLITE_LOCKED || (rc == SQLITE_OK && mode != "wal");
+    if (!busy || std::chrono::steady_clock::now() > deadline)
+      throw Error(fmt::format("results database {}: cannot switch to WAL mode: {}", path_.string(),
+                              msg.empty() ? "journal_mode " + mode : msg));
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
   exec("PRAGMA synchronous = FULL");
   exec("BEGIN IMMEDIATE");
   try {
@@ -449,7 +468,7 @@ void ResultsDatabase::store(const CaseRecord& r) {
       s.bind(9, r.message);
       s.bind(10, r.summary_json);
       s.bind(11, r.erythro_version);
-      s.bind(12, case_checksum(r));
+      s.bind(12, case_checksum(r, to_string(r.status)));
       s.step(path_);
     }
     if (!r.summary_json.empty()) {
@@ -581,29 +600,18 @@ std::vector<CaseRecord> ResultsDatabase::read_cases() const {
   while (s.step(path_)) {
     CaseRecord r;
     r.hash = s.text(0);
-    const std::string status = s.text(6);
     // the checksum first: a damaged status is reported as damage, not as an unknown status
-    {
-      CaseRecord probe;
-      probe.hash = r.hash;
-      probe.position = s.integer(1);
-      probe.label = s.text(2);
-      probe.scenario = s.text(3);
-      probe.inputs_json = s.text(4);
-      probe.args_json = s.text(5);
-      probe.exit_code = static_cast<int>(s.integer(7));
-      probe.message = s.text(8);
-      probe.summary_json = s.text(9);
-      probe.erythro_version = s.text(10);
-      const std::string stored = s.text(16);
-      Fnv f;
-      for (const std::string& v : {probe.hash, std::to_string(probe.position), probe.label, probe.scenario, probe.inputs_json,
-                                   probe.args_json, status, std::to_string(probe.exit_code), probe.message, probe.summary_json,
-                                   probe.erythro_version})
-        f.feed(v);
-      verify("cases", r.hash, probe.label, stored, hex(f.h));
-    }
-    read_case_columns(s, 1, r);
+    r.position = s.integer(1);
+    r.label = s.text(2);
+    r.scenario = s.text(3);
+    r.inputs_json = s.text(4);
+    r.args_json = s.text(5);
+    r.exit_code = static_cast<int>(s.integer(7));
+    r.message = s.text(8);
+    r.summary_json = s.text(9);
+    r.erythro_version = s.text(10);
+    verify("cases", r.hash, r.label, s.text(16), case_checksum(r, s.text(6)));
+    r.status = case_status_from_string(s.text(6));
     r.wall_s = s.number(11);
     r.started_utc = s.text(12);
     r.finished_utc = s.text(13);
@@ -647,10 +655,18 @@ std::optional<CaseRecord> ResultsDatabase::find(const std::string& hash) const {
   CaseRecord r;
   r.hash = hash;
   {
-    Fnv f;
-    f.feed(hash);
-    for (int i = 0; i < 10; ++i) f.feed(s.text(i));
-    verify("cases", hash, s.text(1), s.text(10), hex(f.h));
+    CaseRecord raw;
+    raw.hash = hash;
+    raw.position = s.integer(0);
+    raw.label = s.text(1);
+    raw.scenario = s.text(2);
+    raw.inputs_json = s.text(3);
+    raw.args_json = s.text(4);
+    raw.exit_code = static_cast<int>(s.integer(6));
+    raw.message = s.text(7);
+    raw.summary_json = s.text(8);
+    raw.erythro_version = s.text(9);
+    verify("cases", hash, raw.label, s.text(10), case_checksum(raw, s.text(5)));
   }
   read_case_columns(s, 0, r);
   while (s.step(path_)) {}
@@ -681,6 +697,11 @@ std::map<std::string, std::map<std::string, double>> ResultsDatabase::scalars() 
 
 std::string ResultsDatabase::content_digest() const {
   Fnv f;
+  std::map<std::string, std::string> labels;  // hash -> label, for the messages
+  const auto what = [&labels](const std::string& hash, const std::string& item) {
+    const auto it = labels.find(hash);
+    return it == labels.end() ? item : it->second + ", " + item;
+  };
   const char* ck = checksums_ ? "checksum" : "NULL";
   {
     const std::string sql = fmt::format(
@@ -689,12 +710,11 @@ std::string ResultsDatabase::content_digest() const {
         ck);
     Statement s(db_, sql.c_str(), path_);
     while (s.step(path_)) {
-      Fnv row;
-      for (int i = 0; i < 11; ++i) {
-        f.feed(s.text(i));
-        row.feed(s.text(i));
-      }
-      verify("cases", s.text(0), s.text(2), s.text(11), hex(row.h));
+      for (int i = 0; i < 11; ++i) f.feed(s.text(i));
+      verify("cases", s.text(0), s.text(2), s.text(11),
+             checksum_of({s.text(0), s.text(1), s.text(2), s.text(3), s.text(4), s.text(5), s.text(6), s.text(7), s.text(8),
+                          s.text(9), s.text(10)}));
+      labels[s.text(0)] = s.text(2);
     }
   }
   {
@@ -702,7 +722,7 @@ std::string ResultsDatabase::content_digest() const {
     Statement s(db_, sql.c_str(), path_);
     while (s.step(path_)) {
       for (int i = 0; i < 3; ++i) f.feed(s.text(i));
-      verify("scalars", s.text(0), s.text(1), s.text(4), scalar_checksum(s.text(0), s.text(1), s.number(3)));
+      verify("scalars", s.text(0), what(s.text(0), s.text(1)), s.text(4), scalar_checksum(s.text(0), s.text(1), s.number(3)));
     }
   }
   {
@@ -710,7 +730,7 @@ std::string ResultsDatabase::content_digest() const {
     Statement s(db_, sql.c_str(), path_);
     while (s.step(path_)) {
       for (int i = 0; i < 3; ++i) f.feed(s.text(i));
-      verify("curves", s.text(0), s.text(1), s.text(3), curve_checksum(s.text(0), s.text(1), s.text(2)));
+      verify("curves", s.text(0), what(s.text(0), s.text(1)), s.text(3), curve_checksum(s.text(0), s.text(1), s.text(2)));
     }
   }
   return fmt::format("{:016x}", f.h);
