@@ -88,7 +88,7 @@ if(ERYTHRO_BUILD_TESTS)
   target_compile_definitions(erythro_tests PRIVATE
     ERYTHRO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
     ERYTHRO_CLI_PATH="$<TARGET_FILE:erythro>")
-  target_link_libraries(erythro_tests PRIVATE erythro_cli erythro_lib GTest::gtest GTest::gtest_main erythro_options)
+  target_link_libraries(erythro_tests PRIVATE erythro_cli erythro_lib GTest::gtest GTest::gtest_main SQLite::SQLite3 erythro_options)
   add_dependencies(erythro_tests erythro)
   include(GoogleTest)
   gtest_discover_tests(erythro_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
