@@ -102,7 +102,8 @@ int run_results_command(const ResultsArgs& a) {
 
 Runner add_results_command(CLI::App& app) {
   auto a = std::make_shared<ResultsArgs>();
-  CLI::App* sub = app.add_subcommand("results", "List or export (CSV) what a study's results database holds");
+  CLI::App* sub = app.add_subcommand(
+      "results", "List or export (CSV) what a study's results database holds (read-only; a damaged database is refused)");
   sub->add_option("study", a->study, "the study file (TOML) or its database (.sqlite)")->required();
   sub->add_option("--csv", a->csv, "write one row per case (inputs, every summary number, status, timing) to FILE, or - for stdout");
   sub->add_option("--columns", a->columns, "summary numbers to show or export, by dotted path (e.g. force_200nm_nN hertz.hertz.E_kPa)")
