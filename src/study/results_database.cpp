@@ -260,7 +260,18 @@ SplitSummary split_summary(const std::string& summary_json) {
 }
 
 ResultsDatabase::ResultsDatabase(const std::filesystem::path& path, Mode mode) : path_(path), mode_(mode) {
-  if (mode == Mode::ReadOnly) {
+  try {
+    open_checked();
+  } catch (...) {
+    sqlite3_close(db_);  // the destructor does not run for a constructor that throws
+    db_ = nullptr;
+    throw;
+  }
+}
+
+void ResultsDatabase::open_checked() {
+  const std::filesystem::path& path = path_;
+  if (mode_ == Mode::ReadOnly) {
     if (!std::filesystem::is_regular_file(path))
       throw InputError("study database", path.string(), "an existing erythro study database (the .sqlite of a swept study)");
     open(file_uri(path) + "?mode=ro", SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);

@@ -145,6 +145,7 @@ class ResultsDatabase {
 
  private:
   void exec(const char* sql) const;
+  void open_checked();
   void open(const std::string& uri, int flags);
   void check_integrity();
   void check_tables(bool allow_empty) const;
