@@ -36,9 +36,18 @@ std::filesystem::path database_of(const std::string& study) {
 }
 
 int run_results_command(const ResultsArgs& a) {
-  const ResultsDatabase db(database_of(a.study));
+  // Reading never writes: the database is opened read-only (and must be an erythro study database).
+  const ResultsDatabase db(database_of(a.study), ResultsDatabase::Mode::ReadOnly);
+  const auto unverified = [&db] {
+    if (db.unverified_rows() > 0)
+      std::fprintf(stderr,
+                   "erythro results: %ld rows of %s were stored without checksums (by an erythro before schema 2) and are "
+                   "unverified; `erythro sweep --retry ok not_converged diverged refused error timeout` stores them anew\n",
+                   db.unverified_rows(), db.path().string().c_str());
+  };
   if (a.digest) {
     std::printf("%s\n", db.content_digest().c_str());
+    unverified();
     return kExitOk;
   }
   if (!a.csv.empty()) {
@@ -54,7 +63,10 @@ int run_results_command(const ResultsArgs& a) {
     const auto path = write_study_report(db, a.report, a.columns);
     std::fprintf(stderr, "erythro results: report %s\n", path.string().c_str());
   }
-  if (!a.csv.empty() || !a.curves.empty() || !a.report.empty()) return kExitOk;
+  if (!a.csv.empty() || !a.curves.empty() || !a.report.empty()) {
+    unverified();
+    return kExitOk;
+  }
   // The listing.
   const auto cases = db.cases();
   const auto scalars = db.scalars();
@@ -82,6 +94,7 @@ int run_results_command(const ResultsArgs& a) {
     }
     std::printf("\t%s%s\n", c.label.c_str(), c.message.empty() ? "" : ("  [" + c.message + "]").c_str());
   }
+  unverified();
   return kExitOk;
 }
 
@@ -89,7 +102,8 @@ int run_results_command(const ResultsArgs& a) {
 
 Runner add_results_command(CLI::App& app) {
   auto a = std::make_shared<ResultsArgs>();
-  CLI::App* sub = app.add_subcommand("results", "List or export (CSV) what a study's results database holds");
+  CLI::App* sub = app.add_subcommand(
+      "results", "List or export (CSV) what a study's results database holds (read-only; a damaged database is refused)");
   sub->add_option("study", a->study, "the study file (TOML) or its database (.sqlite)")->required();
   sub->add_option("--csv", a->csv, "write one row per case (inputs, every summary number, status, timing) to FILE, or - for stdout");
   sub->add_option("--columns", a->columns, "summary numbers to show or export, by dotted path (e.g. force_200nm_nN hertz.hertz.E_kPa)")
