@@ -34,7 +34,6 @@ const double kBendingPerHinge = kSqrt3 / 8.0;
 constexpr double kGaussianPerBending = -4.0 / 3.0;
 
 constexpr double kPerUm = units::N / units::m;      // pN/um per N/m (1e6)
-constexpr double kPerUm3 = units::J / (units::m * units::m * units::m * units::m);  // pN/um^3 per J/m^4
 
 const char* kVerified = "verified in tests/analysis/physical_moduli_test.cpp";
 

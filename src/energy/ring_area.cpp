@@ -4,7 +4,7 @@
 
 namespace erythro {
 
-RingArea::RingArea(double k_a, double a_ref_um2, double l0_mean_um) : k_(k_a), a_ref_(a_ref_um2), l0_mean_(l0_mean_um) {}
+RingArea::RingArea(double k_a, double a_ref_um2, double /*l0_mean_um*/) : k_(k_a), a_ref_(a_ref_um2) {}
 
 double RingArea::signed_area(std::span<const double> x) {
   const int n = static_cast<int>(x.size()) / 2;

@@ -44,9 +44,8 @@ double weight(int m, int links) { return (m == 0 || m == links) ? 1.0 : 2.0; }
 }  // namespace
 
 RingLeafletDifference::RingLeafletDifference(int num_particles, std::vector<Section> sections, double d0_um,
-                                             double k_d_pNum, std::vector<double> dp_ref_um, double l0_mean_um)
-    : n_(num_particles), sections_(std::move(sections)), d0_(d0_um), k_(k_d_pNum), dp_ref_(std::move(dp_ref_um)),
-      l0_mean_(l0_mean_um) {
+                                             double k_d_pNum, std::vector<double> dp_ref_um, double /*l0_mean_um*/)
+    : n_(num_particles), sections_(std::move(sections)), d0_(d0_um), k_(k_d_pNum), dp_ref_(std::move(dp_ref_um)) {
   if (n_ < 3) throw InputError("n", std::to_string(n_), "a 2D ring needs at least 3 particles");
   if (!(d0_ > 0) || !std::isfinite(d0_))
     throw InputError("d0", fmt::format("{:g} um", d0_), "a positive, finite leaflet offset");

@@ -29,8 +29,8 @@ void add_mean_curvature_gradient(std::span<const double> x, const SurfaceTopolog
 }  // namespace
 
 SurfaceAreaDifference::SurfaceAreaDifference(std::shared_ptr<const SurfaceTopology> topo, double k_r_pNum,
-                                             double reduced_target, double reference_area_um2, double l0_mean_um)
-    : topo_(std::move(topo)), k_(k_r_pNum), a0_(reference_area_um2), m0_(0.0), l0_mean_(l0_mean_um) {
+                                             double reduced_target, double reference_area_um2, double /*l0_mean_um*/)
+    : topo_(std::move(topo)), k_(k_r_pNum), a0_(reference_area_um2), m0_(0.0) {
   if (!topo_) throw Error("SurfaceAreaDifference: no surface topology");
   if (!(k_ >= 0) || !std::isfinite(k_))
     throw InputError("k_r", fmt::format("{:g} pN*um", k_), "a finite bending modulus >= 0");

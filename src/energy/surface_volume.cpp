@@ -6,8 +6,8 @@
 namespace erythro {
 using detail::V3;
 
-SurfaceVolume::SurfaceVolume(std::shared_ptr<const SurfaceTopology> topo, double k_v, double v_ref_um3, double l0_mean_um)
-    : topo_(std::move(topo)), k_(k_v), v_ref_(v_ref_um3), l0_mean_(l0_mean_um) {}
+SurfaceVolume::SurfaceVolume(std::shared_ptr<const SurfaceTopology> topo, double k_v, double v_ref_um3, double /*l0_mean_um*/)
+    : topo_(std::move(topo)), k_(k_v), v_ref_(v_ref_um3) {}
 
 double SurfaceVolume::enclosed_volume(std::span<const double> x, const SurfaceTopology& topo) {
   double v = 0.0;

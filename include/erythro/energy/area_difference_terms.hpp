@@ -58,7 +58,6 @@ class RingLeafletDifference final : public EnergyTerm {
   std::vector<Section> sections_;  // first_link normalised to [0, N)
   double d0_, k_;
   std::vector<double> dp_ref_;
-  double l0_mean_;
 };
 
 // `count` sections of `links_per_section` links each on a ring of num_particles = N particles,
@@ -100,7 +99,7 @@ class SurfaceAreaDifference final : public EnergyTerm {
 
  private:
   std::shared_ptr<const SurfaceTopology> topo_;
-  double k_, a0_, m0_, l0_mean_;
+  double k_, a0_, m0_;
 };
 
 }  // namespace erythro

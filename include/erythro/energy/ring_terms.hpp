@@ -54,7 +54,8 @@ class RingBending final : public EnergyTerm {
 };
 
 // E_a = k_a/2 ((A - A_ref)/A_ref)^2 (Eqs. 3.7-3.8), A the signed polygon area.
-// k_a: pN*um. a_ref: um^2. l0_mean: um (force scale only).
+// k_a: pN*um. a_ref: um^2. l0_mean: um (unused, kept for parity with the other terms: a global
+// penalty has no per-particle force scale).
 class RingArea final : public EnergyTerm {
  public:
   RingArea(double k_a, double a_ref_um2, double l0_mean_um);
@@ -68,7 +69,7 @@ class RingArea final : public EnergyTerm {
   static double signed_area(std::span<const double> x);
 
  private:
-  double k_, a_ref_, l0_mean_;
+  double k_, a_ref_;
 };
 
 }  // namespace erythro

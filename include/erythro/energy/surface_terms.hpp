@@ -76,7 +76,8 @@ class SurfaceBending final : public EnergyTerm {
 };
 
 // E_V = k_V/2 ((V - V_ref)/V_ref)^2 (Eqs. 3.13-3.14), V the enclosed volume by the divergence
-// theorem. k_V: pN*um; v_ref: um^3; l0_mean: um (force scale only).
+// theorem. k_V: pN*um; v_ref: um^3; l0_mean: um (unused, kept for parity with the other terms:
+// a global penalty has no per-particle force scale).
 class SurfaceVolume final : public EnergyTerm {
  public:
   SurfaceVolume(std::shared_ptr<const SurfaceTopology> topo, double k_v, double v_ref_um3, double l0_mean_um);
@@ -91,7 +92,7 @@ class SurfaceVolume final : public EnergyTerm {
 
  private:
   std::shared_ptr<const SurfaceTopology> topo_;
-  double k_, v_ref_, l0_mean_;
+  double k_, v_ref_;
 };
 
 }  // namespace erythro
