@@ -11,6 +11,8 @@ endif()
 option(ERYTHRO_SANITIZE "Build with address + undefined-behaviour sanitizers" OFF)
 option(ERYTHRO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ERYTHRO_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+# libFuzzer targets (fuzz/): needs clang (the `fuzz` preset: clang-14, libclang-rt-14-dev).
+option(ERYTHRO_FUZZ "Build the libFuzzer targets, everything instrumented for fuzzing + ASan + UBSan" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
@@ -35,6 +37,16 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
 endif()
 if(ERYTHRO_SANITIZE)
   target_compile_options(erythro_options INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(erythro_options INTERFACE -fsanitize=address,undefined)
+endif()
+if(ERYTHRO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ERYTHRO_FUZZ needs clang (libFuzzer): cmake --preset fuzz")
+  endif()
+  # Coverage instrumentation for libFuzzer in every erythro object; the fuzz targets alone link
+  # the fuzzer's main (fuzz/CMakeLists.txt).
+  target_compile_options(erythro_options INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(erythro_options INTERFACE -fsanitize=address,undefined)
 endif()
 
@@ -111,6 +123,10 @@ if(ERYTHRO_BUILD_TESTS)
              COMMAND bash ${CMAKE_SOURCE_DIR}/tests/study/mpi_sweep_test.sh $<TARGET_FILE:erythro> ${MPIEXEC_EXECUTABLE})
     set_tests_properties(MpiSweep.SameResultsAsLocal PROPERTIES TIMEOUT 600)
   endif()
+endif()
+
+if(ERYTHRO_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(ERYTHRO_BUILD_BENCHMARKS)

@@ -16,6 +16,9 @@ packages=(
   libceres-dev           # Ceres Solver: least-squares calibration of the coefficients
   librsvg2-dev           # librsvg + cairo: the PNG copy of every SVG plot
   chromium               # headless Chromium: the browser test of report.html (tests only)
+  clang-14               # clang 14: the compiler of the `fuzz` preset (scripts/fuzz.sh)
+  libclang-rt-14-dev     # compiler-rt: libFuzzer's runtime (-fsanitize=fuzzer) and clang's ASan/UBSan
+  libfuzzer-14-dev       # libFuzzer as a library (libFuzzer.a, for fuzzing outside clang's driver)
 )
 # Node.js + npm (the browser test's playwright-core, and rebuilding the report script): the
 # machine's own when it has one, else Debian's.
