@@ -387,6 +387,25 @@ StudySpec parse_study_toml(std::string_view text, std::string_view source_name, 
         throw InputError(source + ": vary." + p.key, p.key,
                          "a parameter in [fixed] or [vary], not both (one-at-a-time: the others keep their [fixed] value or default)");
   }
+  // The number of cases expand() makes, before it makes them: a grid multiplies its lists (two
+  // ranges of 100000 values would be 10^10 cases, far beyond memory).
+  constexpr double kMaxCases = 100000;
+  double cases = spec.combine == StudyCombine::Grid ? 1 : 0;
+  std::string sizes;
+  for (const StudyParameter& p : spec.varied) {
+    const auto n = static_cast<double>(p.values.size());
+    if (spec.combine == StudyCombine::Grid) cases *= n;
+    else if (spec.combine == StudyCombine::Zip) cases = n;
+    else cases += n;
+    sizes += fmt::format("{}{} {}", sizes.empty() ? "" : spec.combine == StudyCombine::Grid ? " x " : ", ", p.values.size(), p.key);
+  }
+  if (spec.combine == StudyCombine::OneAtATime && spec.include_base) cases += 1;
+  if (cases > kMaxCases)
+    throw InputError(source + ": vary", fmt::format("{:.0f} cases ({} values, combine = \"{}\")", cases, sizes,
+                                                     spec.combine == StudyCombine::Grid  ? "grid"
+                                                     : spec.combine == StudyCombine::Zip ? "zip"
+                                                                                         : "one-at-a-time"),
+                     "at most 100000 cases in one study: vary fewer values, or split the study into several files");
   return spec;
 }
 

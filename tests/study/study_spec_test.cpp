@@ -147,5 +147,25 @@ TEST(StudySpec, RefusesBadStudyFiles) {
   EXPECT_NE(msg(head + "[vary]\nn = 122\n").find("[fixed]"), std::string::npos);
 }
 
+// Found by fuzz/fuzz_study_file (a timeout): each range may hold 100000 values, and a grid of two
+// multiplied them into 10^10 cases, which `erythro sweep` tried to expand in memory.
+TEST(StudySpec, RefusesAStudyOfMoreThan100000Cases) {
+  const std::string head = "[study]\nscenario = \"rest\"\n";
+  const std::string two_ranges = "[vary]\nn = { from = 1, to = 100000, count = 100000 }\nrefine = { from = 0, to = 999, count = 1000 }\n";
+  const std::string grid = input_error_message([&] { parse(head + two_ranges); });
+  EXPECT_NE(grid.find("s.toml: vary"), std::string::npos) << grid;
+  EXPECT_NE(grid.find("100000000 cases"), std::string::npos) << grid;
+  EXPECT_NE(grid.find("at most 100000 cases"), std::string::npos) << grid;
+  const std::string one_at_a_time = input_error_message([&] {
+    parse(head + "combine = \"one-at-a-time\"\n[vary]\nn = { from = 1, to = 60000, count = 60000 }\n"
+                 "refine = { from = 1, to = 40000, count = 40000 }\n");
+  });
+  EXPECT_NE(one_at_a_time.find("100001 cases"), std::string::npos) << one_at_a_time;  // and the base case
+  // At the limit: accepted.
+  EXPECT_EQ(parse(head + "[vary]\nn = { from = 1, to = 1000, count = 1000 }\nrefine = { from = 0, to = 99, count = 100 }\n")
+                .varied.size(),
+            2u);
+}
+
 }  // namespace
 }  // namespace erythro
