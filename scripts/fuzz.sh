@@ -47,7 +47,7 @@ if [[ ! -f $outputs/done ]]; then
   run indent --preset T4.1-2D --n 60 --depth-max 40nm --depth-step 20nm --quiet --out "$outputs/indent-2d"
   touch "$outputs/done"
 fi
-# Seeds per kind: name:find-expression over the shipped files and the outputs.
+# The seed files of one kind: the shipped files and the outputs (each under 1 MiB).
 seed_files() {  # KIND -> file names, one a line
   local -a roots=(studies calibrations data docs "$outputs")
   case "$1" in
@@ -68,10 +68,11 @@ kind_of() {
 }
 
 # --- Runs.
-# allocator_may_return_null + max_allocation_size_mb: an allocation over 2000 MB throws
-# std::bad_alloc (which the targets report unless the issue lists it as known) instead of
-# aborting inside ASan; libFuzzer's own limits (-rss_limit_mb, -malloc_limit_mb) stay at 2048 MB.
-export ASAN_OPTIONS="allocator_may_return_null=1:max_allocation_size_mb=2000:detect_leaks=1:handle_abort=1"
+# allocator_may_return_null + max_allocation_size_mb: an allocation over 256 MB (for an input of at
+# most 64 KiB: a count taken on trust) throws std::bad_alloc, which the targets report as a bug
+# unless it is a known one (fuzz/fuzz_input.hpp), instead of aborting inside ASan or taking
+# seconds to map; libFuzzer's own limits (-rss_limit_mb, -malloc_limit_mb) stay at 2048 MB.
+export ASAN_OPTIONS="allocator_may_return_null=1:max_allocation_size_mb=256:detect_leaks=1:handle_abort=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp"
 failed=0
@@ -85,7 +86,9 @@ for t in "${targets[@]}"; do
     cp "$f" "$corpus/seed-$(sha1sum < "$f" | cut -c1-16)"
   done < <(seed_files "$kind"; [[ -d fuzz/seeds/$t ]] && find "fuzz/seeds/$t" -type f)
   start_size=$(find "$corpus" -type f | wc -l)
-  artifacts_before=$(find "$artifacts" -type f | wc -l)
+  findings() { find "$artifacts" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l; }
+  findings_before=$(findings)
+  slow_before=$(find "$artifacts" -type f -name 'slow-unit-*' | wc -l)
   extra=()
   # -max_len: 64 KiB; 8 KiB for the TOML files (the shipped ones are under 6 KiB), which keeps the
   # runs clear of a known, separately fixed crash: a key of ~7000 dotted components (14 KiB)
@@ -106,7 +109,9 @@ for t in "${targets[@]}"; do
   end=$(date +%s.%N)
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
-  found=$(($(find "$artifacts" -type f | wc -l) - artifacts_before))
+  found=$(($(findings) - findings_before))
+  slow=$(($(find "$artifacts" -type f -name 'slow-unit-*' | wc -l) - slow_before))
+  ((slow == 0)) || echo "fuzz: $t: $slow slow input(s) (over 10 s, not failing) in $artifacts/slow-unit-*"
   end_size=$(find "$corpus" -type f | wc -l)
   if ((rc != 0)) || grep -qE '^==[0-9]+==ERROR|^SUMMARY: (Address|UndefinedBehavior|Leak)Sanitizer|runtime error:' "$log"; then
     failed=1
