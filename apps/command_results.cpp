@@ -1,6 +1,7 @@
 // erythro results: list and export what a study's database holds.
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "study_flags.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/io/atomic_file.hpp"
+#include "erythro/io/output_path.hpp"
 #include "erythro/study/results_export.hpp"
 #include "erythro/study/study_report.hpp"
 #include "erythro/study/study_spec.hpp"
@@ -37,7 +39,27 @@ std::filesystem::path database_of(const std::string& study) {
 
 int run_results_command(const ResultsArgs& a) {
   // Reading never writes: the database is opened read-only (and must be an erythro study database).
+  if (!a.csv.empty() && a.csv != "-") check_output_file(a.csv, "--csv");
+  if (!a.curves.empty()) check_output_directory(a.curves, "--curves");
+  if (!a.report.empty()) check_output_directory(a.report, "--report");
   const ResultsDatabase db(database_of(a.study), ResultsDatabase::Mode::ReadOnly);
+  // A column that no stored case has is a typo, not a column of dashes.
+  if (!a.columns.empty()) {
+    std::set<std::string> known;
+    for (const auto& [hash, values] : db.scalars())
+      for (const auto& [key, value] : values) known.insert(key);
+    for (const std::string& c : a.columns)
+      if (!known.empty() && !known.count(c)) {
+        std::string near;
+        const std::string head = c.substr(0, c.find('.'));
+        for (const std::string& k : known)
+          if (k.rfind(head, 0) == 0 && near.size() < 400) near += (near.empty() ? "" : ", ") + k;
+        throw InputError("--columns", c,
+                         fmt::format("a summary number that the stored cases have (dotted path){}",
+                                     near.empty() ? fmt::format("; e.g. {}", *known.begin())
+                                                  : fmt::format("; those starting \"{}\": {}", head, near)));
+      }
+  }
   const auto unverified = [&db] {
     if (db.unverified_rows() > 0)
       std::fprintf(stderr,

@@ -10,6 +10,7 @@
 #include "erythro/study/study_spec.hpp"
 #include "erythro/study/study_report.hpp"
 #include "erythro/study/sweep.hpp"
+#include "erythro/io/output_path.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -34,6 +35,7 @@ int run_sweep_command(const SweepArgs& a) {
   SweepOptions o = sweep_options_from(a.flags);
   const bool mpi = mpi_launched();
   o.progress = sweep_progress_line(!a.flags.quiet, fmt::format("erythro sweep {}{}: ", spec.name, mpi ? " (MPI)" : ""));
+  check_output_file(spec.database_path(), "study database");  // where the results go, before any case runs
   const SweepSummary s = run_sweep(spec, o);
   if (s.rank != 0) return kExitOk;
   nlohmann::json j = {{"study", spec.name},        {"scenario", spec.scenario}, {"database", s.database.string()},

@@ -90,11 +90,9 @@ for t in "${targets[@]}"; do
   findings_before=$(findings)
   slow_before=$(find "$artifacts" -type f -name 'slow-unit-*' | wc -l)
   extra=()
-  # -max_len: 64 KiB; 8 KiB for the TOML files (the shipped ones are under 6 KiB), which keeps the
-  # runs clear of a known, separately fixed crash: a key of ~7000 dotted components (14 KiB)
-  # overflows the stack in src/config/toml_document.cpp. Raise it when that is fixed.
+  # -max_len: 64 KiB for every file kind (the shipped TOML files are under 6 KiB; deep nesting,
+  # once a stack overflow at ~7000 dotted key parts, is refused past 32 levels before toml++ runs).
   max_len=65536
-  [[ $kind == toml ]] && max_len=8192
   # hertz-fit prints its table and JSON for every input: libFuzzer keeps its own (and the
   # sanitizers') reports, the command's output is discarded.
   [[ $t == fuzz_csv_curve ]] && extra+=(-close_fd_mask=3)

@@ -440,23 +440,6 @@ StudySpec parse_study_toml(std::string_view text, std::string_view source_name, 
         throw InputError(source + ": vary." + p.key, fmt::format("{} values", p.values.size()),
                          fmt::format("combine = \"zip\" needs lists of one length ({} has {})", spec.varied.front().key,
                                      spec.varied.front().values.size()));
-  // The number of cases, bounded before any is made (two ranges of 100 000 values each once
-  // exhausted the memory while listing).
-  long double cases = spec.combine == StudyCombine::Grid ? 1 : 0;
-  for (const StudyParameter& p : spec.varied) {
-    const auto count = static_cast<long double>(p.values.size());
-    if (spec.combine == StudyCombine::Grid) cases *= count;
-    else if (spec.combine == StudyCombine::Zip) cases = count;
-    else cases += count;
-  }
-  if (cases > static_cast<long double>(limits::kMaxStudyCases)) {
-    std::string sizes;
-    for (const StudyParameter& p : spec.varied)
-      sizes += fmt::format("{}{} ({})", sizes.empty() ? "" : " x ", p.values.size(), p.key);
-    throw InputError(source + ": vary", fmt::format("{:.0Lf} cases: {}", cases, sizes),
-                     fmt::format("at most {} cases in one study; use fewer values, or split the study",
-                                 limits::kMaxStudyCases));
-  }
   if (spec.combine == StudyCombine::OneAtATime) {
     // A varied key that is also fixed: the fixed value is the base, replaced in its own cases.
     for (const StudyParameter& p : spec.varied)
@@ -466,7 +449,7 @@ StudySpec parse_study_toml(std::string_view text, std::string_view source_name, 
   }
   // The number of cases expand() makes, before it makes them: a grid multiplies its lists (two
   // ranges of 100000 values would be 10^10 cases, far beyond memory).
-  constexpr double kMaxCases = 100000;
+  constexpr auto kMaxCases = static_cast<double>(limits::kMaxStudyCases);
   double cases = spec.combine == StudyCombine::Grid ? 1 : 0;
   std::string sizes;
   for (const StudyParameter& p : spec.varied) {
@@ -482,7 +465,8 @@ StudySpec parse_study_toml(std::string_view text, std::string_view source_name, 
                                                      spec.combine == StudyCombine::Grid  ? "grid"
                                                      : spec.combine == StudyCombine::Zip ? "zip"
                                                                                          : "one-at-a-time"),
-                     "at most 100000 cases in one study: vary fewer values, or split the study into several files");
+                     fmt::format("at most {} cases in one study: vary fewer values, or split the study into several files",
+                                 limits::kMaxStudyCases));
   return spec;
 }
 

@@ -222,6 +222,18 @@ TEST(Cli, AMeasurementFailureAfterTheRunIsPartOfTheResult) {
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.json")) << r.output;
 }
 
+// results --columns with a path no stored case has: refused (it printed a column of dashes, exit 0).
+TEST(Cli, ResultsRefusesAColumnNoCaseHas) {
+  const auto dir = temp("columns-study");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "cols.toml") << "[study]\nname = \"cols\"\nscenario = \"rest\"\nkeep_outputs = false\n"
+                                      "[fixed]\npreset = \"T4.1-2D\"\nn = 100\n[vary]\n\"scale.k_b\" = [1]\n";
+  const RunResult sweep = run_cli("sweep --quiet " + (dir / "cols.toml").string());
+  ASSERT_EQ(sweep.exit_code, 0) << sweep.output;
+  expect_refused("results " + (dir / "cols.toml").string() + " --columns no.such.path", "invalid --columns = no.such.path");
+  EXPECT_EQ(run_cli("results " + (dir / "cols.toml").string() + " --columns diameter_um").exit_code, 0);
+}
+
 }  // namespace
 
 // ---- indent and hertz-fit ----
