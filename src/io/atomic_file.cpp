@@ -42,6 +42,22 @@ std::filesystem::path temp_path_for(const std::filesystem::path& target) {
 
 namespace {
 
+// Writes all of content to fd (retrying short writes and EINTR); returns 0 or the errno.
+int write_all(int fd, std::string_view content) {
+  const char* data = content.data();
+  std::size_t left = content.size();
+  while (left > 0) {
+    const ssize_t n = ::write(fd, data, left);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    data += n;
+    left -= static_cast<std::size_t>(n);
+  }
+  return 0;
+}
+
 // Writes to what is not a regular file (a device such as /dev/null or /dev/full, a FIFO, a
 // socket, the terminal or pipe behind /dev/stdout) in place: a rename would replace the device
 // node or the link with a regular file. Appends, so /dev/stdout redirected to a file keeps it.
@@ -51,18 +67,8 @@ void write_in_place(const std::filesystem::path& target, std::string_view conten
     const int err = errno;
     fail(target, {}, -1, fmt::format("cannot open it for writing ({})", errno_text(err)));
   }
-  const char* data = content.data();
-  std::size_t left = content.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0) {
-      const int err = errno;
-      if (err == EINTR) continue;
-      fail(target, {}, fd, fmt::format("write failed ({})", errno_text(err)));  // e.g. /dev/full: ENOSPC
-    }
-    data += n;
-    left -= static_cast<std::size_t>(n);
-  }
+  if (const int err = write_all(fd, content))
+    fail(target, {}, fd, fmt::format("write failed ({})", errno_text(err)));  // e.g. /dev/full: ENOSPC
   if (::close(fd) != 0) {
     const int err = errno;
     fail(target, {}, -1, fmt::format("closing it failed ({})", errno_text(err)));
@@ -89,18 +95,8 @@ void replace_regular_file(const std::filesystem::path& path, std::string_view co
          fmt::format("cannot create temporary file {} ({})", temp.string(), errno_text(err)));
   }
 
-  const char* data = content.data();
-  std::size_t left = content.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, data, left);
-    if (n < 0) {
-      const int err = errno;
-      if (err == EINTR) continue;
-      fail(path, temp, fd, fmt::format("write to {} failed ({})", temp.string(), errno_text(err)));
-    }
-    data += n;
-    left -= static_cast<std::size_t>(n);
-  }
+  if (const int err = write_all(fd, content))
+    fail(path, temp, fd, fmt::format("write to {} failed ({})", temp.string(), errno_text(err)));
   // Flush to disk before the rename, so that after a crash the target holds either the old or
   // the new content, never a truncated file.
   if (::fsync(fd) != 0) {

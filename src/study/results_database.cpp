@@ -81,13 +81,14 @@ class Statement {
 };
 
 // The ten case columns position .. erythro_version, from column c0 of a row of s.
+// The kCaseColumns from column c0 on, all but the status (column c0 + 5): it is parsed only once
+// the row's checksum is verified, so that a damaged status is reported as damage.
 void read_case_columns(const Statement& s, int c0, CaseRecord& r) {
   r.position = s.integer(c0);
   r.label = s.text(c0 + 1);
   r.scenario = s.text(c0 + 2);
   r.inputs_json = s.text(c0 + 3);
   r.args_json = s.text(c0 + 4);
-  r.status = case_status_from_string(s.text(c0 + 5));
   r.exit_code = static_cast<int>(s.integer(c0 + 6));
   r.message = s.text(c0 + 7);
   r.summary_json = s.text(c0 + 8);
@@ -611,16 +612,7 @@ std::vector<CaseRecord> ResultsDatabase::read_cases() const {
   while (s.step(path_)) {
     CaseRecord r;
     r.hash = s.text(0);
-    // the checksum first: a damaged status is reported as damage, not as an unknown status
-    r.position = s.integer(1);
-    r.label = s.text(2);
-    r.scenario = s.text(3);
-    r.inputs_json = s.text(4);
-    r.args_json = s.text(5);
-    r.exit_code = static_cast<int>(s.integer(7));
-    r.message = s.text(8);
-    r.summary_json = s.text(9);
-    r.erythro_version = s.text(10);
+    read_case_columns(s, 1, r);
     verify("cases", r.hash, r.label, s.text(16), case_checksum(r, s.text(6)));
     r.status = case_status_from_string(s.text(6));
     r.wall_s = s.number(11);
@@ -665,21 +657,9 @@ std::optional<CaseRecord> ResultsDatabase::find(const std::string& hash) const {
   if (!s.step(path_)) return std::nullopt;
   CaseRecord r;
   r.hash = hash;
-  {
-    CaseRecord raw;
-    raw.hash = hash;
-    raw.position = s.integer(0);
-    raw.label = s.text(1);
-    raw.scenario = s.text(2);
-    raw.inputs_json = s.text(3);
-    raw.args_json = s.text(4);
-    raw.exit_code = static_cast<int>(s.integer(6));
-    raw.message = s.text(7);
-    raw.summary_json = s.text(8);
-    raw.erythro_version = s.text(9);
-    verify("cases", hash, raw.label, s.text(10), case_checksum(raw, s.text(5)));
-  }
   read_case_columns(s, 0, r);
+  verify("cases", hash, r.label, s.text(10), case_checksum(r, s.text(5)));
+  r.status = case_status_from_string(s.text(5));
   while (s.step(path_)) {}
   const std::string csql =
       fmt::format("SELECT name, csv, {} FROM curves WHERE hash = ? ORDER BY name", checksums_ ? "checksum" : "NULL");

@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "erythro/core/error.hpp"
+#include "support/process_start.hpp"
 
 namespace erythro {
 namespace {
@@ -223,17 +224,8 @@ TEST(ResultsDatabase, ACaseIsClaimedOnceAndAClaimOfADeadOrExpiredOwnerIsTakenOve
   };
   // A live process on this host (the parent of this test), with its real start time.
   const long parent = static_cast<long>(getppid());
-  std::string parent_start;
-  {
-    std::ifstream in("/proc/" + std::to_string(parent) + "/stat");
-    std::string text;
-    std::getline(in, text);
-    std::istringstream f(text.substr(text.rfind(')') + 1));
-    std::vector<std::string> w;
-    for (std::string x; f >> x;) w.push_back(x);
-    ASSERT_GE(w.size(), 20u);
-    parent_start = w[19];
-  }
+  const std::string parent_start = test::process_start_ticks(parent);
+  ASSERT_FALSE(parent_start.empty());
   claim_by("live", me.host, parent, parent_start, now - 1000);  // the lease does not matter on this host
   CaseClaim holder;
   EXPECT_EQ(db.claim("live", {}, 60, &holder), ClaimResult::Busy);

@@ -17,6 +17,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "support/process_start.hpp"
+#include "support/run_command.hpp"
 #include "erythro/study/results_database.hpp"
 #include "erythro/study/study_spec.hpp"
 #include "erythro/study/sweep.hpp"
@@ -24,22 +26,9 @@
 namespace erythro {
 namespace {
 
-struct RunResult {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
-
-RunResult run_shell(const std::string& cmd) {
-  RunResult r;
-  FILE* pipe = popen((cmd + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  std::array<char, 4096> buf{};
-  while (fgets(buf.data(), static_cast<int>(buf.size()), pipe)) r.output += buf.data();
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-RunResult run_cli(const std::string& args) { return run_shell(std::string(ERYTHRO_CLI_PATH) + " " + args); }
+using test::RunResult;
+using test::run_cli;
+using test::run_shell;
 
 std::filesystem::path fresh_dir(const std::string& name) {
   const auto d = std::filesystem::path(::testing::TempDir()) / ("studydb-" + name);
@@ -300,17 +289,8 @@ TEST(StudyDatabaseCli, ASweepWaitsForACaseClaimedByALiveProcessAndRunsItWhenThat
     usleep(1000 * 1000);
     _exit(0);
   }
-  std::string start;
-  {
-    std::ifstream in("/proc/" + std::to_string(claimant) + "/stat");
-    std::string text;
-    std::getline(in, text);
-    std::istringstream f(text.substr(text.rfind(')') + 1));
-    std::vector<std::string> w;
-    for (std::string x; f >> x;) w.push_back(x);
-    ASSERT_GE(w.size(), 20u);
-    start = w[19];
-  }
+  const std::string start = test::process_start_ticks(claimant);
+  ASSERT_FALSE(start.empty());
   sql(spec.database_path(), "INSERT INTO claims VALUES('" + hash + "', '" + this_process().host + "', " + std::to_string(claimant) +
                                 ", '" + start + "', '2026-01-01T00:00:00Z', 0)");
   SweepOptions o;
