@@ -25,6 +25,7 @@ using Runner = std::function<int()>;
 // computing") but a failure of the run (exit 1). sweep, calibrate and validate run their cases
 // as child processes, whose own exit codes follow the same rule.
 bool computation_begun();
+
 Runner add_rest_command(CLI::App& app);
 Runner add_mesh_command(CLI::App& app);
 Runner add_energy_command(CLI::App& app);

@@ -13,6 +13,7 @@
 
 #include "erythro/core/error.hpp"
 #include "support/process_start.hpp"
+#include "support/schema1_tables.hpp"
 
 namespace erythro {
 namespace {
@@ -162,14 +163,7 @@ TEST(ResultsDatabase, ARowChangedPastItsChecksumIsRefusedNamingTheCaseAndTable) 
 
 TEST(ResultsDatabase, ASchema1DatabaseIsReadAsUnverifiedAndMigratedOnlyWhenOpenedForWriting) {
   const auto path = fresh("schema1.sqlite");
-  raw_sql(path, R"(
-CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE cases(hash TEXT PRIMARY KEY, position INTEGER NOT NULL, label TEXT NOT NULL, scenario TEXT NOT NULL,
-  inputs_json TEXT NOT NULL, args_json TEXT NOT NULL, status TEXT NOT NULL, exit_code INTEGER NOT NULL,
-  message TEXT NOT NULL, summary_json TEXT NOT NULL, erythro_version TEXT NOT NULL);
-CREATE TABLE scalars(hash TEXT NOT NULL, key TEXT NOT NULL, value REAL, PRIMARY KEY(hash, key));
-CREATE TABLE curves(hash TEXT NOT NULL, name TEXT NOT NULL, csv TEXT NOT NULL, PRIMARY KEY(hash, name));
-CREATE TABLE timing(hash TEXT PRIMARY KEY, wall_s REAL, started_utc TEXT, finished_utc TEXT, worker TEXT, timing_json TEXT);
+  raw_sql(path, std::string(test::kSchema1Tables) + R"(
 INSERT INTO meta VALUES('schema_version', '1');
 INSERT INTO cases VALUES('old', 0, 'n=40', 'rest', '{}', '[]', 'ok', 0, '', '{"diameter_um":7.8}', 'old');
 INSERT INTO scalars VALUES('old', 'diameter_um', 7.8);

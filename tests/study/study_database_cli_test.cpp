@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "support/process_start.hpp"
+#include "support/schema1_tables.hpp"
 #include "support/run_command.hpp"
 #include "erythro/study/results_database.hpp"
 #include "erythro/study/study_spec.hpp"
@@ -234,14 +235,7 @@ n = [40, 60]
   // SQLite's default rollback mode, as a new file is until a sweep switches it to WAL: the two
   // sweeps race for that switch too.
   const auto db = dir / "concurrent.sqlite";
-  sql(db, R"(
-CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
-CREATE TABLE cases(hash TEXT PRIMARY KEY, position INTEGER NOT NULL, label TEXT NOT NULL, scenario TEXT NOT NULL,
-  inputs_json TEXT NOT NULL, args_json TEXT NOT NULL, status TEXT NOT NULL, exit_code INTEGER NOT NULL,
-  message TEXT NOT NULL, summary_json TEXT NOT NULL, erythro_version TEXT NOT NULL);
-CREATE TABLE scalars(hash TEXT NOT NULL, key TEXT NOT NULL, value REAL, PRIMARY KEY(hash, key));
-CREATE TABLE curves(hash TEXT NOT NULL, name TEXT NOT NULL, csv TEXT NOT NULL, PRIMARY KEY(hash, name));
-CREATE TABLE timing(hash TEXT PRIMARY KEY, wall_s REAL, started_utc TEXT, finished_utc TEXT, worker TEXT, timing_json TEXT);
+  sql(db, std::string(test::kSchema1Tables) + R"(
 CREATE TABLE runlog(hash TEXT, status TEXT);
 CREATE TRIGGER log_store AFTER INSERT ON cases BEGIN INSERT INTO runlog VALUES(new.hash, new.status); END;
 )");
