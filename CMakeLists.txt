@@ -25,6 +25,9 @@ find_package(Ceres REQUIRED)
 find_package(MPI COMPONENTS CXX)
 # librsvg (+ cairo): the PNG copy of every SVG plot.
 find_package(PkgConfig REQUIRED)
+# CHOLMOD (SuiteSparse, Debian libsuitesparse-dev): Newton's sparse Cholesky factorisation.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
 
 set(ERYTHRO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
@@ -64,7 +67,8 @@ target_link_libraries(erythro_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE tomlplusplus::tomlplusplus SQLite::SQLite3 Ceres::ceres PkgConfig::RSVG erythro_options)
 # GLib's and librsvg's headers are not -Wpedantic clean; system headers.
-target_include_directories(erythro_lib SYSTEM PRIVATE ${RSVG_INCLUDE_DIRS})
+target_include_directories(erythro_lib SYSTEM PRIVATE ${RSVG_INCLUDE_DIRS} ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(erythro_lib PRIVATE ${CHOLMOD_LIBRARY})
 
 # The report's script (web/dist, built from web/src by `npm run build`, committed) and style are
 # assembled into the library, so every report.html is self-contained and the binary needs no

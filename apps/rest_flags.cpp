@@ -43,7 +43,7 @@ void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
                   "how the preset's coefficients meet the run's N: moduli (default: its physical moduli at its table's N, "
                   "the same at any N), literal (per interaction at any N), thesis_transfer (local ones times N/N_table)");
   sub->add_option("--minimizer", f.minimizer,
-                  scope + "lbfgs (default), fire, damped (the thesis's damped dynamics) or newton (truncated Newton)");
+                  scope + "lbfgs (default), fire, damped (the thesis's damped dynamics) or newton (trust-region Newton on exact Hessians)");
   sub->add_option("--force-tolerance", f.force_tolerance, scope + "max particle force / force scale (default 1e-6)");
   sub->add_option("--max-iterations", f.max_iterations, scope + "iteration limit per stage");
   sub->add_option("--stage", f.stage,

@@ -20,12 +20,23 @@ Membrane squashed(int n) {
   return m;
 }
 
+// T4.1-3D's model of the squashed sphere of n particles.
+EnergyModel squashed_model(const Membrane& m) {
+  ModelParameters p = find_preset("T4.1-3D").params;
+  p.n = m.num_particles();
+  return build_energy_model(m, p);
+}
+
+void per_particle_counters(benchmark::State& state, int n) {
+  state.counters["particles"] = n;
+  state.counters["ns_per_particle"] =
+      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void BM_EnergyGradient(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const Membrane m = squashed(n);
-  ModelParameters p = find_preset("T4.1-3D").params;
-  p.n = n;
-  const EnergyModel model = build_energy_model(m, p);
+  const EnergyModel model = squashed_model(m);
   Eigen::VectorXd g(m.positions.size());
   for (auto _ : state) {
     const double e = model.evaluate({m.positions.data(), static_cast<std::size_t>(m.positions.size())},
@@ -33,11 +44,24 @@ void BM_EnergyGradient(benchmark::State& state) {
     benchmark::DoNotOptimize(e);
     benchmark::ClobberMemory();
   }
-  state.counters["particles"] = n;
-  state.counters["ns_per_particle"] =
-      benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  per_particle_counters(state, n);
 }
 BENCHMARK(BM_EnergyGradient)->Arg(482)->Arg(1922)->Arg(7682)->Unit(benchmark::kMicrosecond);
+
+// Newton's exact sparse Hessian (every term's EnergyTerm::add_hessian into the block matrix) at
+// the same states: compare with BM_EnergyGradient (the AD element kernels cost a few gradients).
+void BM_HessianAssembly(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const Membrane m = squashed(n);
+  const EnergyModel model = squashed_model(m);
+  BlockHessian h(3, model.interaction_graph());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(model.assemble_hessian({m.positions.data(), static_cast<std::size_t>(m.positions.size())}, h));
+    benchmark::ClobberMemory();
+  }
+  per_particle_counters(state, n);
+}
+BENCHMARK(BM_HessianAssembly)->Arg(482)->Arg(1922)->Arg(7682)->Unit(benchmark::kMicrosecond);
 
 // Times term `index` of model at the membrane's positions (energy + gradient).
 void time_term(benchmark::State& state, const Membrane& m, const EnergyModel& model, std::size_t index) {
@@ -105,9 +129,9 @@ void BM_SphereToDiscocyte(benchmark::State& state) {
   state.SetLabel(std::string(preset) + " " + to_string(kind) + (via_refinement ? " 482->1922" : " 1922"));
 }
 constexpr int kFire = static_cast<int>(MinimizerKind::Fire), kLbfgs = static_cast<int>(MinimizerKind::Lbfgs),
-              kDamped = static_cast<int>(MinimizerKind::Damped);
+              kDamped = static_cast<int>(MinimizerKind::Damped), kNewton = static_cast<int>(MinimizerKind::Newton);
 BENCHMARK(BM_SphereToDiscocyte)
-    ->Args({kLbfgs, 0, 0})->Args({kFire, 0, 0})->Args({kDamped, 0, 0})
+    ->Args({kNewton, 0, 0})->Args({kLbfgs, 0, 0})->Args({kFire, 0, 0})->Args({kDamped, 0, 0})
     ->Args({kLbfgs, 1, 0})->Args({kFire, 1, 0})->Args({kDamped, 1, 0})
     ->Args({kLbfgs, 1, 1})->Args({kFire, 1, 1})
     ->Unit(benchmark::kSecond)

@@ -14,6 +14,7 @@ packages=(
   libsqlite3-dev         # SQLite: the results database of sweeps
   libopenmpi-dev openmpi-bin   # OpenMPI: sweeps across the ranks of a cluster job
   libceres-dev           # Ceres Solver: least-squares calibration of the coefficients
+  libsuitesparse-dev     # SuiteSparse CHOLMOD (+ METIS): Newton's sparse Cholesky factorisation
   librsvg2-dev           # librsvg + cairo: the PNG copy of every SVG plot
   chromium               # headless Chromium: the browser test of report.html (tests only)
   clang-14               # clang 14: the compiler of the `fuzz` preset (scripts/fuzz.sh)

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "erythro/core/error.hpp"
+#include "erythro/energy/block_hessian.hpp"
 
 namespace erythro {
 
@@ -65,6 +66,33 @@ double BeadAttachment::evaluate(std::span<const double> x, std::span<double> gra
     }
   }
   return e;
+}
+
+// Offset mode: k I. Otherwise E = k/2 (r - R)^2 with r = |p - c|: k [u u^T + (1 - R/r)(I - u u^T)].
+bool BeadAttachment::add_hessian(std::span<const double> x, BlockHessian& h) const {
+  double b[9];
+  for (int bead = 0; bead < num_beads(); ++bead) {
+    const Eigen::Vector3d& c = centres_[static_cast<std::size_t>(bead)];
+    const double rb = radii_[static_cast<std::size_t>(bead)];
+    for (int i = 0; i < n_; ++i) {
+      const bool attached = bead_of_[static_cast<std::size_t>(i)] == bead;
+      const Eigen::Vector3d d = Eigen::Map<const Eigen::Vector3d>(x.data() + 3 * static_cast<std::ptrdiff_t>(i)) - c;
+      if (attached && mode_ == Mode::Offset) {
+        std::fill(b, b + 9, 0.0);
+        b[0] = b[4] = b[8] = k_;
+        h.add(i, i, b);
+        continue;
+      }
+      const double r = d.norm();
+      if (!(r > 0) || (!attached && r >= rb)) continue;
+      const Eigen::Vector3d u = d / r;
+      const double s = 1.0 - rb / r;
+      for (int p = 0; p < 3; ++p)
+        for (int q = 0; q < 3; ++q) b[p * 3 + q] = k_ * ((1.0 - s) * u[p] * u[q] + (p == q ? s : 0.0));
+      h.add(i, i, b);
+    }
+  }
+  return true;
 }
 
 void BeadAttachment::attach_at_offsets(std::span<const double> x) {

@@ -1,5 +1,6 @@
 #include "erythro/contact/probe.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -56,7 +57,7 @@ void Probe::set_tip(const Eigen::VectorXd& tip) {
   tip_ = tip;
 }
 
-double Probe::penetration(const double* p, double* grad) const {
+double Probe::penetration(const double* p, double* grad, double* hess) const {
   const int v = dim_ - 1;  // vertical axis
   double q[3] = {0, 0, 0};
   for (int d = 0; d < dim_; ++d) q[d] = p[d] - tip_[d];
@@ -70,6 +71,8 @@ double Probe::penetration(const double* p, double* grad) const {
     if (dim_ == 3) grad[1] = g_rho * ey;
     grad[v] = g_v;
   };
+  const int dd = dim_ * dim_;
+  if (hess != nullptr) std::fill(hess, hess + dd, 0.0);
   auto sphere_part = [&](double r) -> double {
     const double h = qv - r;  // height above the sphere's centre
     const double len = std::sqrt(rho * rho + h * h);
@@ -77,6 +80,13 @@ double Probe::penetration(const double* p, double* grad) const {
     if (depth <= 0) return 0.0;
     if (len > 0) set_grad(-rho / len, -h / len);
     else set_grad(0.0, -1.0);
+    if (hess != nullptr && len > 0) {
+      // depth = r - |w|, w = q - (0, .., r): d2 depth = -(I - w w^T / |w|^2) / |w|.
+      double w[3] = {q[0], dim_ == 3 ? q[1] : 0.0, 0.0};
+      w[v] = h;
+      for (int a = 0; a < dim_; ++a)
+        for (int b = 0; b < dim_; ++b) hess[a * dim_ + b] = -((a == b ? 1.0 : 0.0) - w[a] * w[b] / (len * len)) / len;
+    }
     return depth;
   };
   switch (geometry_.shape) {
@@ -90,6 +100,12 @@ double Probe::penetration(const double* p, double* grad) const {
       const double depth = r - (rho * cos_a_ - h * sin_a_);
       if (depth <= 0) return 0.0;
       set_grad(-cos_a_, sin_a_);
+      if (hess != nullptr && dim_ == 3 && rho > 0) {
+        // depth = r - rho cos a + h sin a; d2 rho = (I_h - e e^T) / rho in the horizontal plane.
+        const double e[2] = {ex, ey};
+        for (int a = 0; a < 2; ++a)
+          for (int b = 0; b < 2; ++b) hess[a * 3 + b] = -cos_a_ * ((a == b ? 1.0 : 0.0) - e[a] * e[b]) / rho;
+      }
       return depth;
     }
     case ProbeShape::Pyramid: {

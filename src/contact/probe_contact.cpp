@@ -1,6 +1,7 @@
 #include "erythro/contact/probe_contact.hpp"
 
 #include "erythro/core/error.hpp"
+#include "erythro/energy/block_hessian.hpp"
 
 namespace erythro {
 
@@ -22,6 +23,19 @@ double ProbeContact::evaluate(std::span<const double> x, std::span<double> grad)
       for (int c = 0; c < dim_; ++c) grad[static_cast<std::size_t>(dim_ * i + c)] += k_ * d * g[c];
   }
   return e;
+}
+
+// d2/dp2 (k/2 d^2) = k (g g^T + d d2d), g = dd/dp (a unit vector), d2d the surface's curvature.
+bool ProbeContact::add_hessian(std::span<const double> x, BlockHessian& h) const {
+  double g[3], c[9], b[9];
+  for (int i = 0; i < n_; ++i) {
+    const double d = probe_.penetration(x.data() + static_cast<std::ptrdiff_t>(dim_) * i, g, c);
+    if (d <= 0) continue;
+    for (int r = 0; r < dim_; ++r)
+      for (int s = 0; s < dim_; ++s) b[r * dim_ + s] = k_ * (g[r] * g[s] + d * c[r * dim_ + s]);
+    h.add(i, i, b);
+  }
+  return true;
 }
 
 void ProbeContact::penetrations(std::span<const double> x, std::span<double> out) const {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "erythro/core/error.hpp"
+#include "erythro/energy/block_hessian.hpp"
 
 namespace erythro {
 
@@ -22,6 +23,15 @@ double SubstrateContact::evaluate(std::span<const double> x, std::span<double> g
     if (!grad.empty()) grad[k] -= k_ * d;
   }
   return e;
+}
+
+bool SubstrateContact::add_hessian(std::span<const double> x, BlockHessian& h) const {
+  const int v = dim_ - 1;
+  double b[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  b[v * dim_ + v] = k_;
+  for (int i = 0; i < n_; ++i)
+    if (height_ - x[static_cast<std::size_t>(dim_ * i + v)] > 0) h.add(i, i, b);
+  return true;
 }
 
 double SubstrateContact::max_penetration(std::span<const double> x) const {

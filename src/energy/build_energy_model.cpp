@@ -91,16 +91,7 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
       model.add(std::make_unique<RingLeafletDifference>(n, evenly_spaced_sections(n, lf.sections, links), lf.offset_um,
                                                         lf.stiffness, std::vector<double>(static_cast<std::size_t>(lf.sections), lf.target_um), lm));
     }
-    // Bending at i couples i-1, i, i+1: particles up to two links apart interact.
-    std::vector<std::vector<int>> graph(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) {
-      auto& g = graph[static_cast<std::size_t>(i)];
-      for (int k : {-2, -1, 1, 2}) g.push_back(((i + k) % n + n) % n);
-      std::sort(g.begin(), g.end());
-      g.erase(std::unique(g.begin(), g.end()), g.end());
-      g.erase(std::remove(g.begin(), g.end(), i), g.end());
-    }
-    model.set_interaction_graph(std::move(graph));
+    model.set_interaction_graph(ring_interaction_graph(n));
     return model;
   }
   const auto& topo = membrane.surface;
@@ -116,9 +107,27 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
   if (const AreaDifferenceSpec& ade = params.morphology.area_difference; ade.active())
     model.add(std::make_unique<SurfaceAreaDifference>(topo, ade.stiffness, ade.reduced_target,
                                                       std::accumulate(a0.begin(), a0.end(), 0.0), lm));
+  model.set_interaction_graph(surface_interaction_graph(n, *topo));
+  return model;
+}
+
+std::vector<std::vector<int>> ring_interaction_graph(int n) {
+  // Bending at i couples i-1, i, i+1: particles up to two links apart interact.
+  std::vector<std::vector<int>> graph(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    auto& g = graph[static_cast<std::size_t>(i)];
+    for (int k : {-2, -1, 1, 2}) g.push_back(((i + k) % n + n) % n);
+    std::sort(g.begin(), g.end());
+    g.erase(std::unique(g.begin(), g.end()), g.end());
+    g.erase(std::remove(g.begin(), g.end(), i), g.end());
+  }
+  return graph;
+}
+
+std::vector<std::vector<int>> surface_interaction_graph(int n, const SurfaceTopology& topo) {
   // Stretch couples an edge's ends, local area a triangle's corners, bending a hinge's four vertices.
   std::vector<std::vector<int>> graph(static_cast<std::size_t>(n));
-  for (const Hinge& h : topo->hinges()) {
+  for (const Hinge& h : topo.hinges()) {
     const int v[4] = {h.v0, h.v1, h.a, h.b};
     for (int p : v)
       for (int q : v)
@@ -128,8 +137,6 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
     std::sort(g.begin(), g.end());
     g.erase(std::unique(g.begin(), g.end()), g.end());
   }
-  model.set_interaction_graph(std::move(graph));
-  return model;
+  return graph;
 }
-
 }  // namespace erythro

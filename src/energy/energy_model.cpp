@@ -74,6 +74,18 @@ double EnergyModel::evaluate_local(std::span<const double> x, std::span<double> 
   return total;
 }
 
+std::vector<std::size_t> EnergyModel::assemble_hessian(std::span<const double> x, BlockHessian& h) const {
+  if (h.dim() != dim_ || h.num_particles() != num_particles_)
+    throw Error("EnergyModel::assemble_hessian: a Hessian of " + std::to_string(h.num_particles()) + " particles in " +
+                std::to_string(h.dim()) + "D for a model of " + std::to_string(num_particles_) + " in " +
+                std::to_string(dim_) + "D");
+  h.set_zero();
+  std::vector<std::size_t> missing;
+  for (std::size_t i = 0; i < terms_.size(); ++i)
+    if (!terms_[i]->add_hessian(x, h)) missing.push_back(i);
+  return missing;
+}
+
 void EnergyModel::set_interaction_graph(std::vector<std::vector<int>> graph) {
   if (!graph.empty() && graph.size() != static_cast<std::size_t>(num_particles_))
     throw Error("EnergyModel::set_interaction_graph: " + std::to_string(graph.size()) + " lists for " +

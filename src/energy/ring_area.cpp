@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "erythro/energy/block_hessian.hpp"
 #include "erythro/energy/ring_terms.hpp"
 
 namespace erythro {
@@ -29,6 +30,17 @@ double RingArea::evaluate(std::span<const double> x, std::span<double> grad) con
     }
   }
   return 0.5 * k_ * rel * rel;
+}
+
+// The sparse part (dE/dA) d2A: with dA/dx_i = (y_q - y_p)/2 and dA/dy_i = (x_p - x_q)/2
+// (p = i - 1, q = i + 1), d2A/dx_i dy_q = 1/2 = -d2A/dy_i dx_q.
+bool RingArea::add_hessian(std::span<const double> x, BlockHessian& h) const {
+  const double s = k_ * (signed_area(x) - a_ref_) / a_ref_ / a_ref_;
+  if (s == 0.0) return true;
+  const int n = static_cast<int>(x.size()) / 2;
+  const double b[4] = {0.0, 0.5, -0.5, 0.0};
+  for (int i = 0; i < n; ++i) h.add_symmetric(i, (i + 1 == n) ? 0 : i + 1, b, s);
+  return true;
 }
 
 double RingArea::rank_one_hessian(std::span<const double> x, std::span<double> v) const {

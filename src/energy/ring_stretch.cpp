@@ -2,6 +2,7 @@
 #include <numeric>
 
 #include "erythro/core/error.hpp"
+#include "erythro/energy/block_hessian.hpp"
 #include "erythro/energy/ring_terms.hpp"
 
 namespace erythro {
@@ -36,6 +37,25 @@ double RingStretch::sum(std::span<const double> x, std::span<double> grad, OnInt
 
 double RingStretch::evaluate(std::span<const double> x, std::span<double> grad) const {
   return sum(x, grad, [](auto, double) {});
+}
+
+// As SurfaceStretch: d2E/dx_j2 = k [u u^T + (1 - l0/l)(I - u u^T)], u = (x_j - x_i)/l.
+bool RingStretch::add_hessian(std::span<const double> x, BlockHessian& h) const {
+  const int n = static_cast<int>(k_.size());
+  for (int i = 0; i < n; ++i) {
+    if (k_[i] == 0.0) continue;
+    const int j = (i + 1 == n) ? 0 : i + 1;
+    const double dx = x[2 * j] - x[2 * i], dy = x[2 * j + 1] - x[2 * i + 1];
+    const double l = std::sqrt(dx * dx + dy * dy);
+    const double ux = dx / l, uy = dy / l, s = 1.0 - l0_[i] / l, k = k_[i];
+    double m[4] = {k * ((1 - s) * ux * ux + s), k * (1 - s) * ux * uy, k * (1 - s) * ux * uy, k * ((1 - s) * uy * uy + s)};
+    h.add(i, i, m);
+    h.add(j, j, m);
+    for (double& v : m) v = -v;
+    h.add(i, j, m);
+    h.add(j, i, m);
+  }
+  return true;
 }
 
 bool RingStretch::energy_per_particle(std::span<const double> x, std::span<double> e) const {

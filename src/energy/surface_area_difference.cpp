@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "dihedral.hpp"
+#include "element_hessian.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/energy/area_difference_terms.hpp"
 
@@ -61,6 +62,27 @@ double SurfaceAreaDifference::evaluate(std::span<const double> x, std::span<doub
   const double dm = integrated_mean_curvature(x, *topo_) - m0_;
   if (!grad.empty() && c != 0.0) add_mean_curvature_gradient(x, *topo_, c * dm, grad);
   return 0.5 * c * dm * dm;
+}
+
+// The sparse part c (M - M0) d2M, per hinge the Jacobian of dM_e = (1/2) (beta dl + l dbeta).
+bool SurfaceAreaDifference::add_hessian(std::span<const double> x, BlockHessian& hess) const {
+  const double c = 4.0 * M_PI * k_ / a0_;
+  const double s = c * (integrated_mean_curvature(x, *topo_) - m0_);
+  if (s == 0.0) return true;
+  using D = detail::Dual<12>;
+  auto at = [&](int v) { return &x[3 * static_cast<std::size_t>(v)]; };
+  std::array<detail::Vec3<D>, 4> g;
+  for (const Hinge& h : topo_->hinges()) {
+    const auto hg = detail::hinge_geometry<D>(detail::seed_point<12, 3>(at(h.v0), 2), detail::seed_point<12, 3>(at(h.v1), 3),
+                                              detail::seed_point<12, 3>(at(h.a), 0), detail::seed_point<12, 3>(at(h.b), 1), true);
+    const D sl = (0.5 * s) * hg.length, sb = (0.5 * s) * hg.beta;
+    g[0] = sl * hg.ga;
+    g[1] = sl * hg.gb;
+    g[2] = sl * hg.g0 - sb * hg.e_hat;
+    g[3] = sl * hg.g1 + sb * hg.e_hat;
+    detail::add_element_hessian<12, 3, 4>({h.a, h.b, h.v0, h.v1}, g, hess);
+  }
+  return true;
 }
 
 double SurfaceAreaDifference::rank_one_hessian(std::span<const double> x, std::span<double> v) const {

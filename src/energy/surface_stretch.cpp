@@ -2,6 +2,7 @@
 #include <numeric>
 
 #include "erythro/core/error.hpp"
+#include "erythro/energy/block_hessian.hpp"
 #include "erythro/energy/surface_terms.hpp"
 #include "vec3.hpp"
 
@@ -38,6 +39,28 @@ double SurfaceStretch::sum(std::span<const double> x, std::span<double> grad, On
 
 double SurfaceStretch::evaluate(std::span<const double> x, std::span<double> grad) const {
   return sum(x, grad, [](auto, double) {});
+}
+
+// d2E/dx_b2 = k [u u^T + (1 - l0/l)(I - u u^T)], u = d/l; the a-a block is the same, a-b its
+// negative.
+bool SurfaceStretch::add_hessian(std::span<const double> x, BlockHessian& h) const {
+  const auto& edges = topo_->edges();
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    if (k_[i] == 0.0) continue;
+    const auto [a, b] = edges[i];
+    const V3 d = detail::load3(x, b) - detail::load3(x, a);
+    const double l = d.norm();
+    const V3 u = d / l;
+    const double s = 1.0 - l0_[i] / l;
+    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> m = (k_[i] * (1.0 - s)) * (u * u.transpose());
+    m.diagonal().array() += k_[i] * s;
+    h.add(a, a, m.data());
+    h.add(b, b, m.data());
+    m = -m;
+    h.add(a, b, m.data());
+    h.add(b, a, m.data());
+  }
+  return true;
 }
 
 bool SurfaceStretch::energy_per_particle(std::span<const double> x, std::span<double> e) const {

@@ -1,5 +1,6 @@
 #include <algorithm>
 
+#include "erythro/energy/block_hessian.hpp"
 #include "erythro/energy/surface_terms.hpp"
 #include "vec3.hpp"
 
@@ -29,6 +30,28 @@ double SurfaceVolume::evaluate(std::span<const double> x, std::span<double> grad
     }
   }
   return 0.5 * k_ * rel * rel;
+}
+
+// The sparse part (dE/dV) d2V: with 6 V = sum p0.(p1 x p2), d2(6V)/dp0 dp1 = -[p2]x and
+// d2(6V)/dp0 dp2 = [p1]x ([a]x b = a x b), cyclic in (0, 1, 2); no diagonal blocks.
+bool SurfaceVolume::add_hessian(std::span<const double> x, BlockHessian& h) const {
+  const double v = enclosed_volume(x, *topo_);
+  const double s = k_ * (v - v_ref_) / v_ref_ / v_ref_ / 6.0;
+  if (s == 0.0) return true;
+  auto skew = [](const V3& a) {
+    Eigen::Matrix<double, 3, 3, Eigen::RowMajor> m;
+    m << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+    return m;
+  };
+  for (const auto& [i0, i1, i2] : topo_->triangles()) {
+    const V3 p0 = detail::load3(x, i0), p1 = detail::load3(x, i1), p2 = detail::load3(x, i2);
+    // Blocks (0,1), (1,2), (2,0) and their transposes.
+    const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> b01 = -skew(p2), b12 = -skew(p0), b20 = -skew(p1);
+    h.add_symmetric(i0, i1, b01.data(), s);
+    h.add_symmetric(i1, i2, b12.data(), s);
+    h.add_symmetric(i2, i0, b20.data(), s);
+  }
+  return true;
 }
 
 double SurfaceVolume::rank_one_hessian(std::span<const double> x, std::span<double> v) const {

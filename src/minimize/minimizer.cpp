@@ -28,7 +28,7 @@ MinimizerKind parse_minimizer(const std::string& text, const std::string& field)
   if (text == "damped") return MinimizerKind::Damped;
   if (text == "newton") return MinimizerKind::Newton;
   throw InputError(field, "\"" + text + "\"",
-                   "one of fire (FIRE 2.0), lbfgs (L-BFGS), damped (thesis damped dynamics), newton (truncated Newton)");
+                   "one of fire (FIRE 2.0), lbfgs (L-BFGS), damped (thesis damped dynamics), newton (trust-region Newton on exact Hessians)");
 }
 
 std::string to_string(Termination t) {
@@ -78,6 +78,8 @@ void MinimizerOptions::validate() const {
   positive(newton_fd_step_um, "newton_fd_step_um", "> 0 (um)");
   if (newton_stagnation_window < 1)
     throw InputError("newton_stagnation_window", std::to_string(newton_stagnation_window), ">= 1");
+  non_negative(newton_max_displacement_um, "newton_max_displacement_um", ">= 0 (um; 0 = no cap)");
+  if (newton_refactor_cg < 1) throw InputError("newton_refactor_cg", std::to_string(newton_refactor_cg), ">= 1");
   if (newton_rebuild_every < 0) throw InputError("newton_rebuild_every", std::to_string(newton_rebuild_every), ">= 0");
   if (!(damped_dt_growth >= 1)) throw InputError("damped_dt_growth", fmt::format("{}", damped_dt_growth), ">= 1");
   if (lbfgs_memory < 1) throw InputError("lbfgs_memory", std::to_string(lbfgs_memory), "an integer >= 1");

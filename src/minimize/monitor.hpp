@@ -71,6 +71,15 @@ class Monitor {
     return std::nullopt;
   }
 
+  // The iteration, evaluation and wall-time limits alone (after a step that was not taken).
+  std::optional<Termination> check_limits(long iteration) {
+    summary_.iterations = iteration;
+    if (iteration >= options_.max_iterations) return Termination::MaxIterations;
+    if (summary_.evaluations >= options_.max_evaluations) return Termination::MaxEvaluations;
+    if (options_.max_wall_s > 0 && elapsed() > options_.max_wall_s) return Termination::TimeLimit;
+    return std::nullopt;
+  }
+
   void set_message(std::string m) { message_ = std::move(m); }
 
   MinimizerSummary finish(Termination t, long iteration, const Eigen::VectorXd& x) {

@@ -83,7 +83,11 @@ double LoadingEngine::held_energy() const { return std::accumulate(held_offset_.
 void LoadingEngine::set_minimizer(MinimizerKind kind, const MinimizerOptions& options) {
   kind_ = kind;
   options_ = with_bending_force_scale(model_, options);
-  if (!options_.newton_cache) options_.newton_cache = make_newton_cache();  // one preconditioner for the sweep
+  if (!options_.newton_cache) options_.newton_cache = make_newton_cache();  // one factorisation for the sweep
+  // Under a probe or beads no particle may move further per step than the loading's cap (a thin
+  // probe could otherwise be passed through); from a free start Newton's trust region alone is
+  // faster (docs/performance.md).
+  if (!(options_.newton_max_displacement_um > 0)) options_.newton_max_displacement_um = options_.max_displacement_um;
 }
 
 MinimizerSummary LoadingEngine::minimize(Eigen::VectorXd& x, bool start_with_lbfgs) {

@@ -70,6 +70,20 @@ TEST(BeadAttachment, OffsetModeGradientMatchesFiniteDifferences) {
   EXPECT_LT(check_gradient(as_fn(b), x, 1e-7).relative(), 1e-6);
 }
 
+// Exact Hessians in both modes (attached: k [u u^T + (1 - R/r)(I - u u^T)] or k I; a particle
+// inside a bead it is not attached to: the same as Surface mode) against central differences.
+TEST(BeadAttachment, HessianMatchesFiniteDifferencesOfTheGradientInBothModes) {
+  const BeadScene s;
+  BeadAttachment b = s.beads();
+  const std::vector<std::vector<int>> diagonal(static_cast<std::size_t>(s.m.num_particles()));
+  const auto surface = testing_support::check_hessian(b, 3, diagonal, s.m.positions, 1e-7);
+  EXPECT_TRUE(surface.supplied);
+  EXPECT_LT(surface.relative(), 1e-5) << surface.max_abs_error << " of " << surface.max_abs;
+  b.attach_at_offsets(cs(s.m.positions));
+  const auto offset = testing_support::check_hessian(b, 3, diagonal, s.m.positions, 1e-7);
+  EXPECT_LT(offset.relative(), 1e-5) << offset.max_abs_error << " of " << offset.max_abs;
+}
+
 // Offsets taken at a state keep its energy and forces (the same k d_i along the same normals),
 // and move with the bead: moving bead 0 and its particles by d changes nothing; moving the bead
 // alone by d adds exactly k/2 |d|^2 per attached particle at the surface.

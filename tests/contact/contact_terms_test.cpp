@@ -30,8 +30,10 @@ Membrane jittered_sphere(int count, double r, double noise, unsigned seed) {
 }
 
 // A 3D membrane pressed by each probe (many particles inside it): the analytic gradient of
-// Eq. 4.2 matches central differences.
-TEST(ProbeContact, GradientMatchesFiniteDifferences) {
+// Eq. 4.2 matches central differences, and so does the exact contact Hessian k (g g^T + d d2d) per
+// particle (the sphere's and the cone cap's curvature, the cone side's horizontal curvature, the
+// pyramid's flat faces) those of the gradient; contact couples no particles (diagonal blocks).
+TEST(ProbeContact, GradientAndHessianMatchFiniteDifferences) {
   const Membrane m = jittered_sphere(482, 3.0, 0.05, 7);
   for (auto [shape, r, a] : {std::tuple{ProbeShape::Sphere, 2.5, 0.0}, std::tuple{ProbeShape::Cone, 0.2, 30.0},
                              std::tuple{ProbeShape::Pyramid, 0.0, 50.0}}) {
@@ -44,6 +46,10 @@ TEST(ProbeContact, GradientMatchesFiniteDifferences) {
     ASSERT_GE((pen.array() > 0).count(), 3) << to_string(shape);
     const auto res = check_gradient(as_fn(c), m.positions, 1e-7);
     EXPECT_LT(res.relative(), 1e-6) << to_string(shape);
+    const auto hess = testing_support::check_hessian(c, 3, std::vector<std::vector<int>>(482), m.positions, 1e-7);
+    EXPECT_TRUE(hess.supplied);
+    EXPECT_GT(hess.max_abs, 0.0);
+    EXPECT_LT(hess.relative(), 1e-5) << to_string(shape) << " abs err " << hess.max_abs_error << " of " << hess.max_abs;
   }
 }
 
@@ -85,6 +91,15 @@ TEST(SubstrateContact, GradientAndPenetration) {
 }
 
 // Fixed particles get a zero gradient, so no minimiser moves them.
+TEST(SubstrateContact, HessianMatchesFiniteDifferencesOfTheGradient) {
+  const Membrane m = jittered_sphere(162, 3.0, 0.05, 2);
+  const SubstrateContact s(3, m.num_particles(), -2.0, 1e4);
+  const auto res = testing_support::check_hessian(s, 3, std::vector<std::vector<int>>(162), m.positions, 1e-7);
+  EXPECT_TRUE(res.supplied);
+  EXPECT_DOUBLE_EQ(res.max_abs, 1e4);
+  EXPECT_LT(res.relative(), 1e-6);
+}
+
 TEST(EnergyModel, FixedParticlesHaveZeroGradient) {
   const Membrane m = testing_support::dimpled_sphere(122, 3.0, 0.05, 2);
   EnergyModel model(3, m.num_particles());

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "erythro/energy/build_energy_model.hpp"
+
 #include "energy/test_shapes.hpp"
 #include "support/gradient_check.hpp"
 
@@ -53,18 +55,46 @@ TEST(RingTerms, SignedAreaOfPolygon) {
   EXPECT_NEAR(RingArea::signed_area(cs(m.positions)), 1.5 * std::sqrt(3.0), 1e-14);
 }
 
+// The three ring terms with random per-interaction coefficients (rest lengths 0.9 of the
+// circle's links, spontaneous angles 150-210 deg, the area's reference 0.7 of the circle's).
+struct RingTermSet {
+  RingStretch s;
+  RingBending b;
+  RingArea a;
+  RingTermSet(int n, unsigned seed)
+      : s(random_values(n, 0.5, 2.0, seed), std::vector<double>(static_cast<std::size_t>(n), 2 * M_PI * 3.0 / n * 0.9)),
+        b(random_values(n, 0.5, 2.0, seed + 10), random_values(n, 150 * M_PI / 180, 210 * M_PI / 180, seed + 20), 0.3),
+        a(3.0, 0.7 * M_PI * 9.0, 0.3) {}
+  std::vector<const EnergyTerm*> all() const { return {&s, &b, &a}; }
+};
+
 TEST(RingTerms, GradientsMatchFiniteDifferences) {
   const int n = 64;
   for (unsigned seed : {1u, 2u, 3u}) {
     const Membrane m = lobed_ring(n, 3.0, 0.05, seed);
-    std::vector<double> l0(n, 2 * M_PI * 3.0 / n * 0.9);
-    RingStretch s(random_values(n, 0.5, 2.0, seed), l0);
-    RingBending b(random_values(n, 0.5, 2.0, seed + 10), random_values(n, 150 * M_PI / 180, 210 * M_PI / 180, seed + 20), 0.3);
-    RingArea a(3.0, 0.7 * M_PI * 9.0, 0.3);
-    for (const EnergyTerm* t : std::initializer_list<const EnergyTerm*>{&s, &b, &a}) {
+    const RingTermSet terms(n, seed);
+    for (const EnergyTerm* t : terms.all()) {
       const auto r = check_gradient(as_fn(*t), m.positions, 1e-6);
       EXPECT_LT(r.relative(), 1e-6) << t->name() << " seed " << seed << " abs err " << r.max_abs_error;
       EXPECT_GT(r.max_abs_grad, 0.0) << t->name();
+    }
+  }
+}
+
+// Exact Hessians (EnergyTerm::add_hessian; the area's sparse part plus c v v^T) against central
+// differences of the analytic gradients, on a lobed ring (convex and concave angles), the area
+// away from its reference so that (dE/dA) d2A is not zero.
+TEST(RingTerms, HessiansMatchFiniteDifferencesOfTheGradient) {
+  const int n = 40;
+  for (unsigned seed : {1u, 2u}) {
+    const Membrane m = lobed_ring(n, 3.0, 0.05, seed);
+    const RingTermSet terms(n, seed);
+    for (const EnergyTerm* t : terms.all()) {
+      const auto r = testing_support::check_hessian(*t, 2, ring_interaction_graph(n), m.positions, 1e-6);
+      EXPECT_TRUE(r.supplied) << t->name();
+      EXPECT_LT(r.relative(), 1e-6) << t->name() << " seed " << seed << " abs err " << r.max_abs_error << " of " << r.max_abs;
+      EXPECT_LT(r.max_asymmetry, 1e-9 * r.max_abs) << t->name();
+      EXPECT_GT(r.max_abs, 0.0) << t->name();
     }
   }
 }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "erythro/energy/build_energy_model.hpp"
+
 #include "support/input_error.hpp"
 
 #include "energy/test_shapes.hpp"
@@ -122,6 +124,20 @@ TEST(SurfaceAreaDifference, GradientMatchesFiniteDifferences) {
     EXPECT_LT(r.relative(), 1e-6) << "seed " << seed << " abs err " << r.max_abs_error;
     EXPECT_GT(r.max_abs_grad, 0.0);
     std::printf("[ measured ] SurfaceAreaDifference FD seed %u: relative error %.3g\n", seed, r.relative());
+  }
+}
+
+// The sparse part c (M - M0) d2M plus the rank-one c dM dM^T against central differences of the
+// gradient, away from the target (M != M0) so that the sparse part is exercised.
+TEST(SurfaceAreaDifference, HessianMatchesFiniteDifferencesOfTheGradient) {
+  for (unsigned seed : {1u, 2u}) {
+    const Membrane m = dimpled_sphere(42, 3.3, 0.05, seed);
+    const SurfaceAreaDifference t(m.surface, 1.5, 0.8 + 0.1 * seed, 4 * M_PI * 3.3 * 3.3, 0.4);
+    const auto r = testing_support::check_hessian(t, 3, surface_interaction_graph(m.num_particles(), *m.surface),
+                                                  m.positions, 1e-6);
+    EXPECT_TRUE(r.supplied);
+    EXPECT_LT(r.relative(), 1e-6) << "seed " << seed << " abs err " << r.max_abs_error << " of " << r.max_abs;
+    EXPECT_LT(r.max_asymmetry, 1e-9 * r.max_abs);
   }
 }
 

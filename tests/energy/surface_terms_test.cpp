@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "erythro/energy/build_energy_model.hpp"
+
 #include "energy/test_shapes.hpp"
 #include "support/gradient_check.hpp"
 
@@ -83,6 +85,25 @@ TEST(SurfaceTerms, GradientsMatchFiniteDifferences) {
       const auto r = check_gradient(as_fn(*t), m.positions, 1e-6);
       EXPECT_LT(r.relative(), 1e-6) << t->name() << " seed " << seed << " abs err " << r.max_abs_error;
       EXPECT_GT(r.max_abs_grad, 0.0) << t->name();
+    }
+  }
+}
+
+// Every term's exact Hessian (EnergyTerm::add_hessian; the volume's sparse part plus its rank-one
+// part) against central differences of its analytic gradient, on a perturbed biconcave-like mesh
+// with convex and concave hinges and random coefficients, away from V_ref so that the volume's
+// sparse part (dE/dV) d2V is not zero.
+TEST(SurfaceTerms, HessiansMatchFiniteDifferencesOfTheGradient) {
+  for (unsigned seed : {1u, 2u}) {
+    const Membrane m = dimpled_sphere(42, 3.3, 0.05, seed);
+    const Terms terms = random_terms(m, seed);
+    const auto graph = surface_interaction_graph(m.num_particles(), *m.surface);
+    for (const EnergyTerm* t : terms.all()) {
+      const auto r = testing_support::check_hessian(*t, 3, graph, m.positions, 1e-6);
+      EXPECT_TRUE(r.supplied) << t->name();
+      EXPECT_LT(r.relative(), 1e-6) << t->name() << " seed " << seed << " abs err " << r.max_abs_error << " of " << r.max_abs;
+      EXPECT_LT(r.max_asymmetry, 1e-9 * r.max_abs) << t->name();
+      EXPECT_GT(r.max_abs, 0.0) << t->name();
     }
   }
 }

@@ -187,9 +187,9 @@ TEST(Minimizer, MaxCurvatureOfAQuadraticSpring) {
 namespace erythro {
 namespace {
 
-// Truncated Newton: near a minimum it converges in a few steps (quadratic convergence), keeps
-// fixed particles where they are, reuses a cached preconditioner, and refuses a model without an
-// interaction graph (its Hessian sparsity).
+// Newton: near a minimum it converges in a few steps (quadratic convergence), keeps fixed particles
+// where they are, reuses a cached factorisation (none renewed the second time), and refuses a
+// model without an interaction graph (its Hessian sparsity).
 TEST(Newton, FewStepsFixedParticlesAndCache) {
   Membrane m = make_sphere_with_count(482, 3.0);
   InteractionFields stress_free;
@@ -218,11 +218,13 @@ TEST(Newton, FewStepsFixedParticlesAndCache) {
     }
   }
   EXPECT_LT(s.energy, 1e-12);
-  // The same start again with the cached preconditioner: no rebuild, fewer evaluations.
+  // The same start again with the cached factorisation: fewer factorisations (none needed).
+  EXPECT_GE(s.factorisations, 1);
   Eigen::VectorXd z = x;
   const MinimizerSummary again = minimize(MinimizerKind::Newton, model, z, o);
   ASSERT_TRUE(again.converged()) << again.message;
-  EXPECT_LT(again.evaluations, s.evaluations);
+  EXPECT_LT(again.factorisations, s.factorisations);
+  EXPECT_LE(again.iterations, 15);
   EXPECT_LT((z - y).cwiseAbs().maxCoeff(), 1e-6);
 
   EnergyModel bare(3, m.num_particles());

@@ -69,6 +69,25 @@ TEST(Rest, RefinementMultipliesParticlesAndKeepsConverging) {
   EXPECT_TRUE(r.converged) << r.termination;
 }
 
+// Newton from the sphere at N = 482 (T3.3): the trust-region Newton with exact Hessians reaches
+// the biconcave discocyte, at the energy L-BFGS reaches from the same start. (The line-search
+// truncated Newton it replaced stagnated on a convex shape at 237x that energy, measured in
+// docs/performance.md.)
+TEST(Rest, NewtonFromTheSphereReachesTheDiscocyteLbfgsFinds) {
+  RestOptions o = small_3d();
+  o.params.n = 482;
+  const RestResult lbfgs = run_rest(o);
+  o.minimizer = MinimizerKind::Newton;
+  const RestResult newton = run_rest(o);
+  ASSERT_TRUE(lbfgs.converged) << lbfgs.termination;
+  ASSERT_TRUE(newton.converged) << newton.termination;
+  EXPECT_EQ(newton.metrics.concavity, "biconcave");
+  EXPECT_EQ(newton.metrics.branch, "oblate-axisymmetric");
+  const double e_l = lbfgs.stages.back().summary.energy, e_n = newton.stages.back().summary.energy;
+  EXPECT_NEAR(e_n, e_l, 1e-6 * e_l);
+  EXPECT_NEAR(newton.metrics.diameter_um, lbfgs.metrics.diameter_um, 0.01);
+}
+
 TEST(Rest, TwoDimensionalRingReachesTargetArea) {
   RestOptions o;
   o.preset = "T3.2";

@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "erythro/energy/block_hessian.hpp"
 #include "erythro/energy/energy_term.hpp"
 
 namespace erythro::testing_support {
@@ -121,6 +122,58 @@ inline double check_rank_one_hessian(const EnergyTerm& term, const std::function
     worst = std::max(worst, std::abs(second - expect) / expect);
   }
   return worst;
+}
+
+struct HessianCheckResult {
+  bool supplied = false;       // the term's add_hessian returned true
+  double max_abs_error = 0;    // max_ij |H_fd - H_analytic| (H_analytic: sparse part + c v v^T)
+  double max_abs = 0;          // max_ij |H_analytic|
+  double max_asymmetry = 0;    // max_ij |H_ij - H_ji| of the assembled sparse part
+  double relative() const { return max_abs_error / std::max(max_abs, 1e-300); }
+};
+
+// EnergyTerm::add_hessian (plus rank_one_hessian's c v v^T for a global term) against central
+// differences of the term's analytic gradient, every entry of the dense matrix: entries outside
+// the block pattern must vanish in the differences too, so a coupling the graph lacks is found.
+inline HessianCheckResult check_hessian(const EnergyTerm& term, int dim, const std::vector<std::vector<int>>& graph,
+                                        Eigen::VectorXd x, double h) {
+  const auto m = x.size();
+  const int n = static_cast<int>(m) / dim;
+  BlockHessian bh(dim, graph);
+  HessianCheckResult r;
+  r.supplied = term.add_hessian(cs(x), bh);
+  Eigen::MatrixXd ha = Eigen::MatrixXd::Zero(m, m);
+  const auto& rs = bh.row_start();
+  for (int i = 0; i < n; ++i)
+    for (int b = rs[static_cast<std::size_t>(i)]; b < rs[static_cast<std::size_t>(i) + 1]; ++b) {
+      const int j = bh.cols()[static_cast<std::size_t>(b)];
+      for (int p = 0; p < dim; ++p)
+        for (int q = 0; q < dim; ++q)
+          ha(dim * i + p, dim * j + q) = bh.values()[static_cast<std::size_t>(b * dim * dim + p * dim + q)];
+    }
+  Eigen::VectorXd v(m);
+  const double c = term.rank_one_hessian(cs(x), ms(v));
+  for (Eigen::Index i = 0; i < m; ++i)
+    for (Eigen::Index j = 0; j < m; ++j) r.max_asymmetry = std::max(r.max_asymmetry, std::abs(ha(i, j) - ha(j, i)));
+  if (c > 0)
+    for (Eigen::Index i = 0; i < m; ++i)
+      for (Eigen::Index j = 0; j < m; ++j) ha(i, j) += c * v[i] * v[j];
+  Eigen::VectorXd gp(m), gm(m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    const double xj = x[j];
+    gp.setZero();
+    gm.setZero();
+    x[j] = xj + h;
+    term.evaluate(cs(x), ms(gp));
+    x[j] = xj - h;
+    term.evaluate(cs(x), ms(gm));
+    x[j] = xj;
+    for (Eigen::Index i = 0; i < m; ++i) {
+      r.max_abs_error = std::max(r.max_abs_error, std::abs((gp[i] - gm[i]) / (2 * h) - ha(i, j)));
+      r.max_abs = std::max(r.max_abs, std::abs(ha(i, j)));
+    }
+  }
+  return r;
 }
 
 }  // namespace erythro::testing_support

@@ -34,6 +34,7 @@ class BeadAttachment final : public EnergyTerm {
   std::string_view name() const override { return "bead_contact"; }
   std::string_view symbol() const override { return "E_con"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   // A penalty: stiff by design, it does not set the force scale (0).
   double characteristic_force() const override { return 0.0; }
 

@@ -43,7 +43,9 @@ class Probe {
   // Penetration of point p (size dim) into the probe: the exact distance from p to the probe's
   // surface when p is inside (> 0), and 0 outside. When inside and grad != nullptr, *grad
   // (size dim) receives d(depth)/dp, the negated outward unit normal of the nearest surface point.
-  double penetration(const double* p, double* grad) const;
+  // When hess != nullptr too, *hess (dim x dim, row-major) receives d2(depth)/dp2: the curvature
+  // of the nearest surface (0 on a flat face).
+  double penetration(const double* p, double* grad, double* hess = nullptr) const;
 
   // Height of the probe's lower surface above its tip at horizontal offset (dx, dy) from the axis
   // (2D: dy ignored): the probe first touches a point at that offset when the tip is this far

@@ -15,6 +15,7 @@ class SubstrateContact final : public EnergyTerm {
   std::string_view name() const override { return "substrate_contact"; }
   std::string_view symbol() const override { return "E_sub"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   double characteristic_force() const override { return 0.0; }
 
   double height() const { return height_; }

@@ -83,6 +83,7 @@ class SurfaceAreaDifference final : public EnergyTerm {
   std::string_view name() const override { return "area_difference"; }
   std::string_view symbol() const override { return "E_ADE"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   double characteristic_force() const override { return 0.0; }
   // M couples every particle: the Hessian is c dM dM^T + c (M - M0) d2M, dense rank one near M0.
   bool is_global() const override { return true; }

@@ -35,4 +35,10 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
 // held 6.9e-13 J against changes of ~1e-18 J per indentation step. fixed: size N.
 InteractionFields without_frozen_interactions(const Membrane& membrane, const std::vector<unsigned char>& fixed);
 
+// The interaction graph build_energy_model sets (EnergyModel::set_interaction_graph): for each of
+// n particles the others it shares an interaction with, sorted. A 2D ring of n particles: up to two
+// links apart (bending at i couples i-1, i, i+1). A closed surface: a hinge's four vertices.
+std::vector<std::vector<int>> ring_interaction_graph(int n);
+std::vector<std::vector<int>> surface_interaction_graph(int n, const SurfaceTopology& topo);
+
 }  // namespace erythro

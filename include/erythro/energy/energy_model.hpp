@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "erythro/energy/block_hessian.hpp"
 #include "erythro/energy/energy_term.hpp"
 
 namespace erythro {
@@ -32,6 +33,12 @@ class EnergyModel {
   // The same, summing only the local terms (EnergyTerm::is_global() false): what a sparse
   // Hessian approximation differentiates. grad must be non-empty; fixed particles get zero.
   double evaluate_local(std::span<const double> x, std::span<double> grad) const;
+
+  // The sparse part of the Hessian at x (pN/um): h is zeroed, then every term adds its
+  // EnergyTerm::add_hessian. Fixed particles and the projected rotation are not applied (the
+  // caller restricts to the free unknowns). Returns the indices of the terms that supply none, for
+  // the caller to differentiate numerically. h must be built on interaction_graph().
+  std::vector<std::size_t> assemble_hessian(std::span<const double> x, BlockHessian& h) const;
 
   // Sparsity of the local terms' Hessian: for each particle, the other particles it shares an
   // interaction with (sorted, no duplicates, no self). Set by build_energy_model; empty = unknown.

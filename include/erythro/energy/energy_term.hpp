@@ -4,6 +4,8 @@
 
 namespace erythro {
 
+class BlockHessian;
+
 // One energy mechanism of the membrane (HOOMD-style evaluator): value and gradient in one pass.
 // Positions are flat, particle i at [dim*i, dim*i + dim), um. A term owns its per-interaction
 // coefficients and reference values; it never allocates in evaluate().
@@ -35,6 +37,18 @@ class EnergyTerm {
   // convergence tolerances relative: e.g. k_L * l0 for springs, k_B / l0 for bending. Global
   // penalties (volume, section area) return 0: they are stiff by design and do not set the scale.
   virtual double characteristic_force() const = 0;
+
+  // The term's second derivative at x, ADDED to h (pN/um, blocks on the interaction graph): a
+  // local term adds its whole Hessian; a global penalty on a quantity Q adds only its sparse part
+  // (dE/dQ) d2Q, the dense rank-one rest c dQ dQ^T coming from rank_one_hessian(). Exact (analytic
+  // or forward-mode differentiation of the analytic gradient), FD-tested like the gradients.
+  // Returns false, h untouched, for a term that supplies none (the default): Newton then
+  // differentiates its gradient numerically. Not in the energy hot loop; allocates nothing.
+  virtual bool add_hessian(std::span<const double> x, BlockHessian& h) const {
+    (void)x;
+    (void)h;
+    return false;
+  }
 
   // True for a term that couples every particle (a penalty on a global quantity: volume, section
   // area); its Hessian is dense (low rank). Local terms couple only particles that share an

@@ -16,6 +16,7 @@ class RingStretch final : public EnergyTerm {
   std::string_view name() const override { return "stretch"; }
   std::string_view symbol() const override { return "E_l"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   bool energy_per_particle(std::span<const double> x, std::span<double> e) const override;
   double characteristic_force() const override;
 
@@ -38,6 +39,7 @@ class RingBending final : public EnergyTerm {
   std::string_view name() const override { return "bending"; }
   std::string_view symbol() const override { return "E_b"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   bool energy_per_particle(std::span<const double> x, std::span<double> e) const override;
   double characteristic_force() const override;
 
@@ -62,6 +64,7 @@ class RingArea final : public EnergyTerm {
   std::string_view name() const override { return "area"; }
   std::string_view symbol() const override { return "E_a"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   double characteristic_force() const override;
   bool is_global() const override { return true; }
   double rank_one_hessian(std::span<const double> x, std::span<double> v) const override;  // v = dA/dx, c = k_a / A_ref^2

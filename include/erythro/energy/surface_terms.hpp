@@ -17,6 +17,7 @@ class SurfaceStretch final : public EnergyTerm {
   std::string_view name() const override { return "stretch"; }
   std::string_view symbol() const override { return "E_L"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   bool energy_per_particle(std::span<const double> x, std::span<double> e) const override;
   double characteristic_force() const override;
 
@@ -37,6 +38,7 @@ class SurfaceLocalArea final : public EnergyTerm {
   std::string_view name() const override { return "local_area"; }
   std::string_view symbol() const override { return "E_A"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   double characteristic_force() const override;
 
   // Total area (um^2) of the triangles of topo at positions x (size 3N, um).
@@ -58,6 +60,7 @@ class SurfaceBending final : public EnergyTerm {
   std::string_view name() const override { return "bending"; }
   std::string_view symbol() const override { return "E_B"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   bool energy_per_particle(std::span<const double> x, std::span<double> e) const override;
   double characteristic_force() const override;
 
@@ -84,6 +87,7 @@ class SurfaceVolume final : public EnergyTerm {
   std::string_view name() const override { return "volume"; }
   std::string_view symbol() const override { return "E_V"; }
   double evaluate(std::span<const double> x, std::span<double> grad) const override;
+  bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   double characteristic_force() const override;
   bool is_global() const override { return true; }
   double rank_one_hessian(std::span<const double> x, std::span<double> v) const override;  // v = dV/dx, c = k_V / V_ref^2

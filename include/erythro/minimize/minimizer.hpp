@@ -40,8 +40,9 @@ struct MinimizerProgress {
 // Return false to cancel the minimisation.
 using MinimizerCallback = std::function<bool(const MinimizerProgress&)>;
 
-// Truncated Newton's preconditioner, kept between minimisations of the same model structure
-// (the steps of a loading sweep) so that it is rebuilt only when it stops paying. Opaque.
+// Newton's sparse Cholesky factorisation (its symbolic analysis and its last numeric factor),
+// kept between minimisations of the same model structure (the steps of a loading sweep) so that
+// it is renewed only when it stops paying. Opaque.
 struct NewtonCache;
 std::shared_ptr<NewtonCache> make_newton_cache();
 
@@ -84,15 +85,22 @@ struct MinimizerOptions {
   int lbfgs_memory = 10;
   int lbfgs_max_restarts = 50;
 
-  // Truncated Newton (newton.cpp): conjugate-gradient iterations per step, the finite-difference
-  // step of its Hessian products and preconditioner (um), and a forced preconditioner rebuild
-  // every so many steps (0 = only when CG needs many iterations or a line search fails).
+  // Newton (newton.cpp): conjugate-gradient iterations per step; the finite-difference step (um)
+  // for the second derivatives of a term that supplies none (EnergyTerm::add_hessian); the CG
+  // iterations of a step above which the sparse Cholesky factor is renewed at the next iterate
+  // (> 0; the Hessian itself is renewed every step); and a forced renewal every so many steps
+  // (0 = only by the CG count or a failed line search).
   int newton_cg_max_iterations = 200;
   double newton_fd_step_um = 1e-6;
+  int newton_refactor_cg = 20;
+  // Longest particle displacement of one Newton step, um (> 0), or 0 for none: the trust region
+  // alone (the default; measured faster from the sphere). The loading engine sets it to
+  // max_displacement_um, so that a probe or bead cannot be passed through in one step.
+  double newton_max_displacement_um = 0;
   int newton_rebuild_every = 0;
   // Newton steps without a 1% drop of the max force before it stops as Stagnated (it replaces
   // stagnation_window, which counts the much cheaper first-order iterations).
-  long newton_stagnation_window = 50;
+  long newton_stagnation_window = 1000;
   std::shared_ptr<NewtonCache> newton_cache;  // null: a fresh preconditioner per call
 
   long callback_every = 200;
@@ -107,6 +115,7 @@ struct MinimizerSummary {
   std::string message;
   long iterations = 0;  // steps; for L-BFGS every evaluation (line-search trials included) counts
   long evaluations = 0;
+  long factorisations = 0;             // Newton: sparse Cholesky factorisations (its costliest step)
   double energy = 0;                   // pN*um
   std::vector<double> term_energy;     // pN*um, per EnergyModel term
   double max_force = 0;                // pN
