@@ -86,10 +86,10 @@ struct MinimizerOptions {
   int lbfgs_max_restarts = 50;
 
   // Newton (newton.cpp): conjugate-gradient iterations per step; the finite-difference step (um)
-  // for the second derivatives of a term that supplies none (EnergyTerm::add_hessian); the CG
-  // iterations of a step above which the sparse Cholesky factor is renewed at the next iterate
-  // (> 0; the Hessian itself is renewed every step); and a forced renewal every so many steps
-  // (0 = only by the CG count or a failed line search).
+  // of the CG products while a factorisation is reused, and of the second derivatives of a term
+  // that supplies none (EnergyTerm::add_hessian); the CG iterations of a step above which the
+  // Hessian is assembled and factorised anew at the next iterate (>= 1); and a forced renewal every
+  // so many steps (0 = only by the CG count).
   int newton_cg_max_iterations = 200;
   double newton_fd_step_um = 1e-6;
   int newton_refactor_cg = 20;
@@ -101,7 +101,7 @@ struct MinimizerOptions {
   // Newton steps without a 1% drop of the max force before it stops as Stagnated (it replaces
   // stagnation_window, which counts the much cheaper first-order iterations).
   long newton_stagnation_window = 1000;
-  std::shared_ptr<NewtonCache> newton_cache;  // null: a fresh preconditioner per call
+  std::shared_ptr<NewtonCache> newton_cache;  // null: a fresh factorisation per call
 
   long callback_every = 200;
   MinimizerCallback callback;
