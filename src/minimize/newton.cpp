@@ -100,14 +100,10 @@ class NewtonSolver {
       : model_(model), o_(o), mon_(mon), dim_(model.dim()), n_(model.num_particles()),
         cache_(o.newton_cache ? o.newton_cache : make_newton_cache()), hb_(model.dim(), model.interaction_graph()) {
     const auto& fixed = model.fixed();
-    free_.assign(static_cast<std::size_t>(n_), 1);
     dof_.assign(static_cast<std::size_t>(n_), -1);
     int k = 0;
     for (int i = 0; i < n_; ++i) {
-      if (!fixed.empty() && fixed[static_cast<std::size_t>(i)] != 0) {
-        free_[static_cast<std::size_t>(i)] = 0;
-        continue;
-      }
+      if (!fixed.empty() && fixed[static_cast<std::size_t>(i)] != 0) continue;
       dof_[static_cast<std::size_t>(i)] = dim_ * k++;
     }
     m_ = dim_ * k;
@@ -117,9 +113,6 @@ class NewtonSolver {
       cache_->analysed = false;
       cache_->valid = false;
     }
-    // Buffers of the directional differences (hessian_times).
-    g_tmp_.resize(model.num_dofs());
-    g_base_.resize(model.num_dofs());
   }
 
   int unknowns() const { return m_; }
@@ -140,10 +133,10 @@ class NewtonSolver {
   // The Hessian at x: S (sparse, on the unknowns, lower triangle in a_) and the rank-one parts.
   void assemble(const Eigen::VectorXd& x) {
     x_hess_ = x;
-    missing_ = model_.assemble_hessian(cspan(x), hb_);
+    const std::vector<std::size_t> missing = model_.assemble_hessian(cspan(x), hb_);
     missing_global_.clear();
     std::vector<std::size_t> missing_local;
-    for (std::size_t t : missing_) (model_.term(t).is_global() ? missing_global_ : missing_local).push_back(t);
+    for (std::size_t t : missing) (model_.term(t).is_global() ? missing_global_ : missing_local).push_back(t);
     if (!missing_local.empty()) add_numerical_local(x, missing_local);
     // Copy the blocks' lower-triangle entries into the CSC matrix (positions fixed at construction).
     double* val = a_.valuePtr();
@@ -159,22 +152,16 @@ class NewtonSolver {
     c_pre_.clear();
     Eigen::VectorXd v_full(x.size()), v;
     for (std::size_t t = 0; t < model_.num_terms(); ++t) {
-      if (!model_.term(t).is_global() || std::find(missing_.begin(), missing_.end(), t) != missing_.end()) continue;
+      if (!model_.term(t).is_global()) continue;
       const double ct = model_.term(t).rank_one_hessian(cspan(x), mspan(v_full));
       if (!(ct > 0 && std::isfinite(ct))) continue;
       gather(v_full, v);
-      v_red_.conservativeResize(m_, v_red_.cols() + 1);
-      v_red_.col(v_red_.cols() - 1) = v;
-      c_.push_back(ct);
-    }
-    // Preconditioner-only rank-one parts of numerically differentiated global terms.
-    for (std::size_t t : missing_global_) {
-      const double ct = model_.term(t).rank_one_hessian(cspan(x), mspan(v_full));
-      if (!(ct > 0 && std::isfinite(ct))) continue;
-      gather(v_full, v);
-      v_pre_.conservativeResize(m_, v_pre_.cols() + 1);
-      v_pre_.col(v_pre_.cols() - 1) = v;
-      c_pre_.push_back(ct);
+      // A numerically differentiated term's part serves the preconditioner only.
+      const bool numerical = std::find(missing.begin(), missing.end(), t) != missing.end();
+      Eigen::MatrixXd& vs = numerical ? v_pre_ : v_red_;
+      vs.conservativeResize(m_, vs.cols() + 1);
+      vs.col(vs.cols() - 1) = v;
+      (numerical ? c_pre_ : c_).push_back(ct);
     }
   }
 
@@ -404,7 +391,11 @@ class NewtonSolver {
 
   // Forward differences of the gradients of local terms without a Hessian, over the colouring.
   void add_numerical_local(const Eigen::VectorXd& x, const std::vector<std::size_t>& terms) {
-    if (groups_.empty()) groups_ = distance2_colouring(model_.interaction_graph(), free_);
+    if (groups_.empty()) {
+      std::vector<unsigned char> free_particle(static_cast<std::size_t>(n_));
+      for (int i = 0; i < n_; ++i) free_particle[static_cast<std::size_t>(i)] = dof_[static_cast<std::size_t>(i)] >= 0;
+      groups_ = distance2_colouring(model_.interaction_graph(), free_particle);
+    }
     const double h = o_.newton_fd_step_um;
     Eigen::VectorXd g0, g1, xp = x;
     terms_gradient(x, terms, g0);
@@ -435,14 +426,13 @@ class NewtonSolver {
   const MinimizerOptions& o_;
   Monitor& mon_;
   int dim_, n_, m_ = 0;
-  std::vector<unsigned char> free_;
   std::vector<int> dof_;
   std::vector<std::vector<int>> groups_;
   std::shared_ptr<NewtonCache> cache_;
   BlockHessian hb_;
   SpMat a_;
   std::vector<int> outer_, inner_, pos_, diag_pos_;
-  std::vector<std::size_t> missing_, missing_global_;
+  std::vector<std::size_t> missing_global_;
   Eigen::MatrixXd v_red_, v_pre_;
   std::vector<double> c_, c_pre_;
   Eigen::VectorXd x_hess_, xv_, g_tmp_, g_base_;
