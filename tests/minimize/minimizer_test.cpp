@@ -162,6 +162,9 @@ TEST(MinimizerOptions, RefusesBadValues) {
   expect_field([](MinimizerOptions& o) { o.damped_c = 1.0; }, "damped_c");
   expect_field([](MinimizerOptions& o) { o.fire_f_dec = 1.5; }, "fire_f_dec");
   expect_field([](MinimizerOptions& o) { o.max_displacement_um = -1; }, "max_displacement");
+  expect_field([](MinimizerOptions& o) { o.newton_refactor_cg = 0; }, "newton_refactor_cg");
+  expect_field([](MinimizerOptions& o) { o.newton_max_displacement_um = -0.1; }, "newton_max_displacement_um");
+  expect_field([](MinimizerOptions& o) { o.newton_max_displacement_um = std::nan(""); }, "newton_max_displacement_um");
   EXPECT_NO_THROW(MinimizerOptions{}.validate());
   EXPECT_THROW(parse_minimizer("simplex"), InputError);
   EXPECT_EQ(parse_minimizer("lbfgs"), MinimizerKind::Lbfgs);
