@@ -21,6 +21,9 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Ceres REQUIRED)
+# OpenMP (g++'s libgomp; optional: clang without libomp builds serial) threads the energy terms'
+# element loops (include/erythro/energy/element_schedule.hpp), deterministically.
+find_package(OpenMP COMPONENTS CXX)
 # MPI is optional: without it `erythro sweep` runs locally only.
 find_package(MPI COMPONENTS CXX)
 # librsvg (+ cairo): the PNG copy of every SVG plot.
@@ -69,6 +72,13 @@ target_link_libraries(erythro_lib
 # GLib's and librsvg's headers are not -Wpedantic clean; system headers.
 target_include_directories(erythro_lib SYSTEM PRIVATE ${RSVG_INCLUDE_DIRS} ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(erythro_lib PRIVATE ${CHOLMOD_LIBRARY})
+# Eigen's own OpenMP (dense products) stays off: erythro's threading is its deterministic element
+# loops alone.
+target_compile_definitions(erythro_lib PUBLIC EIGEN_DONT_PARALLELIZE)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(erythro_lib PUBLIC OpenMP::OpenMP_CXX)
+  target_compile_definitions(erythro_lib PUBLIC ERYTHRO_HAVE_OPENMP=1)
+endif()
 
 # The report's script (web/dist, built from web/src by `npm run build`, committed) and style are
 # assembled into the library, so every report.html is self-contained and the binary needs no

@@ -2,10 +2,12 @@
 #include <cstdio>
 #include <exception>
 #include <map>
+#include <optional>
 
 #include "commands.hpp"
 #include "scenario_commands.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/core/parallel.hpp"
 
 namespace {
 
@@ -29,6 +31,12 @@ int main(int argc, char** argv) {
   CLI::App app{"erythro " ERYTHRO_VERSION ": coarse-grained particle model of red blood cell membrane mechanics"};
   app.require_subcommand(1);
   app.set_version_flag("--version", ERYTHRO_VERSION);
+  // Before or after the command's name (fallthrough): erythro --threads 1 rest ..., erythro rest ... --threads 1.
+  std::optional<int> threads;
+  app.add_option("--threads", threads,
+                 "threads of each energy evaluation (default: OMP_NUM_THREADS, else the machine's cores); results are "
+                 "identical for any number");
+  app.fallthrough();
   std::map<CLI::App*, Runner> runners;
   auto add = [&](CommandAdder adder) {
     Runner r = adder(app);
@@ -47,6 +55,7 @@ int main(int argc, char** argv) {
     return rc == 0 ? 0 : kExitBadInput;
   }
   try {
+    if (threads) erythro::set_num_threads(*threads);
     for (auto& [sub, run] : runners)
       if (sub->parsed()) return run();
   } catch (const erythro::InputError& e) {

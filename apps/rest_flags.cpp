@@ -2,6 +2,7 @@
 
 #include "commands.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <cstdio>
 #include <memory>
@@ -55,6 +56,11 @@ void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
   sub->add_option("--rest-mesh", f.rest_mesh,
                   "the same as --start FILE: start the rest from this mesh (.vtp, e.g. an earlier run's shape.vtp, or "
                   ".off); it is minimised again with this run's model");
+  sub->add_option("--coarse-start", f.coarse_start,
+                  fmt::format("rest shape from the sphere (3D): auto (default: solve first on the coarser geodesic spheres "
+                              "down to {} particles, each level's shape carried onto the next level's own sphere; off for "
+                              "spicule stages), off (the sphere of --n directly), or N (coarse levels down to N particles)",
+                              kDefaultCoarseStartMinN));
   sub->add_option("--seed", f.seed, "seed of the symmetry-breaking perturbation");
   sub->add_option("--perturbation", f.perturbation, "amplitude of the symmetry-breaking perturbation, e.g. 1nm");
 }
@@ -139,6 +145,21 @@ RestSetup rest_setup_from(const RestFlags& a) {
   if (!a.perturbation.empty()) o.perturbation_um = parse_quantity(a.perturbation, QuantityKind::Length, "--perturbation");
   else if (cf.run.perturbation_um) o.perturbation_um = *cf.run.perturbation_um;
   if (cf.run.snapshot_every) o.snapshot_every = *cf.run.snapshot_every;
+  if (!a.coarse_start.empty()) {
+    if (a.coarse_start == "auto") {
+      o.coarse_start_min_n.reset();
+    } else if (a.coarse_start == "off") {
+      o.coarse_start_min_n = 0;
+    } else {
+      long long v = 0;
+      const char* end = a.coarse_start.data() + a.coarse_start.size();
+      const auto [ptr, ec] = std::from_chars(a.coarse_start.data(), end, v);
+      if (ec != std::errc() || ptr != end || v < 4 || v > o.params.n)
+        throw InputError("--coarse-start", a.coarse_start,
+                         fmt::format("auto, off, or the smallest coarse level's particle count, 4 to --n ({})", o.params.n));
+      o.coarse_start_min_n = static_cast<int>(v);
+    }
+  }
   return setup;
 }
 

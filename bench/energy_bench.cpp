@@ -4,6 +4,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "erythro/core/parallel.hpp"
+
 #include "erythro/config/presets.hpp"
 #include "erythro/energy/build_energy_model.hpp"
 #include "erythro/mesh/generators.hpp"
@@ -33,8 +35,11 @@ void per_particle_counters(benchmark::State& state, int n) {
       benchmark::Counter(static_cast<double>(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
+// Arguments: N, then the evaluation threads (core/parallel.hpp; results identical for any).
 void BM_EnergyGradient(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
+  const int threads_before = num_threads();
+  set_num_threads(static_cast<int>(state.range(1)));
   const Membrane m = squashed(n);
   const EnergyModel model = squashed_model(m);
   Eigen::VectorXd g(m.positions.size());
@@ -45,8 +50,12 @@ void BM_EnergyGradient(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   per_particle_counters(state, n);
+  set_num_threads(threads_before);
 }
-BENCHMARK(BM_EnergyGradient)->Arg(482)->Arg(1922)->Arg(7682)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_EnergyGradient)
+    ->ArgsProduct({{482, 1922, 7682, 30722}, {1, 2}})
+    ->ArgNames({"n", "threads"})
+    ->Unit(benchmark::kMicrosecond);
 
 // Newton's exact sparse Hessian (every term's EnergyTerm::add_hessian into the block matrix) at
 // the same states: compare with BM_EnergyGradient (the AD element kernels cost a few gradients).

@@ -29,7 +29,8 @@
 # Environment:
 #   WORKLOADS   space- or comma-separated workload names to run (default: all the default
 #               ones; a FULL-only workload named here runs without FULL=1). --list shows them.
-#   FULL=1      also the slow workloads: stretch-1922, indent-1922, validate.
+#   FULL=1      also the slow workloads: rest-7682-lbfgs, rest-30722-lbfgs, shape-e3-7682,
+#               stretch-1922, indent-1922, validate.
 #   TIMEOUT     per-run timeout in seconds (default 300); a run past it is killed and recorded
 #               as T (exit code 124). validate passes it on as its per-case --timeout, and the
 #               whole validate run gets VALIDATE_TIMEOUT (default 7200) instead.
@@ -59,6 +60,9 @@ add_wl rest-482-lbfgs    0 rest --preset T3.3 --n 482 --start sphere --minimizer
 add_wl rest-482-newton   0 rest --preset T3.3 --n 482 --start sphere --minimizer newton --quiet
 add_wl rest-1922-lbfgs   0 rest --preset T3.3 --n 1922 --start sphere --minimizer lbfgs --quiet
 add_wl rest-1922-newton  0 rest --preset T3.3 --n 1922 --start sphere --minimizer newton --quiet
+add_wl rest-7682-lbfgs   1 rest --preset T3.3 --n 7682 --start sphere --minimizer lbfgs --quiet
+add_wl rest-30722-lbfgs  1 rest --preset T3.3 --n 30722 --start sphere --minimizer lbfgs --quiet
+add_wl shape-e3-7682     1 shape --preset T7.1-3D --stage echinocyte-III --n 7682 --quiet
 add_wl stretch-482       0 stretch --preset T6.1 --start-preset T3.3 --n 482 --quiet
 add_wl stretch-1922      1 stretch --preset T6.1 --start-preset T3.3 --n 1922 --quiet
 # 200 nm in 10 nm steps: the contact depth 0 and 20 indentation depths.

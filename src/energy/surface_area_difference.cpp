@@ -41,6 +41,10 @@ SurfaceAreaDifference::SurfaceAreaDifference(std::shared_ptr<const SurfaceTopolo
     throw InputError("Delta a0", fmt::format("{:g}", reduced_target),
                      "a finite reduced area difference (1 = sphere)");
   m0_ = 4.0 * M_PI * std::sqrt(a0_ / (4.0 * M_PI)) * reduced_target;
+  schedule_ = detail::ElementSchedule::build<4>(topo_->num_edges(), topo_->num_vertices(), [&](int i) {
+    const Hinge& h = topo_->hinges()[static_cast<std::size_t>(i)];
+    return std::array<int, 4>{h.v0, h.v1, h.a, h.b};
+  });
 }
 
 double SurfaceAreaDifference::integrated_mean_curvature(std::span<const double> x, const SurfaceTopology& topo) {
@@ -59,8 +63,32 @@ double SurfaceAreaDifference::reduced_area_difference(std::span<const double> x,
 
 double SurfaceAreaDifference::evaluate(std::span<const double> x, std::span<double> grad) const {
   const double c = 4.0 * M_PI * k_ / a0_;  // E = c/2 (M - M0)^2
-  const double dm = integrated_mean_curvature(x, *topo_) - m0_;
-  if (!grad.empty() && c != 0.0) add_mean_curvature_gradient(x, *topo_, c * dm, grad);
+  const auto& hinges = topo_->hinges();
+  // Two passes in the schedule's order: M (as integrated_mean_curvature), then c (M - M0) dM.
+  const double m = 0.5 * schedule_.sum([&](int begin, int end) {
+    double sum = 0.0;
+    for (std::size_t i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
+      const detail::HingeGeometry g = detail::hinge_geometry(x, hinges[i], false);
+      sum += g.length * g.beta;
+    }
+    return sum;
+  });
+  const double dm = m - m0_;
+  if (!grad.empty() && c != 0.0) {
+    const double s = c * dm;
+    schedule_.sum([&](int begin, int end) {
+      for (std::size_t i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
+        const Hinge& h = hinges[i];
+        const detail::HingeGeometry g = detail::hinge_geometry(x, h, true);
+        const double sl = 0.5 * s * g.length, sb = 0.5 * s * g.beta;
+        detail::add3(grad, h.a, sl * g.ga);
+        detail::add3(grad, h.b, sl * g.gb);
+        detail::add3(grad, h.v0, sl * g.g0 - sb * g.e_hat);
+        detail::add3(grad, h.v1, sl * g.g1 + sb * g.e_hat);
+      }
+      return 0.0;
+    });
+  }
   return 0.5 * c * dm * dm;
 }
 

@@ -16,6 +16,10 @@ SurfaceBending::SurfaceBending(std::shared_ptr<const SurfaceTopology> topo, std:
     throw Error("SurfaceBending: k and alpha0 need one entry per edge");
   cot_half_alpha0_.reserve(alpha0_.size());
   for (double a0 : alpha0_) cot_half_alpha0_.push_back(std::tan(0.5 * (M_PI - a0)));
+  schedule_ = detail::ElementSchedule::build<4>(topo_->num_edges(), topo_->num_vertices(), [&](int i) {
+    const Hinge& h = topo_->hinges()[static_cast<std::size_t>(i)];
+    return std::array<int, 4>{h.v0, h.v1, h.a, h.b};
+  });
 }
 
 // With e = v1 - v0, n0 = e x (a - v0) (outward normal of t0 = (v0, v1, a)) and
@@ -110,7 +114,25 @@ bool SurfaceBending::add_hessian(std::span<const double> x, BlockHessian& hess) 
 }
 
 double SurfaceBending::evaluate(std::span<const double> x, std::span<double> grad) const {
-  return sum(x, grad, [](auto, double) {});
+  const auto& hinges = topo_->hinges();
+  const bool with_grad = !grad.empty();
+  return schedule_.sum([&](int begin, int end) {
+    double e = 0.0;
+    std::array<V3, 4> g;
+    for (std::size_t i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
+      if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
+      const Hinge& h = hinges[i];
+      e += hinge_energy<double>(detail::load3(x, h.v0), detail::load3(x, h.v1), detail::load3(x, h.a), detail::load3(x, h.b),
+                                k_[i], cot_half_alpha0_[i], with_grad ? &g : nullptr);
+      if (with_grad) {
+        detail::add3(grad, h.a, g[0]);
+        detail::add3(grad, h.b, g[1]);
+        detail::add3(grad, h.v0, g[2]);
+        detail::add3(grad, h.v1, g[3]);
+      }
+    }
+    return e;
+  });
 }
 
 bool SurfaceBending::energy_per_particle(std::span<const double> x, std::span<double> e) const {

@@ -14,6 +14,8 @@ SurfaceLocalArea::SurfaceLocalArea(std::shared_ptr<const SurfaceTopology> topo, 
     : topo_(std::move(topo)), k_(std::move(k)), a0_(std::move(a0)) {
   if (static_cast<int>(k_.size()) != topo_->num_triangles() || a0_.size() != k_.size())
     throw Error("SurfaceLocalArea: k and A0 need one entry per triangle");
+  schedule_ = detail::ElementSchedule::build<3>(topo_->num_triangles(), topo_->num_vertices(),
+                                                [&](int t) { return topo_->triangles()[static_cast<std::size_t>(t)]; });
 }
 
 namespace {
@@ -40,20 +42,23 @@ template <class T>
 
 double SurfaceLocalArea::evaluate(std::span<const double> x, std::span<double> grad) const {
   const auto& tris = topo_->triangles();
-  double e = 0.0;
-  std::array<V3, 3> g;
-  for (std::size_t t = 0; t < tris.size(); ++t) {
-    if (k_[t] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
-    const auto [i0, i1, i2] = tris[t];
-    e += triangle_area_energy<double>(detail::load3(x, i0), detail::load3(x, i1), detail::load3(x, i2), k_[t], a0_[t],
-                                      grad.empty() ? nullptr : &g);
-    if (!grad.empty()) {
-      detail::add3(grad, i0, g[0]);
-      detail::add3(grad, i1, g[1]);
-      detail::add3(grad, i2, g[2]);
+  const bool with_grad = !grad.empty();
+  return schedule_.sum([&](int begin, int end) {
+    double e = 0.0;
+    std::array<V3, 3> g;
+    for (std::size_t t = static_cast<std::size_t>(begin); t < static_cast<std::size_t>(end); ++t) {
+      if (k_[t] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
+      const auto [i0, i1, i2] = tris[t];
+      e += triangle_area_energy<double>(detail::load3(x, i0), detail::load3(x, i1), detail::load3(x, i2), k_[t], a0_[t],
+                                        with_grad ? &g : nullptr);
+      if (with_grad) {
+        detail::add3(grad, i0, g[0]);
+        detail::add3(grad, i1, g[1]);
+        detail::add3(grad, i2, g[2]);
+      }
     }
-  }
-  return e;
+    return e;
+  });
 }
 
 bool SurfaceLocalArea::add_hessian(std::span<const double> x, BlockHessian& h) const {

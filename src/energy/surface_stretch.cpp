@@ -13,6 +13,8 @@ SurfaceStretch::SurfaceStretch(std::shared_ptr<const SurfaceTopology> topo, std:
     : topo_(std::move(topo)), k_(std::move(k)), l0_(std::move(l0)) {
   if (static_cast<int>(k_.size()) != topo_->num_edges() || l0_.size() != k_.size())
     throw Error("SurfaceStretch: k and l0 need one entry per edge");
+  schedule_ = detail::ElementSchedule::build<2>(topo_->num_edges(), topo_->num_vertices(),
+                                                [&](int i) { return topo_->edges()[static_cast<std::size_t>(i)]; });
 }
 
 template <class OnInteraction>
@@ -38,7 +40,25 @@ double SurfaceStretch::sum(std::span<const double> x, std::span<double> grad, On
 }
 
 double SurfaceStretch::evaluate(std::span<const double> x, std::span<double> grad) const {
-  return sum(x, grad, [](auto, double) {});
+  const auto& edges = topo_->edges();
+  const bool with_grad = !grad.empty();
+  return schedule_.sum([&](int begin, int end) {
+    double e = 0.0;
+    for (std::size_t i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
+      if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
+      const auto [a, b] = edges[i];
+      const V3 d = detail::load3(x, b) - detail::load3(x, a);
+      const double l = d.norm();
+      const double dl = l - l0_[i];
+      e += 0.5 * k_[i] * dl * dl;
+      if (with_grad) {
+        const V3 f = (k_[i] * dl / l) * d;
+        detail::add3(grad, b, f);
+        detail::add3(grad, a, -f);
+      }
+    }
+    return e;
+  });
 }
 
 // d2E/dx_b2 = k [u u^T + (1 - l0/l)(I - u u^T)], u = d/l; the a-a block is the same, a-b its

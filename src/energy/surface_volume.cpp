@@ -8,7 +8,10 @@ namespace erythro {
 using detail::V3;
 
 SurfaceVolume::SurfaceVolume(std::shared_ptr<const SurfaceTopology> topo, double k_v, double v_ref_um3, double /*l0_mean_um*/)
-    : topo_(std::move(topo)), k_(k_v), v_ref_(v_ref_um3) {}
+    : topo_(std::move(topo)), k_(k_v), v_ref_(v_ref_um3) {
+  schedule_ = detail::ElementSchedule::build<3>(topo_->num_triangles(), topo_->num_vertices(),
+                                                [&](int t) { return topo_->triangles()[static_cast<std::size_t>(t)]; });
+}
 
 double SurfaceVolume::enclosed_volume(std::span<const double> x, const SurfaceTopology& topo) {
   double v = 0.0;
@@ -18,16 +21,29 @@ double SurfaceVolume::enclosed_volume(std::span<const double> x, const SurfaceTo
 }
 
 double SurfaceVolume::evaluate(std::span<const double> x, std::span<double> grad) const {
-  const double v = enclosed_volume(x, *topo_);
+  const auto& tris = topo_->triangles();
+  // Two passes: the volume (as enclosed_volume, in the schedule's order), then dE/dV dV.
+  const double v = schedule_.sum([&](int begin, int end) {
+    double sum = 0.0;
+    for (std::size_t t = static_cast<std::size_t>(begin); t < static_cast<std::size_t>(end); ++t) {
+      const auto& [i0, i1, i2] = tris[t];
+      sum += detail::load3(x, i0).dot(detail::load3(x, i1).cross(detail::load3(x, i2)));
+    }
+    return sum;
+  }) / 6.0;
   const double rel = (v - v_ref_) / v_ref_;
   if (!grad.empty()) {
     const double c = k_ * rel / v_ref_ / 6.0;  // dE/dV times the 1/6 of dV
-    for (const auto& [i0, i1, i2] : topo_->triangles()) {
-      const V3 p0 = detail::load3(x, i0), p1 = detail::load3(x, i1), p2 = detail::load3(x, i2);
-      detail::add3(grad, i0, c * p1.cross(p2));
-      detail::add3(grad, i1, c * p2.cross(p0));
-      detail::add3(grad, i2, c * p0.cross(p1));
-    }
+    schedule_.sum([&](int begin, int end) {
+      for (std::size_t t = static_cast<std::size_t>(begin); t < static_cast<std::size_t>(end); ++t) {
+        const auto& [i0, i1, i2] = tris[t];
+        const V3 p0 = detail::load3(x, i0), p1 = detail::load3(x, i1), p2 = detail::load3(x, i2);
+        detail::add3(grad, i0, c * p1.cross(p2));
+        detail::add3(grad, i1, c * p2.cross(p0));
+        detail::add3(grad, i2, c * p0.cross(p1));
+      }
+      return 0.0;
+    });
   }
   return 0.5 * k_ * rel * rel;
 }

@@ -7,8 +7,10 @@
 #include <fmt/format.h>
 
 #include "erythro/core/error.hpp"
+#include "erythro/core/limits.hpp"
 #include "erythro/energy/build_energy_model.hpp"
 #include "erythro/mesh/generators.hpp"
+#include "erythro/mesh/prolongate.hpp"
 
 namespace erythro {
 namespace {
@@ -44,6 +46,13 @@ bool is_isotropic(const Membrane& m) {
 
 }  // namespace
 
+int effective_coarse_start_min_n(const RestOptions& options) {
+  if (options.coarse_start_min_n) return *options.coarse_start_min_n;
+  // Measured (docs/performance.md): echinocyte III at N = 7682 from the sphere directly rests at
+  // 6.094e-13 J with 43 spicules, through the 1922 level at 6.118e-13 J with 47.
+  return options.params.morphology.spicules.active() ? 0 : kDefaultCoarseStartMinN;
+}
+
 RestResult run_rest(const RestOptions& options) {
   options.params.validate(!options.start_shape);
   if (options.start_shape && options.start_shape->dim != options.params.dim)
@@ -52,6 +61,10 @@ RestResult run_rest(const RestOptions& options) {
   options.minimizer_options.validate();
   if (options.refine < 0 || options.refine > 4)
     throw InputError("refine", std::to_string(options.refine), "an integer from 0 to 4 (each refinement ~4x the particles in 3D, 2x in 2D)");
+  const int coarse_min_n = effective_coarse_start_min_n(options);
+  if (coarse_min_n < 0 || coarse_min_n > limits::kMaxParticles)
+    throw InputError("coarse start", std::to_string(coarse_min_n),
+                     "0 (off) or the smallest particle count of a coarse level, up to " + std::to_string(limits::kMaxParticles));
   if (!(options.perturbation_um >= 0) || !std::isfinite(options.perturbation_um))
     throw InputError("perturbation", std::to_string(options.perturbation_um) + " um", "a length >= 0");
   const auto t0 = std::chrono::steady_clock::now();
@@ -66,23 +79,47 @@ RestResult run_rest(const RestOptions& options) {
     if (q.reduction != p.reduction)
       throw InputError(field, "reduction " + std::to_string(q.reduction), "the run's reduction, " + std::to_string(p.reduction));
   }
-  const int last_stage = options.refine + (options.start_params ? 1 : 0);
   RestResult res;
+  // Coarse-to-fine start: the sphere of n particles reached through the coarser geodesic spheres.
+  res.coarse_levels = {p.n};
+  if (!options.start_shape && p.dim == 3 && coarse_min_n > 0) res.coarse_levels = coarse_sphere_chain(p.n, coarse_min_n);
+  // A coarse level the model cannot be built on (e.g. spicule tips tighter than its edges) is
+  // skipped: the chain starts at the coarsest level that holds the model.
+  while (res.coarse_levels.size() > 1) {
+    ModelParameters sp = options.start_params ? *options.start_params : p;
+    sp.n = res.coarse_levels.front();
+    try {
+      (void)build_energy_model(make_sphere_with_count(sp.n, p.radius_um), sp);
+      break;
+    } catch (const InputError&) {
+      res.coarse_levels.erase(res.coarse_levels.begin());
+    }
+  }
+  const int coarse = static_cast<int>(res.coarse_levels.size()) - 1;
+  const int last_stage = coarse + options.refine + (options.start_params ? 1 : 0);
   std::mt19937_64 rng(options.seed);
   Membrane m;
   if (options.start_shape) {
     m = *options.start_shape;
   } else {
-    m = p.dim == 2 ? make_ring(p.n, p.radius_um) : make_sphere_with_count(p.n, p.radius_um);
+    m = p.dim == 2 ? make_ring(p.n, p.radius_um) : make_sphere_with_count(res.coarse_levels.front(), p.radius_um);
     perturb_radially(m, options.perturbation_um, rng);
   }
 
   long offset = 0;  // cumulative iterations
   res.converged = true;
   for (int stage = 0; stage <= last_stage; ++stage) {
-    if (stage > 0 && stage <= options.refine) m = refine(m);
+    if (stage > 0 && stage <= coarse) {
+      // The next level's own sphere (not a refinement of the coarse one: the same mesh and
+      // reference as a direct start), its particles placed on the coarse level's shape.
+      Membrane fine = make_sphere_with_count(res.coarse_levels[static_cast<std::size_t>(stage)], p.radius_um);
+      fine.positions = prolongate_shape(m, fine);
+      m = std::move(fine);
+    } else if (stage > coarse && stage <= coarse + options.refine) {
+      m = refine(m);
+    }
     // Continuation: the start coefficients up to the last refinement, then the run's.
-    ModelParameters sp = options.start_params && stage <= options.refine ? *options.start_params : p;
+    ModelParameters sp = options.start_params && stage <= coarse + options.refine ? *options.start_params : p;
     sp.n = m.num_particles();  // the k/N switch follows the refined count
     const EnergyModel model = build_energy_model(m, sp);
     if (res.term_names.empty()) {

@@ -71,6 +71,11 @@ std::filesystem::path case_directory(const StudySpec& spec, const StudyCase& c) 
 CasePool::CasePool(std::filesystem::path executable, int slots, std::string worker)
     : executable_(std::move(executable)), slots_(std::max(1, slots)), worker_(std::move(worker)) {}
 
+int CasePool::threads_per_case() const {
+  const unsigned hc = std::thread::hardware_concurrency();
+  return std::max(1, static_cast<int>(hc == 0 ? 1 : hc) / slots_);
+}
+
 CasePool::~CasePool() { kill_all(); }
 
 void CasePool::start(const StudySpec& spec, const StudyCase& c, long position, const std::filesystem::path& dir) {
@@ -93,8 +98,12 @@ void CasePool::start(const StudySpec& spec, const StudyCase& c, long position, c
     const std::string_view v(*e);
     // The case is not part of the MPI job (if any) that runs the sweep.
     if (v.rfind("OMPI_", 0) == 0 || v.rfind("PMIX_", 0) == 0 || v.rfind("PMI_", 0) == 0) continue;
+    if (v.rfind("OMP_NUM_THREADS=", 0) == 0) continue;  // set below
     env.emplace_back(v);
   }
+  // Cases side by side share the cores: each case's evaluation threads (core/parallel.hpp) are the
+  // cores over the slots, so cases x threads <= cores.
+  env.push_back("OMP_NUM_THREADS=" + std::to_string(threads_per_case()));
   std::vector<char*> envp;
   for (std::string& e : env) envp.push_back(e.data());
   envp.push_back(nullptr);

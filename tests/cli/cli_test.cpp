@@ -39,6 +39,13 @@ void expect_failed_after_computing(const std::string& args, const std::string& f
 TEST(Cli, RefusesUnrealisableParticleCount) { expect_refused("rest --preset T3.3 --n 500 --out " + temp("x").string(), "invalid n = 500"); }
 TEST(Cli, RefusesUnknownPreset) { expect_refused("rest --preset T9.9 --out " + temp("x").string(), "T3.3"); }
 TEST(Cli, RefusesUnknownMinimizer) { expect_refused("rest --preset T3.3 --minimizer simplex --out " + temp("x").string(), "--minimizer"); }
+TEST(Cli, RefusesBadThreadsAndCoarseStart) {
+  expect_refused("--threads 0 rest --preset T3.3 --out " + temp("x").string(), "invalid threads = 0: an integer from 1 to 1024");
+  expect_refused("rest --preset T3.3 --threads 2000 --out " + temp("x").string(), "invalid threads = 2000");
+  expect_refused("rest --preset T3.3 --n 1922 --coarse-start 5000 --out " + temp("x").string(),
+                 "invalid --coarse-start = 5000: auto, off, or the smallest coarse level's particle count, 4 to --n (1922)");
+  expect_refused("rest --preset T3.3 --coarse-start sometimes --out " + temp("x").string(), "invalid --coarse-start = sometimes");
+}
 TEST(Cli, ValidateRefusesUnknownCasesAndBadTimeout) {
   expect_refused("validate --cases rest-4d --out " + temp("v").string(), "invalid --cases = rest-4d");
   expect_refused("validate --timeout 0 --out " + temp("v").string(), "invalid --timeout = 0");

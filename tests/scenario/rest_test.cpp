@@ -9,6 +9,7 @@
 #include "erythro/energy/build_energy_model.hpp"
 #include <nlohmann/json.hpp>
 
+#include "erythro/config/case_file.hpp"
 #include "erythro/config/presets.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/io/csv_table.hpp"
@@ -88,6 +89,61 @@ TEST(Rest, NewtonFromTheSphereReachesTheDiscocyteLbfgsFinds) {
   EXPECT_NEAR(newton.metrics.diameter_um, lbfgs.metrics.diameter_um, 0.01);
 }
 
+// The coarse-to-fine start: T3.3 at N = 482 through the 122-particle sphere ends on the 482
+// sphere's own mesh (not a refinement of the coarse one) at the discocyte the direct start
+// reaches, in fewer iterations on the fine mesh.
+TEST(Rest, CoarseToFineStartReachesTheDirectStartsDiscocyteOnTheSameMesh) {
+  RestOptions o = small_3d();
+  o.params.n = 482;
+  o.coarse_start_min_n = 0;
+  const RestResult direct = run_rest(o);
+  o.coarse_start_min_n = 100;
+  const RestResult staged = run_rest(o);
+  ASSERT_TRUE(direct.converged) << direct.termination;
+  ASSERT_TRUE(staged.converged) << staged.termination;
+  EXPECT_EQ(direct.coarse_levels, (std::vector<int>{482}));
+  ASSERT_EQ(staged.coarse_levels, (std::vector<int>{122, 482}));
+  ASSERT_EQ(staged.stages.size(), 2u);
+  EXPECT_EQ(staged.stages[0].n, 122);
+  EXPECT_EQ(staged.stages[1].n, 482);
+  EXPECT_EQ(staged.membrane.surface->triangles(), direct.membrane.surface->triangles());
+  EXPECT_TRUE(staged.membrane.reference == direct.membrane.reference);
+  EXPECT_EQ(staged.metrics.concavity, "biconcave");
+  const double e_d = direct.stages.back().summary.energy, e_s = staged.stages.back().summary.energy;
+  EXPECT_NEAR(e_s, e_d, 1e-6 * e_d);
+  EXPECT_NEAR(staged.metrics.diameter_um, direct.metrics.diameter_um, 0.01);
+  EXPECT_NEAR(staged.metrics.thickness_min_um, direct.metrics.thickness_min_um, 0.01);
+  EXPECT_LT(staged.stages[1].summary.iterations, direct.stages[0].summary.iterations / 2);
+}
+
+TEST(Rest, CoarseStartIsAutomaticExceptForSpiculeStagesAndAnExplicitValueWins) {
+  RestOptions o = small_3d();
+  EXPECT_EQ(effective_coarse_start_min_n(o), kDefaultCoarseStartMinN);
+  MorphologySettings ms;
+  ms.stage = "echinocyte-III";
+  o.params = apply_morphology(find_preset("T7.1-3D").params, ms, true);
+  EXPECT_EQ(effective_coarse_start_min_n(o), 0);
+  o.coarse_start_min_n = 100;
+  EXPECT_EQ(effective_coarse_start_min_n(o), 100);
+}
+
+// A coarse level the model cannot be built on is skipped: echinocyte III's spicule tips
+// (r_spic = 0.16 um) need edges under 0.32 um, which the 122- and 482-particle spheres lack.
+TEST(Rest, CoarseLevelsTheModelCannotBeBuiltOnAreSkipped) {
+  RestOptions o;
+  o.preset = "T7.1-3D";
+  const Preset& preset = find_preset("T7.1-3D");
+  MorphologySettings ms;
+  ms.stage = "echinocyte-III";
+  o.params = apply_morphology(preset.params, ms, true);
+  o.params.n = 1922;
+  o.coarse_start_min_n = 100;
+  o.minimizer_options.max_iterations = 3;
+  const RestResult r = run_rest(o);
+  EXPECT_EQ(r.coarse_levels, (std::vector<int>{1922}));
+  EXPECT_EQ(r.membrane.num_particles(), 1922);
+}
+
 TEST(Rest, TwoDimensionalRingReachesTargetArea) {
   RestOptions o;
   o.preset = "T3.2";
@@ -134,6 +190,9 @@ TEST(Rest, RefusesBadOptions) {
   EXPECT_THROW(run_rest(o), InputError);
   o = small_3d();
   o.params.reduction = 1.5;
+  EXPECT_THROW(run_rest(o), InputError);
+  o = small_3d();
+  o.coarse_start_min_n = -1;
   EXPECT_THROW(run_rest(o), InputError);
 }
 

@@ -8,6 +8,7 @@
 #include <span>
 #include <vector>
 
+#include "erythro/energy/element_schedule.hpp"
 #include "erythro/energy/energy_term.hpp"
 #include "erythro/mesh/surface_topology.hpp"
 
@@ -101,6 +102,7 @@ class SurfaceAreaDifference final : public EnergyTerm {
  private:
   std::shared_ptr<const SurfaceTopology> topo_;
   double k_, a0_, m0_;
+  detail::ElementSchedule schedule_;  // the hinges' (evaluate)
 };
 
 }  // namespace erythro

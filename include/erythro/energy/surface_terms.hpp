@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "erythro/energy/element_schedule.hpp"
 #include "erythro/energy/energy_term.hpp"
 #include "erythro/mesh/surface_topology.hpp"
 
@@ -28,6 +29,7 @@ class SurfaceStretch final : public EnergyTerm {
 
   std::shared_ptr<const SurfaceTopology> topo_;
   std::vector<double> k_, l0_;
+  detail::ElementSchedule schedule_;  // the edges' (evaluate)
 };
 
 // E_A = sum_triangles k_t/2 (A_t - A0_t)^2 (Eq. 3.11), local only (no global area term, as in
@@ -47,6 +49,7 @@ class SurfaceLocalArea final : public EnergyTerm {
  private:
   std::shared_ptr<const SurfaceTopology> topo_;
   std::vector<double> k_, a0_;
+  detail::ElementSchedule schedule_;  // the triangles' (evaluate)
 };
 
 // E_B = sum_edges k_e/2 tan^2((alpha_e - alpha0_e)/2) (Eq. 3.12). alpha_e is the internal
@@ -76,6 +79,7 @@ class SurfaceBending final : public EnergyTerm {
   std::vector<double> k_, alpha0_;
   std::vector<double> cot_half_alpha0_;  // tan((pi - alpha0)/2), precomputed
   double l0_mean_;
+  detail::ElementSchedule schedule_;  // the hinges' (evaluate)
 };
 
 // E_V = k_V/2 ((V - V_ref)/V_ref)^2 (Eqs. 3.13-3.14), V the enclosed volume by the divergence
@@ -97,6 +101,7 @@ class SurfaceVolume final : public EnergyTerm {
  private:
   std::shared_ptr<const SurfaceTopology> topo_;
   double k_, v_ref_;
+  detail::ElementSchedule schedule_;  // the triangles' (evaluate)
 };
 
 }  // namespace erythro

@@ -22,7 +22,7 @@ class RunDirectory;
 
 // Progress of a resting-shape run, for terminals and logs.
 struct RestProgress {
-  int stage = 0;          // 0 = initial mesh, k = after k refinements
+  int stage = 0;          // 0 = first mesh; then each coarse-to-fine level, refinement, continuation
   int n = 0;              // particles in this stage
   long iteration = 0;     // within the stage
   double energy = 0;      // pN*um
@@ -30,10 +30,22 @@ struct RestProgress {
   double force_tolerance = 0;  // pN
 };
 
+// The default smallest coarse level: T3.3 from a 482-particle sphere reaches the discocyte in
+// well under a second, and each level above it then starts near its rest (docs/performance.md).
+inline constexpr int kDefaultCoarseStartMinN = 400;
+
 struct RestOptions {
   std::string preset;               // name, for the record
   ModelParameters params;           // params.n = particles of the first stage
   int refine = 0;                   // adaptive refinements after the first stage (Sec. 3.2.4)
+  // Coarse-to-fine start (3D sphere starts; no effect with start_shape): minimise first on the
+  // coarser geodesic spheres of coarse_sphere_chain(params.n, coarse_start_min_n) (each halving
+  // the subdivision while it keeps >= this many particles), each level's shape prolongated onto
+  // the next level's own sphere (mesh/prolongate.hpp), so the final mesh and reference are those
+  // of a direct start and only the path differs. 0 = off (the sphere of params.n directly).
+  // Unset (auto): kDefaultCoarseStartMinN, except with spicule regions (echinocytes,
+  // stomatocytes), whose spicule count and branch depend on the path: off for them.
+  std::optional<int> coarse_start_min_n;
   // Continuation to another branch: when set, every stage minimises with these coefficients
   // instead, and the final shape is then re-minimised with `params` as one more stage on the same
   // mesh (e.g. T6.1's biconcave discocyte, reached from T3.3's; from the sphere T6.1 rests as a
@@ -112,6 +124,7 @@ struct RestStartRecord {
 struct RestResult {
   Membrane membrane;                    // final shape (and its reference)
   std::vector<RestStage> stages;
+  std::vector<int> coarse_levels;       // particle counts of the coarse-to-fine levels, the run's own last
   std::vector<std::string> term_names;  // e.g. "stretch", ...
   std::vector<std::string> term_symbols;
   std::vector<EnergyRecord> energy_history;
@@ -125,6 +138,10 @@ struct RestResult {
   int saddle_escapes = 0;
   std::optional<RestStartRecord> start; // set by run_rest_branches
 };
+
+// The smallest coarse level of the coarse-to-fine start run_rest uses for these options (0 =
+// none): options.coarse_start_min_n, or when it is unset the automatic choice documented there.
+int effective_coarse_start_min_n(const RestOptions& options);
 
 // Sphere/circle -> resting shape: reduce the enclosed volume/area by R_V/R_A and minimise,
 // refining `refine` times. Returns everything the outputs need; never writes files.

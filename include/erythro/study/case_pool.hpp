@@ -27,6 +27,9 @@ class CasePool {
   CasePool& operator=(const CasePool&) = delete;
 
   bool has_free_slot() const { return static_cast<int>(running_.size()) < slots_; }
+  // The evaluation threads each case gets (its OMP_NUM_THREADS): the machine's cores over the
+  // slots, at least 1, so that the cases side by side do not oversubscribe the cores.
+  int threads_per_case() const;
   int running() const { return static_cast<int>(running_.size()); }
   // Starts one case (position: its index in the study's expansion) in dir; needs a free slot.
   // spec must outlive the case.

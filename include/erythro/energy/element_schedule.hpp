@@ -1,0 +1,109 @@
+#pragma once
+// Deterministic parallel sums over an energy term's elements.
+//
+// A term that loops over elements (edges, triangles, hinges), each scattering its gradient into
+// the particles it touches, builds one ElementSchedule from the elements' particle lists. Small
+// meshes (fewer than kMinParallelElements elements) keep the natural order, serial. Larger ones
+// are coloured greedily in element order (no two elements of a colour share a particle) and each
+// colour is split into fixed blocks of kBlock elements: the threads share a colour's blocks, a
+// colour ends before the next begins, every particle's gradient receives its contributions in
+// colour order, and the energy is the sum of the block sums in block order. The result depends on
+// the mesh, never on the number of threads.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "erythro/core/parallel.hpp"
+
+namespace erythro::detail {
+
+class ElementSchedule {
+ public:
+  static constexpr int kMinParallelElements = 12000;
+  static constexpr int kBlock = 64;
+
+  ElementSchedule() = default;
+
+  // vertices_of(i) returns element i's particles as std::array<int, K> (entries < 0 unused).
+  template <std::size_t K, class VerticesOf>
+  static ElementSchedule build(int num_elements, int num_particles, VerticesOf&& vertices_of) {
+    ElementSchedule s;
+    s.n_ = num_elements;
+    if (num_elements < kMinParallelElements) return s;
+    // Chunks of kBlock consecutive elements, coloured greedily in order: a chunk takes the lowest
+    // colour that no earlier chunk sharing one of its particles has.
+    const int chunks = (num_elements + kBlock - 1) / kBlock;
+    std::vector<std::uint64_t> used(static_cast<std::size_t>(num_particles), 0);
+    std::vector<int> colour(static_cast<std::size_t>(chunks));
+    int colours = 0;
+    for (int c = 0; c < chunks; ++c) {
+      const int lo = c * kBlock, hi = std::min(num_elements, lo + kBlock);
+      std::uint64_t taken = 0;
+      for (int i = lo; i < hi; ++i)
+        for (int p : vertices_of(i))
+          if (p >= 0) taken |= used[static_cast<std::size_t>(p)];
+      if (~taken == 0) return ElementSchedule{num_elements};  // over 64 colours: stay serial
+      const int k = __builtin_ctzll(~taken);
+      for (int i = lo; i < hi; ++i)
+        for (int p : vertices_of(i))
+          if (p >= 0) used[static_cast<std::size_t>(p)] |= std::uint64_t{1} << k;
+      colour[static_cast<std::size_t>(c)] = k;
+      colours = std::max(colours, k + 1);
+    }
+    for (int k = 0; k < colours; ++k) {
+      s.colour_chunk_.push_back(static_cast<int>(s.chunk_.size()));
+      for (int c = 0; c < chunks; ++c)
+        if (colour[static_cast<std::size_t>(c)] == k) s.chunk_.push_back(c);
+    }
+    s.colour_chunk_.push_back(static_cast<int>(s.chunk_.size()));
+    s.partial_.assign(static_cast<std::size_t>(chunks), 0.0);
+    return s;
+  }
+
+  int colours() const { return colour_chunk_.empty() ? 0 : static_cast<int>(colour_chunk_.size()) - 1; }
+  bool parallel() const { return !chunk_.empty(); }
+  // The chunks of colour c (0 <= c < colours()), in order; chunk j holds the elements
+  // [j kBlock, min(n, (j + 1) kBlock)).
+  std::span<const int> colour_chunks(int c) const {
+    const int lo = colour_chunk_[static_cast<std::size_t>(c)], hi = colour_chunk_[static_cast<std::size_t>(c) + 1];
+    return std::span<const int>(chunk_).subspan(static_cast<std::size_t>(lo), static_cast<std::size_t>(hi - lo));
+  }
+
+  // The sum of f(begin, end) over ranges of elements that cover each element once: f sums its
+  // range's energies (double) in index order and may add into per-particle arrays at those
+  // elements' particles. Serial schedules make one call f(0, n); parallel ones one per chunk,
+  // the chunks of a colour side by side. Not reentrant: one sum per schedule at a time (the chunk
+  // sums are scratch). Allocates nothing.
+  template <class F>
+  double sum(F&& f) const {
+    if (chunk_.empty()) return f(0, n_);
+    [[maybe_unused]] const int threads = num_threads();
+    const int ncol = colours();
+#if defined(ERYTHRO_HAVE_OPENMP)
+#pragma omp parallel num_threads(threads) if (threads > 1)
+#endif
+    for (int k = 0; k < ncol; ++k) {
+#if defined(ERYTHRO_HAVE_OPENMP)
+#pragma omp for schedule(static)
+#endif
+      for (int j = colour_chunk_[static_cast<std::size_t>(k)]; j < colour_chunk_[static_cast<std::size_t>(k) + 1]; ++j) {
+        const int c = chunk_[static_cast<std::size_t>(j)];
+        partial_[static_cast<std::size_t>(c)] = f(c * kBlock, std::min(n_, (c + 1) * kBlock));
+      }
+    }
+    double e = 0.0;
+    for (double p : partial_) e += p;
+    return e;
+  }
+
+ private:
+  explicit ElementSchedule(int n) : n_(n) {}
+  int n_ = 0;
+  std::vector<int> chunk_;         // chunks by colour, then index
+  std::vector<int> colour_chunk_;  // each colour's first entry in chunk_, then chunk_.size()
+  mutable std::vector<double> partial_;  // the chunks' sums, by chunk (scratch)
+};
+
+}  // namespace erythro::detail
