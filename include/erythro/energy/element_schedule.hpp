@@ -22,7 +22,7 @@ namespace erythro::detail {
 class ElementSchedule {
  public:
   static constexpr int kMinParallelElements = 12000;
-  static constexpr int kBlock = 64;
+  static constexpr int kBlock = 512;
 
   ElementSchedule() = default;
 
@@ -79,6 +79,14 @@ class ElementSchedule {
   template <class F>
   double sum(F&& f) const {
     if (chunk_.empty()) return f(0, n_);
+    return sum_coloured(f);
+  }
+
+ private:
+  // The coloured, threaded sum (its own function, so that the serial path above keeps the loop
+  // of a plain function: measured 7% faster at N = 482 than with the OpenMP region inline).
+  template <class F>
+  [[gnu::noinline]] double sum_coloured(F& f) const {
     [[maybe_unused]] const int threads = num_threads();
     const int ncol = colours();
 #if defined(ERYTHRO_HAVE_OPENMP)
@@ -98,7 +106,6 @@ class ElementSchedule {
     return e;
   }
 
- private:
   explicit ElementSchedule(int n) : n_(n) {}
   int n_ = 0;
   std::vector<int> chunk_;         // chunks by colour, then index

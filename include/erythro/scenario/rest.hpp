@@ -30,9 +30,11 @@ struct RestProgress {
   double force_tolerance = 0;  // pN
 };
 
-// The default smallest coarse level: T3.3 from a 482-particle sphere reaches the discocyte in
-// well under a second, and each level above it then starts near its rest (docs/performance.md).
-inline constexpr int kDefaultCoarseStartMinN = 400;
+// The default smallest coarse level, 100: the chains start on the 122-particle sphere (class II
+// (2,2)), where every 3D preset reaches the branch its direct start reaches (T3.3, T4.1-3D, T6.1,
+// T7.1-3D at 482 and 1922: energies within 1.5e-6), and each level above it then starts near its
+// rest (docs/performance.md).
+inline constexpr int kDefaultCoarseStartMinN = 100;
 
 struct RestOptions {
   std::string preset;               // name, for the record
