@@ -145,17 +145,19 @@ RestSetup rest_setup_from(const RestFlags& a) {
   if (!a.perturbation.empty()) o.perturbation_um = parse_quantity(a.perturbation, QuantityKind::Length, "--perturbation");
   else if (cf.run.perturbation_um) o.perturbation_um = *cf.run.perturbation_um;
   if (cf.run.snapshot_every) o.snapshot_every = *cf.run.snapshot_every;
-  if (!a.coarse_start.empty()) {
-    if (a.coarse_start == "auto") {
+  const std::string coarse = !a.coarse_start.empty() ? a.coarse_start : cf.run.coarse_start.value_or("");
+  if (!coarse.empty()) {
+    const std::string field = !a.coarse_start.empty() ? "--coarse-start" : "run.coarse_start";
+    if (coarse == "auto") {
       o.coarse_start_min_n.reset();
-    } else if (a.coarse_start == "off") {
+    } else if (coarse == "off") {
       o.coarse_start_min_n = 0;
     } else {
       long long v = 0;
-      const char* end = a.coarse_start.data() + a.coarse_start.size();
-      const auto [ptr, ec] = std::from_chars(a.coarse_start.data(), end, v);
+      const char* end = coarse.data() + coarse.size();
+      const auto [ptr, ec] = std::from_chars(coarse.data(), end, v);
       if (ec != std::errc() || ptr != end || v < 4 || v > o.params.n)
-        throw InputError("--coarse-start", a.coarse_start,
+        throw InputError(field, coarse,
                          fmt::format("auto, off, or the smallest coarse level's particle count, 4 to --n ({})", o.params.n));
       o.coarse_start_min_n = static_cast<int>(v);
     }

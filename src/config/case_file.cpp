@@ -29,8 +29,8 @@ using config_detail::ModelKeyStatus;
 using config_detail::TomlNode;
 
 constexpr std::string_view kMinimizers[] = {"fire", "lbfgs", "damped", "newton"};
-constexpr std::string_view kRunKeys[] = {"refine",  "minimizer", "force_tolerance", "max_iterations",
-                                         "seed",    "perturbation", "snapshot_every", "start"};
+constexpr std::string_view kRunKeys[] = {"refine", "minimizer",      "force_tolerance", "max_iterations", "seed",
+                                         "perturbation", "snapshot_every", "start",           "coarse_start"};
 
 template <std::size_t N>
 bool contains(const std::string_view (&list)[N], std::string_view name) {
@@ -168,6 +168,13 @@ void read_run_table(const TomlNode& table, const std::string& source, RunSetting
           read_int_in(member, field, 0, "an integer >= 0 (iterations between VTK snapshots; 0 = none)");
     } else if (member.key == "start") {
       out.start = parse_start(config_detail::read_string(member, field), field);
+    } else if (member.key == "coarse_start") {
+      // "auto", "off" or a particle count (checked against the run's N where the rest is set up).
+      if (member.type == TomlNode::Type::Integer) {
+        out.coarse_start = std::to_string(config_detail::read_integer(member, field));
+      } else {
+        out.coarse_start = config_detail::read_string(member, field);
+      }
     } else {
       throw InputError(field, member.text, "unknown key in [run]; allowed: " + join(kRunKeys));
     }

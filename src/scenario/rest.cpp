@@ -81,7 +81,7 @@ RestResult run_rest(const RestOptions& options) {
   }
   RestResult res;
   // Coarse-to-fine start: the sphere of n particles reached through the coarser geodesic spheres.
-  res.coarse_levels = {p.n};
+  res.coarse_levels = {options.start_shape ? options.start_shape->num_particles() : p.n};
   if (!options.start_shape && p.dim == 3 && coarse_min_n > 0) res.coarse_levels = coarse_sphere_chain(p.n, coarse_min_n);
   // A coarse level the model cannot be built on (e.g. spicule tips tighter than its edges) is
   // skipped: the chain starts at the coarsest level that holds the model.

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -115,6 +116,28 @@ TEST(Cli, RestWritesSummaryAndExitsZero) {
   EXPECT_TRUE(j.contains("perimeter_um"));
   EXPECT_TRUE(j.contains("section_area_um2"));
   EXPECT_TRUE(j["physical_moduli"].contains("line_bending_modulus_J_m"));
+}
+
+// The coarse-to-fine start from the flag or the case file's [run] coarse_start: the levels a rest
+// went through are in its summary (482 from the sphere: 122 first, unless off).
+TEST(Cli, CoarseStartFromTheFlagOrTheCaseFile) {
+  const auto run = [](const std::string& args, const std::string& name) {
+    const auto out = temp(name);
+    std::filesystem::remove_all(out);
+    const RunResult r = run_cli(args + " --quiet --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+    std::ifstream in(out / "summary.json");
+    return nlohmann::json::parse(in)["coarse_levels"].get<std::vector<int>>();
+  };
+  EXPECT_EQ(run("rest --preset T3.3 --n 482 --start sphere", "coarse_auto"), (std::vector<int>{122, 482}));
+  EXPECT_EQ(run("rest --preset T3.3 --n 482 --start sphere --coarse-start off", "coarse_off"), (std::vector<int>{482}));
+  const auto c = temp("coarse.toml");
+  std::ofstream(c) << "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n[model]\nn = 482\n[run]\nstart = \"sphere\"\ncoarse_start = \"off\"\n";
+  EXPECT_EQ(run("rest --case " + c.string(), "coarse_case"), (std::vector<int>{482}));
+  EXPECT_EQ(run("rest --case " + c.string() + " --coarse-start auto", "coarse_flag_wins"), (std::vector<int>{122, 482}));
+  const auto bad = temp("coarse_bad.toml");
+  std::ofstream(bad) << "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n[run]\ncoarse_start = 5000\n";
+  expect_refused("rest --case " + bad.string() + " --out " + temp("x").string(), "invalid run.coarse_start = 5000");
 }
 
 TEST(Cli, ModuliPrintsSiValuesWithRelationsAndFollowsOverrides) {

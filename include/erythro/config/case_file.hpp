@@ -39,6 +39,7 @@ struct RunSettings {
   std::optional<double> perturbation_um;     // amplitude of the symmetry-breaking perturbation, >= 0
   std::optional<int> snapshot_every;         // iterations between VTK snapshots, >= 0 (0 = none)
   std::optional<StartSpec> start;            // "sphere", "preset:NAME" or a mesh file (parse_start); overrides the preset's
+  std::optional<std::string> coarse_start;   // "auto", "off" or the smallest coarse level's particle count (--coarse-start)
 };
 
 // Morphology settings (thesis Ch. 7, App. C) a case file's [morphology] table or the command

@@ -3,12 +3,13 @@
 //
 // A term that loops over elements (edges, triangles, hinges), each scattering its gradient into
 // the particles it touches, builds one ElementSchedule from the elements' particle lists. Small
-// meshes (fewer than kMinParallelElements elements) keep the natural order, serial. Larger ones
-// are coloured greedily in element order (no two elements of a colour share a particle) and each
-// colour is split into fixed blocks of kBlock elements: the threads share a colour's blocks, a
-// colour ends before the next begins, every particle's gradient receives its contributions in
-// colour order, and the energy is the sum of the block sums in block order. The result depends on
-// the mesh, never on the number of threads.
+// meshes (fewer than kMinParallelElements elements) keep the natural order, serial: the same
+// loop, the same sums as without a schedule. Larger ones are cut into chunks of kBlock
+// consecutive elements, and the chunks coloured greedily in order so that no two chunks of a
+// colour share a particle: the threads share a colour's chunks (each chunk in element order), a
+// colour ends before the next begins, so every particle's gradient receives its contributions in
+// one fixed order, and the energy is the sum of the chunk sums in chunk order. The result depends
+// on the mesh, never on the number of threads. Sizes measured in docs/performance.md (issue 17).
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -83,8 +84,7 @@ class ElementSchedule {
   }
 
  private:
-  // The coloured, threaded sum (its own function, so that the serial path above keeps the loop
-  // of a plain function: measured 7% faster at N = 482 than with the OpenMP region inline).
+  // The coloured, threaded sum, out of line: the serial path above then holds no OpenMP region.
   template <class F>
   [[gnu::noinline]] double sum_coloured(F& f) const {
     [[maybe_unused]] const int threads = num_threads();

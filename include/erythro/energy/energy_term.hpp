@@ -19,7 +19,9 @@ class EnergyTerm {
   virtual std::string_view symbol() const = 0;
 
   // Energy in pN*um at positions x (size dim*N, um). When grad is non-empty (size dim*N), the
-  // gradient dE/dx in pN is ADDED to it (so terms accumulate into one buffer).
+  // gradient dE/dx in pN is ADDED to it (so terms accumulate into one buffer). On large meshes a
+  // term threads its own loop (energy/element_schedule.hpp, core/parallel.hpp) with scratch of its
+  // own: one evaluate() of a term at a time, never two concurrently on one object.
   virtual double evaluate(std::span<const double> x, std::span<double> grad) const = 0;
 
   // Each particle's share of this term's energy (pN*um), ADDED to e (size N): every interaction's
