@@ -13,18 +13,21 @@ using detail::V3;
 
 namespace {
 
-// Adds s * dM/dx to out (size 3N): M = (1/2) sum_e l_e beta_e, so per hinge
-// dM = (1/2) (beta_e dl_e + l_e dbeta_e).
+// Adds s * dM_e/dx of hinge h to out (size 3N): M = (1/2) sum_e l_e beta_e, so per hinge
+// dM_e = (1/2) (beta_e dl_e + l_e dbeta_e).
+void add_hinge_mean_curvature_gradient(std::span<const double> x, const Hinge& h, double s, std::span<double> out) {
+  const detail::HingeGeometry g = detail::hinge_geometry(x, h, true);
+  const double sl = 0.5 * s * g.length, sb = 0.5 * s * g.beta;
+  detail::add3(out, h.a, sl * g.ga);
+  detail::add3(out, h.b, sl * g.gb);
+  detail::add3(out, h.v0, sl * g.g0 - sb * g.e_hat);
+  detail::add3(out, h.v1, sl * g.g1 + sb * g.e_hat);
+}
+
+// Adds s * dM/dx to out (size 3N), hinge by hinge in order.
 void add_mean_curvature_gradient(std::span<const double> x, const SurfaceTopology& topo, double s,
                                  std::span<double> out) {
-  for (const Hinge& h : topo.hinges()) {
-    const detail::HingeGeometry g = detail::hinge_geometry(x, h, true);
-    const double sl = 0.5 * s * g.length, sb = 0.5 * s * g.beta;
-    detail::add3(out, h.a, sl * g.ga);
-    detail::add3(out, h.b, sl * g.gb);
-    detail::add3(out, h.v0, sl * g.g0 - sb * g.e_hat);
-    detail::add3(out, h.v1, sl * g.g1 + sb * g.e_hat);
-  }
+  for (const Hinge& h : topo.hinges()) add_hinge_mean_curvature_gradient(x, h, s, out);
 }
 
 }  // namespace
@@ -77,15 +80,8 @@ double SurfaceAreaDifference::evaluate(std::span<const double> x, std::span<doub
   if (!grad.empty() && c != 0.0) {
     const double s = c * dm;
     schedule_.sum([&](int begin, int end) {
-      for (std::size_t i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
-        const Hinge& h = hinges[i];
-        const detail::HingeGeometry g = detail::hinge_geometry(x, h, true);
-        const double sl = 0.5 * s * g.length, sb = 0.5 * s * g.beta;
-        detail::add3(grad, h.a, sl * g.ga);
-        detail::add3(grad, h.b, sl * g.gb);
-        detail::add3(grad, h.v0, sl * g.g0 - sb * g.e_hat);
-        detail::add3(grad, h.v1, sl * g.g1 + sb * g.e_hat);
-      }
+      for (std::size_t i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i)
+        add_hinge_mean_curvature_gradient(x, hinges[i], s, grad);
       return 0.0;
     });
   }
