@@ -176,6 +176,8 @@ n = [40, 2]
   retry.retry.insert(CaseStatus::Refused);
   EXPECT_EQ(run_sweep(spec, retry).ran, 1);       // ...unless asked
 
+  // A case that cannot finish in 0.3 s: T3.3 from the sphere at N = 30722 (15 s through its
+  // coarse levels on the CI machine kind; at 1922 the coarse-to-fine start now finishes in 0.3 s).
   const auto dir2 = study_dir("timeout", R"(
 [study]
 name = "slow"
@@ -184,7 +186,7 @@ timeout = "0.3 s"
 [fixed]
 preset = "T3.3"
 [vary]
-n = [1922]
+n = [30722]
 )");
   const StudySpec slow = load_study_file(dir2 / "study.toml", any_option);
   run_sweep(slow, options(1));
