@@ -75,11 +75,12 @@ template <class T>
 }  // namespace
 
 template <class OnInteraction>
-double SurfaceBending::sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const {
+double SurfaceBending::sum(std::span<const double> x, std::span<double> grad, std::size_t begin, std::size_t end,
+                         OnInteraction&& on_interaction) const {
   const auto& hinges = topo_->hinges();
   double energy = 0.0;
   std::array<V3, 4> g;
-  for (std::size_t i = 0; i < hinges.size(); ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
     const Hinge& h = hinges[i];
     const double ei = hinge_energy<double>(detail::load3(x, h.v0), detail::load3(x, h.v1), detail::load3(x, h.a),
@@ -114,30 +115,14 @@ bool SurfaceBending::add_hessian(std::span<const double> x, BlockHessian& hess) 
 }
 
 double SurfaceBending::evaluate(std::span<const double> x, std::span<double> grad) const {
-  const auto& hinges = topo_->hinges();
-  const bool with_grad = !grad.empty();
   return schedule_.sum([&](int begin, int end) {
-    double e = 0.0;
-    std::array<V3, 4> g;
-    for (std::size_t i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
-      if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
-      const Hinge& h = hinges[i];
-      e += hinge_energy<double>(detail::load3(x, h.v0), detail::load3(x, h.v1), detail::load3(x, h.a), detail::load3(x, h.b),
-                                k_[i], cot_half_alpha0_[i], with_grad ? &g : nullptr);
-      if (with_grad) {
-        detail::add3(grad, h.a, g[0]);
-        detail::add3(grad, h.b, g[1]);
-        detail::add3(grad, h.v0, g[2]);
-        detail::add3(grad, h.v1, g[3]);
-      }
-    }
-    return e;
+    return sum(x, grad, static_cast<std::size_t>(begin), static_cast<std::size_t>(end), [](auto, double) {});
   });
 }
 
 bool SurfaceBending::energy_per_particle(std::span<const double> x, std::span<double> e) const {
   const auto& hinges = topo_->hinges();
-  sum(x, {}, [&](std::size_t i, double ei) {
+  sum(x, {}, 0, k_.size(), [&](std::size_t i, double ei) {
     e[hinges[i].v0] += 0.5 * ei;
     e[hinges[i].v1] += 0.5 * ei;
   });

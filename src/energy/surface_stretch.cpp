@@ -18,10 +18,11 @@ SurfaceStretch::SurfaceStretch(std::shared_ptr<const SurfaceTopology> topo, std:
 }
 
 template <class OnInteraction>
-double SurfaceStretch::sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const {
+double SurfaceStretch::sum(std::span<const double> x, std::span<double> grad, std::size_t begin, std::size_t end,
+                         OnInteraction&& on_interaction) const {
   const auto& edges = topo_->edges();
   double e = 0.0;
-  for (std::size_t i = 0; i < edges.size(); ++i) {
+  for (std::size_t i = begin; i < end; ++i) {
     if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
     const auto [a, b] = edges[i];
     const V3 d = detail::load3(x, b) - detail::load3(x, a);
@@ -40,24 +41,8 @@ double SurfaceStretch::sum(std::span<const double> x, std::span<double> grad, On
 }
 
 double SurfaceStretch::evaluate(std::span<const double> x, std::span<double> grad) const {
-  const auto& edges = topo_->edges();
-  const bool with_grad = !grad.empty();
   return schedule_.sum([&](int begin, int end) {
-    double e = 0.0;
-    for (std::size_t i = static_cast<std::size_t>(begin); i < static_cast<std::size_t>(end); ++i) {
-      if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
-      const auto [a, b] = edges[i];
-      const V3 d = detail::load3(x, b) - detail::load3(x, a);
-      const double l = d.norm();
-      const double dl = l - l0_[i];
-      e += 0.5 * k_[i] * dl * dl;
-      if (with_grad) {
-        const V3 f = (k_[i] * dl / l) * d;
-        detail::add3(grad, b, f);
-        detail::add3(grad, a, -f);
-      }
-    }
-    return e;
+    return sum(x, grad, static_cast<std::size_t>(begin), static_cast<std::size_t>(end), [](auto, double) {});
   });
 }
 
@@ -85,7 +70,7 @@ bool SurfaceStretch::add_hessian(std::span<const double> x, BlockHessian& h) con
 
 bool SurfaceStretch::energy_per_particle(std::span<const double> x, std::span<double> e) const {
   const auto& edges = topo_->edges();
-  sum(x, {}, [&](std::size_t i, double ei) {
+  sum(x, {}, 0, k_.size(), [&](std::size_t i, double ei) {
     e[edges[i][0]] += 0.5 * ei;
     e[edges[i][1]] += 0.5 * ei;
   });

@@ -23,9 +23,11 @@ class SurfaceStretch final : public EnergyTerm {
   double characteristic_force() const override;
 
  private:
-  // The loop of evaluate(), calling on_interaction(i, energy_i) for every interaction.
+  // The loop of evaluate() over interactions [begin, end), calling on_interaction(i, energy_i)
+  // for each.
   template <class OnInteraction>
-  double sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const;
+  double sum(std::span<const double> x, std::span<double> grad, std::size_t begin, std::size_t end,
+             OnInteraction&& on_interaction) const;
 
   std::shared_ptr<const SurfaceTopology> topo_;
   std::vector<double> k_, l0_;
@@ -71,9 +73,11 @@ class SurfaceBending final : public EnergyTerm {
   static double internal_angle(std::span<const double> x, const Hinge& h);
 
  private:
-  // The loop of evaluate(), calling on_interaction(i, energy_i) for every interaction.
+  // The loop of evaluate() over interactions [begin, end), calling on_interaction(i, energy_i)
+  // for each.
   template <class OnInteraction>
-  double sum(std::span<const double> x, std::span<double> grad, OnInteraction&& on_interaction) const;
+  double sum(std::span<const double> x, std::span<double> grad, std::size_t begin, std::size_t end,
+             OnInteraction&& on_interaction) const;
 
   std::shared_ptr<const SurfaceTopology> topo_;
   std::vector<double> k_, alpha0_;
