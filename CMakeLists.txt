@@ -11,8 +11,16 @@ endif()
 option(ERYTHRO_SANITIZE "Build with address + undefined-behaviour sanitizers" OFF)
 option(ERYTHRO_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(ERYTHRO_BUILD_BENCHMARKS "Build the Google Benchmark benchmarks" ON)
+# Tests and benchmarks are built where GoogleTest / Google Benchmark are installed
+# (scripts/install-deps.sh --test); the README's first command needs neither. scripts/test.sh sets
+# ERYTHRO_REQUIRE_TESTS, which makes each of them (and the Python package's pybind11) required.
+option(ERYTHRO_REQUIRE_TESTS "Fail the configuration when a test dependency is missing" OFF)
 # libFuzzer targets (fuzz/): needs clang (the `fuzz` preset: clang-14, libclang-rt-14-dev).
 option(ERYTHRO_FUZZ "Build the libFuzzer targets, everything instrumented for fuzzing + ASan + UBSan" OFF)
+# The Python package (python/): pybind11 + numpy from Debian (pybind11-dev, python3-dev,
+# python3-numpy); built when pybind11 is found, not with the sanitizers (a module would need the
+# interpreter preloaded with their runtimes).
+option(ERYTHRO_PYTHON "Build the Python package erythro (build/<preset>/python) when pybind11 is found" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(tomlplusplus REQUIRED)
@@ -105,9 +113,67 @@ target_link_libraries(erythro_cli PUBLIC erythro_lib CLI11::CLI11 PRIVATE erythr
 add_executable(erythro ${CMAKE_SOURCE_DIR}/apps/main.cpp)
 target_link_libraries(erythro PRIVATE erythro_cli erythro_options)
 
+if(ERYTHRO_PYTHON AND NOT ERYTHRO_SANITIZE AND NOT ERYTHRO_FUZZ)
+  # Debian's interpreter, whose headers python3-dev installs (not another python3 first on PATH).
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  if(ERYTHRO_REQUIRE_TESTS)
+    find_package(pybind11 2.10 CONFIG REQUIRED)
+  else()
+    find_package(pybind11 2.10 CONFIG QUIET)
+  endif()
+endif()
+if(pybind11_FOUND)
+  # The module links the library and the commands: both position-independent. Without semantic
+  # interposition g++ inlines and optimises across the library's functions as in a plain -fPIE
+  # build (measured: docs/performance.md, "Python").
+  set_target_properties(erythro_lib erythro_cli PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(erythro_lib PRIVATE -fno-semantic-interposition)
+  target_compile_options(erythro_cli PRIVATE -fno-semantic-interposition)
+  file(GLOB ERYTHRO_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/src/*.cpp)
+  pybind11_add_module(_erythro NO_EXTRAS ${ERYTHRO_PY_SOURCES})
+  target_include_directories(_erythro PRIVATE ${CMAKE_SOURCE_DIR}/apps)
+  target_link_libraries(_erythro PRIVATE erythro_cli erythro_lib erythro_options)
+  set(ERYTHRO_PY_DIR ${CMAKE_BINARY_DIR}/python/erythro)
+  set_target_properties(_erythro PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${ERYTHRO_PY_DIR} CXX_VISIBILITY_PRESET hidden
+                                            VISIBILITY_INLINES_HIDDEN ON)
+  # The package's Python files beside the module: PYTHONPATH=build/<preset>/python python3.
+  file(GLOB ERYTHRO_PY_FILES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/python/erythro/*)
+  set(ERYTHRO_PY_COPIES)
+  foreach(f ${ERYTHRO_PY_FILES})
+    get_filename_component(name ${f} NAME)
+    add_custom_command(OUTPUT ${ERYTHRO_PY_DIR}/${name} COMMAND ${CMAKE_COMMAND} -E copy ${f} ${ERYTHRO_PY_DIR}/${name}
+                       DEPENDS ${f} VERBATIM)
+    list(APPEND ERYTHRO_PY_COPIES ${ERYTHRO_PY_DIR}/${name})
+  endforeach()
+  add_custom_target(erythro_python ALL DEPENDS ${ERYTHRO_PY_COPIES} _erythro)
+  # cmake --install: the package into Python's site directory under the install prefix.
+  execute_process(COMMAND ${Python_EXECUTABLE} -c
+                  "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '', 'base': ''}).lstrip('/'))"
+                  OUTPUT_VARIABLE ERYTHRO_PY_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(ERYTHRO_PYTHON_INSTALL_DIR ${ERYTHRO_PY_SITE} CACHE STRING "where cmake --install puts the erythro package (below the prefix)")
+  install(DIRECTORY ${ERYTHRO_PY_DIR} DESTINATION ${ERYTHRO_PYTHON_INSTALL_DIR})
+  install(TARGETS erythro RUNTIME DESTINATION bin)
+  message(STATUS "erythro: Python package with ${Python_EXECUTABLE} (${Python_VERSION}) into ${ERYTHRO_PY_DIR}")
+elseif(ERYTHRO_PYTHON AND NOT ERYTHRO_SANITIZE AND NOT ERYTHRO_FUZZ)
+  message(STATUS "erythro: no pybind11 (Debian pybind11-dev, python3-dev): the Python package is not built")
+endif()
+
+if(ERYTHRO_BUILD_TESTS)
+  if(ERYTHRO_REQUIRE_TESTS)
+    find_package(GTest REQUIRED)
+  else()
+    find_package(GTest QUIET)
+    if(NOT GTest_FOUND)
+      message(STATUS "erythro: no GoogleTest (libgtest-dev): the tests are not built (bash scripts/install-deps.sh --test)")
+      set(ERYTHRO_BUILD_TESTS OFF)
+    endif()
+  endif()
+endif()
 if(ERYTHRO_BUILD_TESTS)
   enable_testing()
-  find_package(GTest REQUIRED)
   file(GLOB_RECURSE ERYTHRO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(erythro_tests ${ERYTHRO_TEST_SOURCES})
   target_include_directories(erythro_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/apps)
@@ -132,6 +198,25 @@ if(ERYTHRO_BUILD_TESTS)
   add_test(NAME Report.CommittedBundleMatchesItsSources
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/report/bundle_test.sh ${CMAKE_SOURCE_DIR}/web ${CMAKE_BINARY_DIR}/bundle-test)
   set_tests_properties(Report.CommittedBundleMatchesItsSources PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77)
+  if(pybind11_FOUND)
+    # The Python package's tests (python/tests, pytest: Debian python3-pytest).
+    add_test(NAME Python.PackageTests
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests)
+    set_tests_properties(Python.PackageTests PROPERTIES TIMEOUT 600
+                         ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;ERYTHRO_CLI=$<TARGET_FILE:erythro>")
+    # The example notebooks (examples/*.ipynb), executed with Jupyter (Debian jupyter-nbconvert,
+    # python3-ipykernel, python3-matplotlib), each saving its figure into build/<preset>/examples.
+    find_program(ERYTHRO_JUPYTER jupyter)
+    if(ERYTHRO_REQUIRE_TESTS AND NOT ERYTHRO_JUPYTER)
+      message(FATAL_ERROR "jupyter not found (bash scripts/install-deps.sh --test installs jupyter-nbconvert)")
+    endif()
+    if(ERYTHRO_JUPYTER)
+      add_test(NAME Examples.NotebooksExecute
+               COMMAND bash ${CMAKE_SOURCE_DIR}/tests/examples/notebooks_test.sh ${CMAKE_SOURCE_DIR}
+                       ${CMAKE_BINARY_DIR}/python $<TARGET_FILE:erythro> ${CMAKE_BINARY_DIR}/examples)
+      set_tests_properties(Examples.NotebooksExecute PROPERTIES TIMEOUT 900)
+    endif()
+  endif()
   if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
     add_test(NAME MpiSweep.SameResultsAsLocal
              COMMAND bash ${CMAKE_SOURCE_DIR}/tests/study/mpi_sweep_test.sh $<TARGET_FILE:erythro> ${MPIEXEC_EXECUTABLE})
@@ -144,7 +229,17 @@ if(ERYTHRO_FUZZ)
 endif()
 
 if(ERYTHRO_BUILD_BENCHMARKS)
-  find_package(benchmark REQUIRED)
+  if(ERYTHRO_REQUIRE_TESTS)
+    find_package(benchmark REQUIRED)
+  else()
+    find_package(benchmark QUIET)
+    if(NOT benchmark_FOUND)
+      message(STATUS "erythro: no Google Benchmark (libbenchmark-dev): the benchmarks are not built")
+      set(ERYTHRO_BUILD_BENCHMARKS OFF)
+    endif()
+  endif()
+endif()
+if(ERYTHRO_BUILD_BENCHMARKS)
   file(GLOB ERYTHRO_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   add_executable(erythro_bench ${ERYTHRO_BENCH_SOURCES})
   target_link_libraries(erythro_bench PRIVATE erythro_lib benchmark::benchmark benchmark::benchmark_main erythro_options)

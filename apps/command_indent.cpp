@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "console.hpp"
 #include "loading_flags.hpp"
 #include "rest_flags.hpp"
 #include "erythro/config/quantity.hpp"
@@ -105,36 +106,36 @@ int run_indent_command(const IndentArgs& a) {
   io.validate();  // refuse bad settings before the (longer) rest and adhesion runs
   adhesion.validate(dim);
 
-  const bool tty = !a.quiet && isatty(STDERR_FILENO);
-  std::fprintf(stderr, "erythro indent: preset %s, %dD, N=%d, %d refinement(s), %s, start %s; %s probe at %.3f um, %zu depths to %.0f nm\n",
+  const bool tty = progress_lines(a.quiet);
+  say("erythro indent: preset %s, %dD, N=%d, %d refinement(s), %s, start %s; %s probe at %.3f um, %zu depths to %.0f nm\n",
                rest.preset.c_str(), dim, rest.params.n, rest.refine, coefficients_text(rest.params).c_str(), start_text(setup).c_str(), a.probe.c_str(), io.position_um,
                io.depths_um.size(), io.depths_um.back() * 1e3);
   const RestResult r = run_rest_branches(rest, setup.branches);
   print_rest_start("erythro indent", r);
-  std::fprintf(stderr, "  rest: %s in %.2f s, N=%d, D %.3f um, %s %s\n", r.termination.c_str(), r.wall_s,
+  say("  rest: %s in %.2f s, N=%d, D %.3f um, %s %s\n", r.termination.c_str(), r.wall_s,
                r.membrane.num_particles(), r.metrics.diameter_um, r.metrics.branch.c_str(), r.metrics.concavity.c_str());
   const AdheredState cell = adhere(r.membrane, rest.params, adhesion);
-  std::fprintf(stderr, "  adhered: %s in %.2f s, %d particles held; height %.3f um, contact diameter %.3f um, %s\n",
+  say("  adhered: %s in %.2f s, %d particles held; height %.3f um, contact diameter %.3f um, %s\n",
                to_string(cell.summary.termination).c_str(), cell.summary.wall_s, cell.num_adhered, cell.height_um,
                cell.contact_diameter_um, cell.upper_surface.c_str());
   if (tty) {
     io.progress = [](const IndentProgress& p) {
-      std::fprintf(stderr, "\r  depth %6.1f nm (%d/%d): vertical force %8.4f nN, %s      ", p.depth_um * 1e3, p.step, p.steps,
+      say("\r  depth %6.1f nm (%d/%d): vertical force %8.4f nN, %s      ", p.depth_um * 1e3, p.step, p.steps,
                    units::to_nanonewton(p.vertical_force_pN), to_string(p.summary->termination).c_str());
-      std::fflush(stderr);
+      say_flush();
     };
   }
   const IndentResult res = run_indent(cell, rest.params, io);
-  if (tty) std::fprintf(stderr, "\r%100s\r", "");
+  if (tty) say("\r%100s\r", "");
   const IndentRecord rec{rest.preset, rest.params, r, adhesion, cell, io, res};
   write_indent_outputs(rec, a.out);
-  std::fputs(indent_summary_json(rec).c_str(), stdout);
+  print_out(indent_summary_json(rec).c_str());
   const double f200 = res.steps.empty() ? 0 : res.steps.back().resultant_pN;
-  std::fprintf(stderr, "erythro indent: %zu depths in %.2f s (%ld evaluations); force at %.0f nm %.4f nN (reference Eq. 4.1: %.4f nN)%s%s\n",
+  say("erythro indent: %zu depths in %.2f s (%ld evaluations); force at %.0f nm %.4f nN (reference Eq. 4.1: %.4f nN)%s%s\n",
                res.steps.size(), res.wall_s, res.evaluations, io.depths_um.back() * 1e3, units::to_nanonewton(f200),
                units::to_nanonewton(reference_indentation_force(io.depths_um.back())),
                res.slip_detected ? "; SLIP detected" : "", res.tip_through_membrane ? "; TIP THROUGH MEMBRANE" : "");
-  std::fprintf(stderr, "erythro indent: files in %s (report.html, summary.json, curve.csv, force_depth.svg/.png, adhered.vtp, shapes.pvd)\n", a.out.c_str());
+  say("erythro indent: files in %s (report.html, summary.json, curve.csv, force_depth.svg/.png, adhered.vtp, shapes.pvd)\n", a.out.c_str());
   if (res.diverged || cell.summary.termination == Termination::Diverged) return kExitDiverged;
   if (!res.converged || !cell.summary.converged() || !r.converged) return kExitNotConverged;
   return kExitOk;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "console.hpp"
 #include "rest_flags.hpp"
 #include "erythro/config/scenario_registry.hpp"
 #include "erythro/core/error.hpp"
@@ -25,19 +26,19 @@ int run_rest_command(const RestArgs& a) {
   check_output_directory(a.out, "--out");
   RestSetup setup = rest_setup_from(a.rest);
   RestOptions& o = setup.rest;
-  const bool tty = !a.quiet && isatty(STDERR_FILENO);
+  const bool tty = progress_lines(a.quiet);
   o.progress = rest_progress_line(tty);
-  std::fprintf(stderr, "erythro rest: preset %s, %dD, N=%d, %d refinement(s), %s, minimiser %s, start %s\n", o.preset.c_str(),
+  say("erythro rest: preset %s, %dD, N=%d, %d refinement(s), %s, minimiser %s, start %s\n", o.preset.c_str(),
                o.params.dim, o.params.n, o.refine, coefficients_text(o.params).c_str(), to_string(o.minimizer).c_str(), start_text(setup).c_str());
   const RestResult r = run_rest_branches(o, setup.branches);
-  if (tty) std::fprintf(stderr, "\r%120s\r", "");
+  if (tty) say("\r%120s\r", "");
   print_rest_start("erythro rest", r);
   write_rest_outputs(r, o, a.out);
-  std::fputs(rest_summary_json(r, o).c_str(), stdout);
-  std::fprintf(stderr, "erythro rest: %s after %ld iterations in %.2f s; D = %.3f um, thickness %.3f / %.3f um (max / centre), %s %s\n",
+  print_out(rest_summary_json(r, o).c_str());
+  say("erythro rest: %s after %ld iterations in %.2f s; D = %.3f um, thickness %.3f / %.3f um (max / centre), %s %s\n",
                r.termination.c_str(), r.iterations, r.wall_s, r.metrics.diameter_um, r.metrics.thickness_max_um,
                r.metrics.thickness_min_um, r.metrics.branch.c_str(), r.metrics.concavity.c_str());
-  std::fprintf(stderr, "erythro rest: files in %s (report.html, summary.json, profile.csv/.svg/.png, energy.csv, shape.vtp, shapes.pvd)\n", a.out.c_str());
+  say("erythro rest: files in %s (report.html, summary.json, profile.csv/.svg/.png, energy.csv, shape.vtp, shapes.pvd)\n", a.out.c_str());
   if (r.converged) return kExitOk;
   for (const RestStage& s : r.stages)
     if (s.summary.termination == Termination::Diverged) return kExitDiverged;

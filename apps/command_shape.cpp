@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include "commands.hpp"
+#include "console.hpp"
 #include "rest_flags.hpp"
 #include "erythro/config/quantity.hpp"
 #include "erythro/config/scenario_registry.hpp"
@@ -30,24 +31,24 @@ int run_shape_command(const ShapeArgs& a) {
   if (!a.max_tip_radius.empty()) o.detection.max_tip_radius_um = parse_quantity(a.max_tip_radius, QuantityKind::Length, "--max-tip-radius");
   if (!a.separation.empty()) o.detection.separation_um = parse_quantity(a.separation, QuantityKind::Length, "--tip-separation");
   if (!a.neck_search.empty()) o.detection.neck_search_um = parse_quantity(a.neck_search, QuantityKind::Length, "--neck-search");
-  const bool tty = !a.quiet && isatty(STDERR_FILENO);
+  const bool tty = progress_lines(a.quiet);
   o.rest.progress = rest_progress_line(tty);
   const Morphology& mo = o.rest.params.morphology;
-  std::fprintf(stderr, "erythro shape: preset %s, stage %s, %dD, N=%d, %d refinement(s), %s, minimiser %s\n", o.rest.preset.c_str(),
+  say("erythro shape: preset %s, stage %s, %dD, N=%d, %d refinement(s), %s, minimiser %s\n", o.rest.preset.c_str(),
                mo.stage.empty() ? "(explicit)" : mo.stage.c_str(), o.rest.params.dim, o.rest.params.n, o.rest.refine, coefficients_text(o.rest.params).c_str(),
                to_string(o.rest.minimizer).c_str());
   const ShapeResult r = run_shape(o);
-  if (tty) std::fprintf(stderr, "\r%120s\r", "");
+  if (tty) say("\r%120s\r", "");
   print_rest_start("erythro shape", r.rest);
   write_shape_outputs(r, o, a.out);
-  std::fputs(shape_summary_json(r, o).c_str(), stdout);
-  std::fprintf(stderr,
+  print_out(shape_summary_json(r, o).c_str());
+  say(
                "erythro shape: %s after %ld iterations in %.2f s; %d spicules detected (N_spic %d), tip radius %.3f +- %.3f um "
                "(r_spic %.3f), height %.3f um, sphericity %.3f, %s %s\n",
                r.rest.termination.c_str(), r.rest.iterations, r.rest.wall_s, r.spicules.count(), mo.spicules.count,
                r.spicules.tip_radius_mean_um, r.spicules.tip_radius_sd_um, mo.spicules.tip_radius_um, r.spicules.height_mean_um,
                r.spicules.sphericity, r.rest.metrics.branch.c_str(), r.rest.metrics.concavity.c_str());
-  std::fprintf(stderr, "erythro shape: files in %s (report.html, summary.json, shape.svg/.png, spicules.csv, profile.csv, shape.vtp, shapes.pvd)\n",
+  say("erythro shape: files in %s (report.html, summary.json, shape.svg/.png, spicules.csv, profile.csv, shape.vtp, shapes.pvd)\n",
                a.out.c_str());
   if (r.rest.converged) return kExitOk;
   for (const RestStage& s : r.rest.stages)

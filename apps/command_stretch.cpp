@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "console.hpp"
 #include "loading_flags.hpp"
 #include "rest_flags.hpp"
 #include "erythro/config/quantity.hpp"
@@ -75,43 +76,43 @@ int run_stretch_command(const StretchArgs& a) {
   so.keep_shapes = !a.no_shapes;
   so.validate();  // refuse bad settings before the rest run
 
-  const bool tty = !a.quiet && isatty(STDERR_FILENO);
-  std::fprintf(stderr, "erythro stretch: preset %s, N=%d, %d refinement(s), %s, start %s; %.2f um beads, contact %s, %zu stretches to %.2f um\n",
+  const bool tty = progress_lines(a.quiet);
+  say("erythro stretch: preset %s, N=%d, %d refinement(s), %s, start %s; %.2f um beads, contact %s, %zu stretches to %.2f um\n",
                rest.preset.c_str(), rest.params.n, rest.refine, coefficients_text(rest.params).c_str(), start_text(setup).c_str(), so.bead_diameter_um, a.contact_diameter.c_str(),
                so.stretches_um.size(), so.stretches_um.back());
   const RestResult r = run_rest_branches(rest, setup.branches);
   print_rest_start("erythro stretch", r);
-  std::fprintf(stderr, "  rest: %s in %.2f s, N=%d, D %.3f um, %s %s\n", r.termination.c_str(), r.wall_s,
+  say("  rest: %s in %.2f s, N=%d, D %.3f um, %s %s\n", r.termination.c_str(), r.wall_s,
                r.membrane.num_particles(), r.metrics.diameter_um, r.metrics.branch.c_str(), r.metrics.concavity.c_str());
   if (tty) {
     so.progress = [](const StretchProgress& p) {
       if (p.steps > 0)
-        std::fprintf(stderr, "\r  %s %d/%d: separation %7.3f um, force %9.3f pN, %s      ", p.phase.c_str(), p.step, p.steps,
+        say("\r  %s %d/%d: separation %7.3f um, force %9.3f pN, %s      ", p.phase.c_str(), p.step, p.steps,
                      p.separation_um, p.force_pN, to_string(p.summary->termination).c_str());
       else
-        std::fprintf(stderr, "\r  %s (%d): separation %7.4f um, load %9.4f pN, %s      ", p.phase.c_str(), p.step,
+        say("\r  %s (%d): separation %7.4f um, load %9.4f pN, %s      ", p.phase.c_str(), p.step,
                      p.separation_um, p.force_pN, to_string(p.summary->termination).c_str());
-      std::fflush(stderr);
+      say_flush();
     };
   }
   const StretchResult res = run_stretch(r.membrane, rest.params, so);
-  if (tty) std::fprintf(stderr, "\r%100s\r", "");
-  std::fprintf(stderr, "  rest with beads: axial %.3f um, transverse %.3f um (Dao et al.: 7.617, 6.780), load %.2g pN, %zu minimisations in %.2f s\n",
+  if (tty) say("\r%100s\r", "");
+  say("  rest with beads: axial %.3f um, transverse %.3f um (Dao et al.: 7.617, 6.780), load %.2g pN, %zu minimisations in %.2f s\n",
                res.rest.axial_um, res.rest.transverse_um, res.rest.load_pN, res.rest_curve.size(), res.rest_wall_s);
-  if (!res.rest_found) std::fprintf(stderr, "  NO UNLOADED STATE: %s\n", res.rest_method.c_str());
+  if (!res.rest_found) say("  NO UNLOADED STATE: %s\n", res.rest_method.c_str());
   const StretchRecord rec{rest.preset, r.start && r.start->used.kind == StartSpec::Kind::Preset ? r.start->used.value : "",
                           rest.params, r, so, res};
   write_stretch_outputs(rec, a.out);
-  std::fputs(stretch_summary_json(rec).c_str(), stdout);
+  print_out(stretch_summary_json(rec).c_str());
   if (!res.steps.empty()) {
     const StretchStep& s = res.steps.back();
-    std::fprintf(stderr,
+    say(
                  "erythro stretch: %zu stretches in %.2f s; at %.2f um: force %.1f pN per bead, axial %.3f um, transverse %.3f um "
                  "(Dao et al. at this force: %.3f, %.3f um)\n",
                  res.steps.size(), res.stretch_wall_s, s.stretch_um, s.force_pN, s.axial_um, s.transverse_um,
                  dao_axial_diameter(s.force_pN), dao_transverse_diameter(s.force_pN));
   }
-  std::fprintf(stderr, "erythro stretch: files in %s (report.html, summary.json, curve.csv, force_diameter.svg/.png, shapes.pvd)\n", a.out.c_str());
+  say("erythro stretch: files in %s (report.html, summary.json, curve.csv, force_diameter.svg/.png, shapes.pvd)\n", a.out.c_str());
   if (res.diverged) return kExitDiverged;
   if (!res.converged || !r.converged) return kExitNotConverged;
   return kExitOk;

@@ -1,6 +1,7 @@
 #include "rest_flags.hpp"
 
 #include "commands.hpp"
+#include "console.hpp"
 
 #include <charconv>
 #include <chrono>
@@ -176,13 +177,13 @@ std::string start_text(const RestSetup& s) { return start_of(s.rest).label() + "
 
 void print_rest_start(const char* command, const RestResult& r) {
   if (!r.start) return;
-  std::fprintf(stderr, "%s: %s\n", command, rest_start_account(*r.start).c_str());
+  say("%s: %s\n", command, rest_start_account(*r.start).c_str());
   if (r.start->branches.size() > 1)
     for (const RestBranch& b : r.start->branches)
-      std::fprintf(stderr, "%s:   %-14s %s %s, E %.6e J, D %.3f um, centre %.3f um%s%s\n", command, b.start.c_str(), b.concavity.c_str(),
+      say("%s:   %-14s %s %s, E %.6e J, D %.3f um, centre %.3f um%s%s\n", command, b.start.c_str(), b.concavity.c_str(),
                    b.branch.c_str(), b.energy_J, b.diameter_um, b.thickness_min_um, b.converged ? "" : ", NOT CONVERGED",
                    b.kept ? "  (kept)" : "");
-  if (!r.start->warning.empty()) std::fprintf(stderr, "%s: WARNING: %s\n", command, r.start->warning.c_str());
+  if (!r.start->warning.empty()) say("%s: WARNING: %s\n", command, r.start->warning.c_str());
 }
 
 std::function<void(const RestProgress&)> rest_progress_line(bool show) {
@@ -192,9 +193,9 @@ std::function<void(const RestProgress&)> rest_progress_line(bool show) {
     const auto now = std::chrono::steady_clock::now();
     if (now - *last < std::chrono::milliseconds(250)) return;
     *last = now;
-    std::fprintf(stderr, "\r  stage %d  N=%d  iteration %7ld  energy %.6e J  max force %.3e pN (tolerance %.1e)   ",
+    say("\r  stage %d  N=%d  iteration %7ld  energy %.6e J  max force %.3e pN (tolerance %.1e)   ",
                  p.stage, p.n, p.iteration, p.energy * 1e-18, p.max_force, p.force_tolerance);
-    std::fflush(stderr);
+    say_flush();
   };
 }
 

@@ -1,11 +1,8 @@
 #include "scenario_commands.hpp"
 
 #include "commands.hpp"
-#include "erythro/minimize/minimizer.hpp"
 
 namespace erythro::cli {
-bool computation_begun() { return minimizations_started() > 0; }
-
 const std::vector<ScenarioCommand>& scenario_commands() {
   static const std::vector<ScenarioCommand> commands = {
       {"rest", add_rest_command},

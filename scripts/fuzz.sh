@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes erythro's parsers of a user's file with libFuzzer (fuzz/: case, study and calibration
 # TOML files, OFF and VTP meshes, CSV curves), under address + undefined-behaviour sanitizers and
-# leak detection. Builds the `fuzz` preset (clang-14; scripts/install-deps.sh installs it),
+# leak detection. Builds the `fuzz` preset (clang-14; scripts/install-deps.sh --test installs it),
 # assembles each target's seed corpus from erythro's own files and outputs, runs each target for
 # SECONDS, and prints a table (executions, exec/s, wall time, corpus size, crashes).
 #   bash scripts/fuzz.sh                 # 30 s per target

@@ -5,9 +5,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 preset="${PRESET:-release}"
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh --test
 # The browser test's packages (web/package-lock.json: playwright-core, esbuild, Chart.js, three.js).
 if [[ ! -d web/node_modules ]]; then (cd web && npm ci --no-audit --no-fund --loglevel=error); fi
-cmake --preset "$preset"
+# Every test target required: a missing test dependency fails here, not as a suite with no tests.
+cmake --preset "$preset" -DERYTHRO_REQUIRE_TESTS=ON
 cmake --build --preset "$preset" -j "$(nproc)"
-ctest --preset "$preset" -j "$(nproc)"
+ctest --preset "$preset" -j "$(nproc)" --no-tests=error

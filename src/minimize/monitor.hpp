@@ -5,6 +5,7 @@
 #include <cmath>
 #include <optional>
 
+#include "erythro/core/interrupt.hpp"
 #include "erythro/minimize/minimizer.hpp"
 
 namespace erythro::detail {
@@ -54,6 +55,7 @@ class Monitor {
       return Termination::Diverged;
     }
     if (fmax < tolerance_) return Termination::Converged;
+    if (interrupt_requested()) return interrupted();
     if (fmax < 0.99 * best_force_) {
       best_force_ = fmax;
       best_iteration_ = iteration;
@@ -74,6 +76,7 @@ class Monitor {
   // The iteration, evaluation and wall-time limits alone (after a step that was not taken).
   std::optional<Termination> check_limits(long iteration) {
     summary_.iterations = iteration;
+    if (interrupt_requested()) return interrupted();
     if (iteration >= options_.max_iterations) return Termination::MaxIterations;
     if (summary_.evaluations >= options_.max_evaluations) return Termination::MaxEvaluations;
     if (options_.max_wall_s > 0 && elapsed() > options_.max_wall_s) return Termination::TimeLimit;
@@ -81,6 +84,12 @@ class Monitor {
   }
 
   void set_message(std::string m) { message_ = std::move(m); }
+
+  // A stop asked for from outside (core/interrupt.hpp).
+  Termination interrupted() {
+    message_ = "interrupted";
+    return Termination::Cancelled;
+  }
 
   MinimizerSummary finish(Termination t, long iteration, const Eigen::VectorXd& x) {
     summary_.termination = t;

@@ -5,6 +5,7 @@
 #include <span>
 
 #include "erythro/contact/contact_stiffness.hpp"
+#include "erythro/core/interrupt.hpp"
 #include "erythro/energy/build_energy_model.hpp"
 #include "erythro/scenario/loading.hpp"
 
@@ -104,6 +105,7 @@ std::size_t LoadingEngine::run(const Sweep& sw, Eigen::VectorXd& x) {
   if (diverged_) return 0;  // a diverged state is no start
   std::size_t k = 0;
   for (; k < sw.values.size(); ++k) {
+    if (interrupt_requested()) return k;  // the remaining steps are not taken (core/interrupt.hpp)
     const double value = sw.values[k], step = value - prev_value;
     if (sw.place) sw.place(k);
     if (sw.admit) sw.admit(x);

@@ -8,7 +8,7 @@ src="$1"
 # Lowest first; layers of one rank do not include each other.
 declare -A rank=(
   [core]=0 [mesh]=1 [config]=2 [morphology]=3 [energy]=4
-  [analysis]=5 [contact]=5 [minimize]=5 [io]=6 [report]=7 [scenario]=8 [study]=9 [apps]=10
+  [analysis]=5 [contact]=5 [minimize]=5 [io]=6 [report]=7 [scenario]=8 [study]=9 [apps]=10 [python]=11
 )
 status=0
 check_file() {  # FILE LAYER
@@ -31,6 +31,8 @@ for dir in "$src"/src/* "$src"/include/erythro/*; do
   for f in "$dir"/*; do [[ -f "$f" ]] && { check_file "$f" "$layer"; count=$((count + 1)); }; done
 done
 for f in "$src"/apps/*; do [[ -f "$f" ]] && { check_file "$f" apps; count=$((count + 1)); }; done
+# The Python module's sources: above the commands (it runs them through apps/run_cli.hpp).
+for f in "$src"/python/src/*; do [[ -f "$f" ]] && { check_file "$f" python; count=$((count + 1)); }; done
 (( count > 100 )) || { echo "FAIL: only $count files found under $src"; status=1; }
 (( status == 0 )) && echo "ok: $count files, every include goes down the layers"
 exit "$status"

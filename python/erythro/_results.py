@@ -1,0 +1,84 @@
+"""A study's results database (erythro sweep, erythro calibrate), read-only."""
+
+from __future__ import annotations
+
+import io
+from typing import Optional, Sequence
+
+from . import _erythro
+
+
+def read_results(path: str, *, with_curves: bool = False) -> list:
+    """The stored cases of a study database, in the study's order: one dict per case with hash,
+    position, label, scenario, status, exit_code, message, inputs, args, summary (the case's
+    summary.json, or None), erythro_version, wall_s, worker and, with_curves, curves
+    ({file name: columns as numpy arrays})."""
+    rows = _erythro.read_cases(str(path), bool(with_curves))
+    if with_curves:
+        from ._scenarios import read_csv_text
+        for r in rows:
+            r["curves"] = {name: read_csv_text(text) for name, text in r["curves"].items()}
+    return rows
+
+
+def results_table(path: str, columns: Optional[Sequence[str]] = None):
+    """The table `erythro results` prints (one row per case: position, hash, status, exit_code,
+    label, in:<input>, the summary numbers, wall_s, worker, message) as a pandas DataFrame where
+    pandas is installed (Debian python3-pandas), else as a list of dicts."""
+    text = _erythro.results_csv(str(path), list(columns or []))
+    try:
+        import pandas
+    except ImportError:
+        import csv
+        return list(csv.DictReader(io.StringIO(text)))
+    return pandas.read_csv(io.StringIO(text))
+
+
+def cli_path() -> str:
+    """The erythro executable: $ERYTHRO_CLI, else the one of this build tree
+    (build/<preset>/erythro beside build/<preset>/python), else `erythro` on PATH."""
+    import os
+    import pathlib
+    import shutil
+
+    env = os.environ.get("ERYTHRO_CLI")
+    if env:
+        return env
+    here = pathlib.Path(_erythro.__file__).resolve().parents[2] / "erythro"
+    if here.is_file() and os.access(here, os.X_OK):
+        return str(here)
+    found = shutil.which("erythro")
+    if found:
+        return found
+    raise _erythro.Error("the erythro executable was not found: set ERYTHRO_CLI or put erythro on PATH "
+                         "(a sweep runs its cases as erythro processes)")
+
+
+def sweep(study: str, *, jobs: Optional[int] = None, retry: Optional[Sequence[str]] = None,
+          max_cases: Optional[int] = None, verbose: bool = False) -> str:
+    """Runs a study file's cases (`erythro sweep STUDY`, its cases as erythro processes over the
+    cores, each stored as it finishes; a rerun skips what is stored) and returns the path of its
+    results database (<study dir>/<study name>.sqlite), for read_results / results_table."""
+    import json
+    import os
+    import subprocess
+
+    from ._model import _input_error
+
+    study = os.fspath(study)
+    if not os.path.isfile(study):
+        raise _input_error("study", study, "an existing study file (TOML, erythro sweep)")
+    args = [cli_path(), "sweep", study]
+    if jobs is not None:
+        args += ["--jobs", str(int(jobs))]
+    for status in retry or []:
+        args += ["--retry", status]
+    if max_cases is not None:
+        args += ["--max-cases", str(int(max_cases))]
+    if not verbose:
+        args.append("--quiet")
+    done = subprocess.run(args, stdout=subprocess.PIPE, stderr=None if verbose else subprocess.PIPE, text=True)
+    if done.returncode not in (0, 3):
+        tail = (done.stderr or "").strip().splitlines()[-1:] or [f"exit {done.returncode}"]
+        raise _erythro.Error(f"erythro sweep {study} failed (exit {done.returncode}): {tail[0]}")
+    return json.loads(done.stdout)["database"]
