@@ -15,6 +15,7 @@
 #include "erythro/io/atomic_file.hpp"
 #include "erythro/io/csv_table.hpp"
 #include "erythro/io/output_path.hpp"
+#include "erythro/report/hertz_fit_report.hpp"
 
 namespace erythro::cli {
 namespace {
@@ -67,7 +68,7 @@ double unit_of(const std::string& column, bool depth) {
 }
 
 int run_hertz_fit(const HertzFitArgs& a) {
-  if (!a.out.empty()) check_output_file(a.out, "--out");
+  if (!a.out.empty()) check_output_directory(a.out, "--out");
   const CsvTable t = read_csv(a.curve);
   const std::string dcol = pick(t, a.depth_column, {"depth_nm", "depth_um", "depth_m"}, a.curve, "depth");
   const std::string fcol =
@@ -118,6 +119,7 @@ int run_hertz_fit(const HertzFitArgs& a) {
   j["depth_column"] = dcol;
   j["force_column"] = fcol;
   nlohmann::ordered_json fits;
+  HertzFitReport report{a.curve, dcol, fcol, depths, forces, {}, {}};
   std::fprintf(stderr, "%-22s %12s %12s %10s %7s %s\n", "model", "E (kPa)", "rms (nN)", "rms/rms(F)", "points", "depths (nm)");
   for (HertzModel m : models) {
     const HertzFit f = fit_hertz(m, g, depths, forces, dmin, dmax);
@@ -138,12 +140,19 @@ int run_hertz_fit(const HertzFitArgs& a) {
     if (!is_spherical(m)) e["half_angle_deg"] = g.half_angle_deg;
     e["nu"] = g.nu;
     fits[to_string(m)] = e;
+    report.fits.push_back(f);
     std::fprintf(stderr, "%-22s %12.5g %12.4g %10.3g %7d %.1f-%.1f\n", to_string(m).c_str(), units::to_kilopascal(f.youngs_modulus),
                  units::to_nanonewton(f.rms_pN), f.rms_relative, f.points, f.depth_min_um * 1e3, f.depth_max_um * 1e3);
   }
   j["hertz"] = fits;
   const std::string text = j.dump(2) + "\n";
-  if (!a.out.empty()) write_file_atomic(a.out, text);
+  if (!a.out.empty()) {  // the figures and the report first, fit.json last: a directory with it is complete
+    report.summary = j;
+    write_hertz_fit_report(a.out, report);
+    write_file_atomic(std::filesystem::path(a.out) / "fit.json", text);
+    std::fprintf(stderr, "erythro hertz-fit: files in %s (report.html, fit.json, fits.svg/.png, residuals.svg/.png)\n",
+                 a.out.c_str());
+  }
   std::fputs(text.c_str(), stdout);
   return kExitOk;
 }
@@ -165,7 +174,9 @@ Runner add_hertz_fit_command(CLI::App& app) {
   sub->add_option("--force-column", a->force_column, "force column (default resultant_force_nN / force_nN / force_pN)");
   sub->add_option("--depth-min", a->depth_min, "fit only depths >= this");
   sub->add_option("--depth-max", a->depth_max, "fit only depths <= this");
-  sub->add_option("--out", a->out, "also write the JSON to this file");
+  sub->add_option("--out", a->out,
+                  "also write DIR: fit.json, the curve with every fitted model (fits.svg/.png), the residuals "
+                  "(residuals.svg/.png) and report.html");
   return [a] { return run_hertz_fit(*a); };
 }
 

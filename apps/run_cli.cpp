@@ -121,8 +121,8 @@ std::vector<CommandOption> command_options(const std::string& command) {
     CommandOption c;
     c.name = name;
     c.description = o->get_description();
-    c.takes_value = o->get_type_size() != 0;
-    c.repeatable = o->get_expected_max() > 1 || o->get_items_expected_max() > 1;
+    c.takes_value = o->get_items_expected_max() != 0;  // a flag expects none
+    c.repeatable = o->get_items_expected_max() > 1;
     out.push_back(std::move(c));
   }
   return out;

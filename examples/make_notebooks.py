@@ -163,6 +163,60 @@ NOTEBOOKS = {
             'table = erythro.results_table(db)\n'
             'print(type(table).__name__, len(table), "rows")'),
     ],
+    "05_measured_curve": [
+        new_markdown_cell(
+            "# Fitting a measured AFM curve\n\n"
+            "A force–depth curve in a CSV file whose column names carry their units "
+            "(`depth_nm, force_pN, sigma_pN`) is first fitted with the Hertz family, then used as the "
+            "target of a calibration of the CGPM's bending and stretch coefficients "
+            "(`calibrations/measured-afm.toml`, its target `data = \"measured/measured_afm.csv\"`). "
+            "The curve is synthetic — made by `calibrations/measured/make_measured_afm.py` from "
+            "k_B = 4.2e-15 J/rad and k_L = 2.5e-4 N/m plus noise of the σ in its third column — so the "
+            "fitted set can be compared with the truth."),
+        new_code_cell(SETUP),
+        new_code_cell(
+            'import json, pathlib, shutil\n'
+            '# The repository: $ERYTHRO_SOURCE_DIR, the tree of this build (build/<preset>/python/erythro),\n'
+            '# or the working directory (examples/) and its parent.\n'
+            'here = pathlib.Path.cwd()\n'
+            'candidates = [pathlib.Path(os.environ.get("ERYTHRO_SOURCE_DIR", here)),\n'
+            '              pathlib.Path(erythro.__file__).resolve().parents[4], here, here.parent]\n'
+            'root = next(p for p in candidates if (p / "calibrations" / "measured-afm.toml").is_file())\n'
+            'work = pathlib.Path(out) / "measured-afm"\n'
+            'shutil.rmtree(work, ignore_errors=True)\n'
+            'shutil.copytree(root / "calibrations" / "measured", work / "measured")\n'
+            'shutil.copy(root / "calibrations" / "measured-afm.toml", work)\n'
+            'm = np.genfromtxt(work / "measured" / "measured_afm.csv", delimiter=",", names=True)\n'
+            'fits = erythro.hertz_fit(m["depth_nm"] * 1e-3, m["force_pN"], "all", radius_um=2.5, height_um=2.2)\n'
+            'for name, f in fits.items():\n'
+            '    print(f"{name:22s} E = {f[\'E_kPa\']:.3f} kPa, rms {f[\'rms_relative\']:.3f}")'),
+        new_code_cell(
+            'r = erythro.calibrate(work / "measured-afm.toml", out=work / "out")\n'
+            'truth = {"k_B": 4.2e-15, "k_L": 2.5e-4}\n'
+            'for c in r["coefficients"]:\n'
+            '    off = np.log(c["fitted"] / truth[c["key"]]) / c["log_sd"]\n'
+            '    print(f"{c[\'key\']}: start {c[\'start\']:.3g}, fitted {c[\'fitted\']:.4g} {c[\'unit\']} '
+            'x/: {c[\'uncertainty_factor\']:.3f}; truth {truth[c[\'key\']]:.3g} ({off:+.2f} sigma)")\n'
+            'print(f"cost {r[\'cost_start\']:.2f} -> {r[\'cost\']:.3f}, chi2/dof {r[\'chi2_per_dof\']:.3f}, '
+            'every target within its error: {r[\'all_within_error\']}")'),
+        new_code_cell(
+            'sets = {"start (T4.1-3D)": {c["key"]: f"{c[\'start\']!r} {c[\'unit\']}" for c in r["coefficients"]},\n'
+            '        "fitted": {c["key"]: f"{c[\'fitted\']!r} {c[\'unit\']}" for c in r["coefficients"]}}\n'
+            'fig, (a, b) = plt.subplots(1, 2, figsize=(11, 4))\n'
+            'a.errorbar(m["depth_nm"], m["force_pN"] * 1e-3, yerr=m["sigma_pN"] * 1e-3, fmt="ko", ms=3, label="measured")\n'
+            'for label, s in sets.items():\n'
+            '    run = erythro.indent(preset="T4.1-3D", n=482, depth_max="200nm", depth_step="10nm", no_shapes=True,\n'
+            '                         set=s, verbose=False)\n'
+            '    c = run.curves["curve"]\n'
+            '    a.plot(c["depth_nm"], c["resultant_force_nN"], label=f"erythro, {label}")\n'
+            'res = np.genfromtxt(work / "out" / "residuals.csv", delimiter=",", names=True)\n'
+            'b.axhline(0, color="k", lw=0.5)\n'
+            'b.plot(res["x"], res["residual"], "o-")\n'
+            'a.set_xlabel("depth (nm)"); a.set_ylabel("force (nN)"); a.legend(fontsize=8)\n'
+            'b.set_xlabel("depth (nm)"); b.set_ylabel("(model - measured) / sigma"); b.set_title("residuals at the fit")\n'
+            'fig.tight_layout()\n'
+            'fig.savefig(os.path.join(out, "measured_curve.png"), dpi=110)'),
+    ],
 }
 
 

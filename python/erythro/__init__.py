@@ -12,7 +12,8 @@ gradients of shape (N, dim), triangles int32 (T, 3).
   ``--depth-max 200nm``): :func:`rest`, :func:`shape`, :func:`indent`, :func:`stretch`, each
   returning a :class:`Result` (summary dict, curves and shapes as numpy arrays).
 - Fits and studies: :func:`hertz_fit`, :func:`hertz_force`, :func:`sweep` (a study file's
-  cases as erythro processes), :func:`read_results`, :func:`results_table`.
+  cases as erythro processes), :func:`calibrate` (a calibration file, e.g. against a measured
+  curve), :func:`read_results`, :func:`results_table`.
 
 Errors arrive as :class:`InputError` (a ``ValueError``, with ``.field``, ``.value`` and
 ``.allowed``), :class:`MeshError` or :class:`Error`. Long computations release the GIL; Ctrl-C
@@ -37,7 +38,7 @@ from ._erythro import (
 )
 from ._model import Model, minimize, model_parameters, moduli
 from ._fits import hertz_fit, hertz_force
-from ._results import cli_path, read_results, results_table, sweep
+from ._results import calibrate, cli_path, read_results, results_table, sweep
 from ._scenarios import NotConvergedWarning, Result, indent, rest, shape, stretch
 
 __version__ = _erythro.__version__
@@ -47,6 +48,6 @@ __all__ = [
     "preset_names", "preset", "model_parameters", "moduli",
     "sphere", "ring", "read_mesh", "refine",
     "minimize", "rest", "shape", "indent", "stretch",
-    "hertz_models", "hertz_fit", "hertz_force", "sweep", "read_results", "results_table", "cli_path",
+    "hertz_models", "hertz_fit", "hertz_force", "sweep", "calibrate", "read_results", "results_table", "cli_path",
     "set_threads", "threads", "__version__",
 ]

@@ -82,3 +82,32 @@ def sweep(study: str, *, jobs: Optional[int] = None, retry: Optional[Sequence[st
         tail = (done.stderr or "").strip().splitlines()[-1:] or [f"exit {done.returncode}"]
         raise _erythro.Error(f"erythro sweep {study} failed (exit {done.returncode}): {tail[0]}")
     return json.loads(done.stdout)["database"]
+
+
+def calibrate(calibration: str, *, jobs: Optional[int] = None, out: Optional[str] = None,
+              verbose: bool = False) -> dict:
+    """Runs a calibration file (`erythro calibrate CAL`: its evaluations as erythro processes over
+    the cores, each stored in the calibration's database beside the file, so a rerun reuses them)
+    and returns its summary (fitted set with uncertainties, targets, residual counts, verdict).
+    out: also write summary.json and residuals.csv there."""
+    import json
+    import os
+    import subprocess
+
+    from ._model import _input_error
+
+    calibration = os.fspath(calibration)
+    if not os.path.isfile(calibration):
+        raise _input_error("calibration", calibration, "an existing calibration file (TOML, erythro calibrate)")
+    args = [cli_path(), "calibrate", calibration]
+    if jobs is not None:
+        args += ["--jobs", str(int(jobs))]
+    if out is not None:
+        args += ["--out", os.fspath(out)]
+    if not verbose:
+        args.append("--quiet")
+    done = subprocess.run(args, stdout=subprocess.PIPE, stderr=None if verbose else subprocess.PIPE, text=True)
+    if done.returncode not in (0, 3):
+        tail = (done.stderr or "").strip().splitlines()[-1:] or [f"exit {done.returncode}"]
+        raise _erythro.Error(f"erythro calibrate {calibration} failed (exit {done.returncode}): {tail[0]}")
+    return json.loads(done.stdout)

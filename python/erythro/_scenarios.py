@@ -152,8 +152,8 @@ def _run(command: str, kwargs: Dict[str, Any]) -> Result:
     keep = out is not None
     out_dir = os.fspath(out) if keep else tempfile.mkdtemp(prefix=f"erythro-{command}-")
     args += ["--out", out_dir]
-    if progress is None:
-        progress = verbose and sys.stderr.isatty()
+    if progress is None:  # a terminal, or a notebook (whose output shows the "\r" line in place)
+        progress = verbose and (sys.stderr.isatty() or "ipykernel" in sys.modules)
     log: List[str] = []
 
     def on_message(text: str) -> None:
@@ -200,7 +200,7 @@ def _scenario(command: str):
     run.__doc__ = (f"erythro {command} in this process: keyword arguments are the flags below ('_' for '-'), plus "
                    "out (the output directory to write and keep; default a temporary one), verbose (echo the "
                    "command's messages to sys.stderr; default True) and progress (draw its progress line; default "
-                   "when stderr is a terminal). Returns a Result.\n\n" + _erythro.command_help(command))
+                   "in a terminal or a notebook). Returns a Result.\n\n" + _erythro.command_help(command))
     return run
 
 

@@ -40,8 +40,8 @@ def cli_summary(cli, tmp_path, args):
     "command,kwargs,args",
     [
         ("rest", dict(preset="T3.3", n=482), ["rest", "--preset", "T3.3", "--n", "482"]),
-        ("indent", dict(preset="T4.1-3D", n=122, depth_max="60nm", depth_step="20nm"),
-         ["indent", "--preset", "T4.1-3D", "--n", "122", "--depth-max", "60nm", "--depth-step", "20nm"]),
+        ("indent", dict(preset="T4.1-3D", n=122, depth_max="60nm", depth_step="20nm", no_shapes=True),
+         ["indent", "--preset", "T4.1-3D", "--n", "122", "--depth-max", "60nm", "--depth-step", "20nm", "--no-shapes"]),
         ("stretch", dict(preset="T6.1", start_preset="T3.3", n=482, stretches=["0um", "1um"]),
          ["stretch", "--preset", "T6.1", "--start-preset", "T3.3", "--n", "482", "--stretches", "0um", "1um"]),
     ],
@@ -92,8 +92,9 @@ def test_bad_values_arrive_as_input_errors_with_the_keyword():
         erythro.rest(preset="T3.3", n="many", verbose=False)  # CLI11 refuses the conversion
     with pytest.raises(erythro.InputError):
         erythro.rest(preset="T3.3", quiet=True)
-    with pytest.raises(erythro.InputError):
+    with pytest.raises(erythro.InputError) as e:
         erythro.stretch(preset="T6.1", no_shapes="yes")
+    assert e.value.field == "no_shapes" and "True or False" in e.value.allowed
     with pytest.raises(erythro.InputError):
         erythro.rest(preset="T3.3", n=[122, 482])
 

@@ -264,4 +264,67 @@ double parse_quantity(std::string_view text, QuantityKind kind, std::string_view
                                allowed_units(kind)));
 }
 
+namespace {
+
+// The kind and spelling of a unit text (normalised), or nullptr.
+const UnitSpelling* any_spelling(std::string_view unit, QuantityKind* kind) {
+  for (QuantityKind k : kAllKinds)
+    if (const UnitSpelling* u = find_spelling(k, unit)) {
+      if (kind) *kind = k;
+      return u;
+    }
+  return nullptr;
+}
+
+}  // namespace
+
+std::string column_unit(std::string_view column) {
+  const std::string_view c = trim(column);
+  if (!c.empty() && (c.back() == ')' || c.back() == ']')) {
+    const char open = c.back() == ')' ? '(' : '[';
+    const std::size_t at = c.rfind(open);
+    if (at != std::string_view::npos) {
+      const std::string unit = normalise_unit(trim(c.substr(at + 1, c.size() - at - 2)));
+      if (any_spelling(unit, nullptr)) return unit;
+    }
+    return "";
+  }
+  const std::size_t per = c.rfind("_per_");
+  if (per != std::string_view::npos) {
+    const std::size_t start = c.rfind('_', per == 0 ? 0 : per - 1);
+    const std::string_view num = c.substr(start == std::string_view::npos ? 0 : start + 1,
+                                          per - (start == std::string_view::npos ? 0 : start + 1));
+    const std::string unit = std::string(num) + "/" + std::string(c.substr(per + 5));
+    if (any_spelling(unit, nullptr)) return unit;
+  }
+  const std::size_t us = c.rfind('_');
+  if (us == std::string_view::npos) return "";
+  const std::string unit = normalise_unit(c.substr(us + 1));
+  return any_spelling(unit, nullptr) ? unit : "";
+}
+
+double column_conversion(std::string_view from, std::string_view to, std::string_view field) {
+  const std::string uf = column_unit(from), ut = column_unit(to);
+  const std::string fname(field), fvalue(from);
+  if (uf.empty() && ut.empty()) return 1.0;
+  if (uf.empty() || ut.empty())
+    throw InputError(fname, fvalue,
+                     uf.empty() ? fmt::format("a column whose name ends in its unit, as {} does (e.g. \"depth_nm\", "
+                                              "\"force (pN)\")",
+                                              std::string(to))
+                                : fmt::format("a dimensionless column, as {} is", std::string(to)));
+  // Both in one kind (a unit may be spelt in two, e.g. J: energy and bending stiffness).
+  for (QuantityKind k : kAllKinds) {
+    const UnitSpelling* a = find_spelling(k, uf);
+    const UnitSpelling* b = find_spelling(k, ut);
+    if (a && b) return (a->multiply / a->divide) / (b->multiply / b->divide);
+  }
+  QuantityKind kf = QuantityKind::Dimensionless, kt = QuantityKind::Dimensionless;
+  any_spelling(uf, &kf);
+  any_spelling(ut, &kt);
+  throw InputError(fname, fvalue,
+                   fmt::format("a column of {} (as {}, in {}), not {} ({})", with_article(kind_name(kt)), std::string(to), ut,
+                               with_article(kind_name(kf)), uf));
+}
+
 }  // namespace erythro

@@ -6,13 +6,16 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include <Eigen/Dense>
 #include <ceres/ceres.h>
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "erythro/config/quantity.hpp"
 #include "erythro/core/error.hpp"
+#include "erythro/io/csv_table.hpp"
 #include "../io/read_text_file.hpp"
 #include "erythro/study/case_runner.hpp"
 #include "study_toml.hpp"
@@ -85,6 +88,19 @@ double interpolate(const std::vector<std::pair<double, double>>& pts, double x) 
       return pts[i - 1].second + t * (pts[i].second - pts[i - 1].second);
     }
   return pts.back().second;
+}
+
+// The model curve (x, y in the case's row order) at x, by linear interpolation on the first segment
+// holding x; NaN where no segment does (the model's curve did not reach x).
+double model_at(const std::vector<std::pair<double, double>>& curve, double x) {
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    const auto [x0, y0] = curve[i - 1];
+    const auto [x1, y1] = curve[i];
+    if (!std::isfinite(x0) || !std::isfinite(x1)) continue;
+    if ((x >= x0 && x <= x1) || (x >= x1 && x <= x0)) return x1 == x0 ? y0 : y0 + (x - x0) / (x1 - x0) * (y1 - y0);
+  }
+  if (curve.size() == 1 && curve[0].first == x) return curve[0].second;
+  return std::nan("");
 }
 
 const nlohmann::json* json_path(const nlohmann::json& j, const std::string& dotted) {
@@ -180,7 +196,19 @@ class Evaluator {
             throw InputError("target " + tg.name, tg.file,
                              fmt::format("a table with columns {}, {}{} (it has: {})", tg.x, tg.y,
                                          tg.reference.empty() ? "" : ", " + tg.reference, fmt::join(table.names, ", ")));
+          if (!tg.data.empty()) {  // a measured curve: the model at each measured point
+            std::vector<std::pair<double, double>> curve;
+            for (const auto& row : table.rows) curve.emplace_back(row[static_cast<std::size_t>(cx)], row[static_cast<std::size_t>(cy)]);
+            for (const CalibrationTarget::DataPoint& d : tg.data_points) {
+              if (!(d.x >= tg.x_min && d.x <= tg.x_max)) continue;
+              const double y = model_at(curve, d.x);
+              TargetResidual res{tg.name, d.x, y, d.y, d.sigma, (y - d.y) / d.sigma};
+              if (!std::isfinite(res.residual)) res.residual = kMissingResidual;
+              part.push_back(res);
+            }
+          }
           for (const auto& row : table.rows) {
+            if (!tg.data.empty()) break;
             const double x = row[static_cast<std::size_t>(cx)];
             if (!(x >= tg.x_min && x <= tg.x_max)) continue;
             const double ref = cr >= 0 ? row[static_cast<std::size_t>(cr)] : interpolate(tg.points, x);
@@ -306,6 +334,57 @@ std::filesystem::path CalibrationSpec::database_path() const {
   return database.is_absolute() ? database : directory / database;
 }
 
+namespace {
+
+// A measured curve's points (target.data, relative to the calibration file's directory) in the
+// case columns' units: columns data_x / data_y (default: the first two), each name carrying its
+// unit; errors from the data_sigma column, or sigma (in data_y's unit) / relative_sigma.
+void read_measured_curve(const std::filesystem::path& directory, const TomlNode& t, const std::string& field,
+                         const std::string& data_sigma, CalibrationTarget& g) {
+  const std::filesystem::path path = std::filesystem::path(g.data).is_absolute() ? std::filesystem::path(g.data) : directory / g.data;
+  const CsvTable table = read_csv(path);
+  const std::vector<std::string>& cols = table.columns();
+  auto column = [&](const char* key, std::string name, std::size_t fallback) {
+    if (name.empty()) {
+      if (fallback >= cols.size())
+        throw InputError(field + "." + key, "(default: column " + std::to_string(fallback + 1) + ")",
+                         "a column of " + path.string() + " (it has " + std::to_string(cols.size()) + ")");
+      name = cols[fallback];
+    }
+    for (std::size_t i = 0; i < cols.size(); ++i)
+      if (cols[i] == name) return std::pair{i, name};
+    throw InputError(field + "." + key, name, "a column of " + path.string() + "; it has: " + fmt::format("{}", fmt::join(cols, ", ")));
+  };
+  const auto [ix, nx] = column("data_x", string_in(t, "data_x", field), 0);
+  const auto [iy, ny] = column("data_y", string_in(t, "data_y", field), 1);
+  const double fx = column_conversion(nx, g.x, field + ".data_x"), fy = column_conversion(ny, g.y, field + ".data_y");
+  std::size_t is = 0;
+  double fs = 0;
+  if (!data_sigma.empty()) {
+    std::tie(is, std::ignore) = column("data_sigma", data_sigma, 0);
+    fs = column_conversion(data_sigma, g.y, field + ".data_sigma");
+  }
+  for (std::size_t r = 0; r < table.num_rows(); ++r) {
+    const std::vector<double>& row = table.row(r);
+    const std::string where = fmt::format("{} row {}", path.string(), r + 2);  // the header is line 1
+    CalibrationTarget::DataPoint d{row[ix] * fx, row[iy] * fy, 0};
+    if (!std::isfinite(d.x) || !std::isfinite(d.y))
+      throw InputError(field + ".data", where, "finite numbers in " + nx + " and " + ny);
+    if (!g.data_points.empty() && !(d.x > g.data_points.back().x))
+      throw InputError(field + ".data", where, fmt::format("{} strictly increasing (a curve, one value per x)", nx));
+    d.sigma = !data_sigma.empty() ? row[is] * fs : g.sigma > 0 ? g.sigma * fy : g.relative_sigma * std::abs(d.y);
+    if (!(d.sigma > 0) || !std::isfinite(d.sigma))
+      throw InputError(field + ".data", where,
+                       fmt::format("an error > 0 at every point ({}: {:g}); with relative_sigma a measured value of 0 has "
+                                   "none, use data_sigma or sigma",
+                                   data_sigma.empty() ? "sigma" : data_sigma, d.sigma));
+    g.data_points.push_back(d);
+  }
+  if (g.data_points.size() < 2) throw InputError(field + ".data", path.string(), "a measured curve of at least two points");
+}
+
+}  // namespace
+
 CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view source_name,
                                        const std::filesystem::path& directory, const OptionValidator& validator) {
   const std::string source(source_name);
@@ -411,11 +490,12 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
     const std::string field = fmt::format("{}: target[{}]", source, idx++);
     if (t.type != TomlNode::Type::Table) throw InputError(field, t.text, "a [[target]] table");
     const std::set<std::string> allowed = {"name", "loading", "key", "value", "file", "x", "y", "reference", "points",
-                                           "sigma", "relative_sigma", "x_min", "x_max"};
+                                           "data", "data_x", "data_y", "data_sigma", "sigma", "relative_sigma", "x_min", "x_max"};
     for (const TomlNode& m : t.members)
       if (!allowed.count(m.key))
         throw InputError(field + "." + m.key, m.text,
-                         "unknown key; allowed: name, loading, key, value, file, x, y, reference, points, sigma, relative_sigma, x_min, x_max");
+                         "unknown key; allowed: name, loading, key, value, file, x, y, reference, points, data, data_x, "
+                         "data_y, data_sigma, sigma, relative_sigma, x_min, x_max");
     CalibrationTarget g;
     g.name = string_in(t, "name", field);
     g.loading = string_in(t, "loading", field);
@@ -425,10 +505,17 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
     g.key = string_in(t, "key", field);
     g.file = string_in(t, "file", field);
     if (g.key.empty() == g.file.empty()) throw InputError(field, "(a table)", "either key = \"<summary number>\" or file = \"<csv>\"");
-    if (g.name.empty()) g.name = g.key.empty() ? g.file + ":" + string_in(t, "y", field) : g.key;
     g.sigma = number_in(t, "sigma", field, 0, false);
     g.relative_sigma = number_in(t, "relative_sigma", field, 0, false);
-    if ((g.sigma > 0) == (g.relative_sigma > 0) || g.sigma < 0 || g.relative_sigma < 0)
+    g.data = string_in(t, "data", field);
+    if (g.name.empty()) g.name = g.key.empty() ? (g.data.empty() ? g.file : g.data) + ":" + string_in(t, "y", field) : g.key;
+    const std::string data_sigma = string_in(t, "data_sigma", field);
+    if (!data_sigma.empty() && g.data.empty())
+      throw InputError(field + ".data_sigma", data_sigma, "a column of the measured curve's file: give data = \"<file.csv>\" too");
+    const bool per_point = !data_sigma.empty();
+    if (per_point && (g.sigma > 0 || g.relative_sigma > 0))
+      throw InputError(field + ".data_sigma", data_sigma, "either a per-point error column or sigma / relative_sigma, not both");
+    if (!per_point && ((g.sigma > 0) == (g.relative_sigma > 0) || g.sigma < 0 || g.relative_sigma < 0))
       throw InputError(field + ".sigma", t.find("sigma") ? t.find("sigma")->text : "(missing)",
                        "one of sigma (absolute, > 0) or relative_sigma (> 0): the experimental error sets each residual's weight");
     if (!g.key.empty()) {
@@ -441,7 +528,11 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
       if (g.x.empty() || g.y.empty()) throw InputError(field, "(a curve)", "x = \"<column>\" and y = \"<column>\"");
       g.x_min = number_in(t, "x_min", field, -1e300, false);
       g.x_max = number_in(t, "x_max", field, 1e300, false);
-      if (const TomlNode* pts = t.find("points")) {
+      if (!g.data.empty()) {
+        if (!g.reference.empty() || t.find("points"))
+          throw InputError(field + ".data", g.data, "one of reference = \"<column>\", points = [...] or data = \"<file.csv>\"");
+        read_measured_curve(spec.directory, t, field, data_sigma, g);
+      } else if (const TomlNode* pts = t.find("points")) {
         if (!g.reference.empty()) throw InputError(field + ".points", pts->text, "either reference = \"<column>\" or points, not both");
         if (pts->type != TomlNode::Type::Array || pts->members.size() < 2)
           throw InputError(field + ".points", pts->text, "at least two [x, y] pairs");
@@ -454,7 +545,8 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
             throw InputError(field + ".points", p.text, "x increasing");
         }
       } else if (g.reference.empty()) {
-        throw InputError(field, "(a curve)", "reference = \"<column of the same file>\" or points = [[x, y], ...]");
+        throw InputError(field, "(a curve)",
+                         "reference = \"<column of the same file>\", points = [[x, y], ...] or data = \"<measured curve.csv>\"");
       }
     }
     spec.targets.push_back(std::move(g));

@@ -309,6 +309,27 @@ TEST(Cli, HertzFitRecoversTheReferenceModulus) {
   EXPECT_NEAR(j["hertz"]["dimitriadis"]["E_kPa"].get<double>(), 7.57, 1e-4);
 }
 
+// --out DIR: fit.json (the JSON printed), the curve with each model, the residuals, the report.
+TEST(Cli, HertzFitWritesItsFiguresAndReportIntoOut) {
+  const auto f = temp("ref_out.csv");
+  write_text(f, "depth_nm,force_nN\n0,0\n100,0.910545\n200,2.964407\n");
+  const auto dir = temp("hertz_out");
+  std::filesystem::remove_all(dir);
+  const RunResult r = run_cli("hertz-fit " + f.string() + " --radius 2.5um --height 2.1um --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* name : {"fit.json", "fits.svg", "fits.png", "residuals.svg", "residuals.png", "report.html"})
+    EXPECT_TRUE(std::filesystem::exists(dir / name)) << name;
+  std::ifstream in(dir / "fit.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_NEAR(j["hertz"]["dimitriadis"]["E_kPa"].get<double>(), 7.57, 1e-4);
+  std::ifstream svg(dir / "fits.svg");
+  std::stringstream text_stream;
+  text_stream << svg.rdbuf();
+  const std::string text = text_stream.str();
+  EXPECT_NE(text.find("dimitriadis: 7.57"), std::string::npos);  // each model is labelled with its E
+  expect_refused("hertz-fit " + f.string() + " --radius 2.5um --out " + f.string(), "--out");  // a file, not a directory
+}
+
 TEST(Cli, HertzFitRefusesBadCurves) {
   const auto missing = temp("missing.csv"), nan = temp("nan.csv"), back = temp("back.csv");
   write_text(missing, "depth_nm,energy_J\n0,0\n100,1\n");

@@ -127,3 +127,38 @@ TEST(Quantity, AllowedAndInternalUnits) {
 
 }  // namespace
 }  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// Column names carry their units (CSV files, a user's measured curve): read from the name.
+TEST(Quantity, ColumnUnitsFromTheirNames) {
+  EXPECT_EQ(column_unit("depth_nm"), "nm");
+  EXPECT_EQ(column_unit("resultant_force_nN"), "nN");
+  EXPECT_EQ(column_unit("force (pN)"), "pN");
+  EXPECT_EQ(column_unit("depth [µm]"), "um");
+  EXPECT_EQ(column_unit("k_L_N_per_m"), "N/m");
+  EXPECT_EQ(column_unit("E_kPa"), "kPa");
+  EXPECT_EQ(column_unit("reduced_volume"), "");  // no unit: "volume" is none
+  EXPECT_EQ(column_unit("iterations"), "");
+  EXPECT_EQ(column_unit("force (pounds)"), "");
+}
+
+TEST(Quantity, ColumnConversionBetweenUnitsOfOneKind) {
+  EXPECT_DOUBLE_EQ(column_conversion("force_pN", "resultant_force_nN", "f"), 1e-3);
+  EXPECT_DOUBLE_EQ(column_conversion("depth (um)", "depth_nm", "f"), 1e3);
+  EXPECT_DOUBLE_EQ(column_conversion("k_N_per_m", "k_pN_per_um", "f"), 1e6);  // 1 N/m = 1e12 pN / 1e6 um
+  EXPECT_DOUBLE_EQ(column_conversion("energy_J", "energy_pN*um", "f"), 1e18);
+  EXPECT_DOUBLE_EQ(column_conversion("reduced_volume", "v", "f"), 1.0);
+  const std::string kind = test::input_error_message([] { column_conversion("height_um", "force_nN", "data_y"); });
+  EXPECT_NE(kind.find("invalid data_y = height_um: a column of a force (as force_nN, in nN), not a length (um)"),
+            std::string::npos)
+      << kind;
+  const std::string none = test::input_error_message([] { column_conversion("force", "force_nN", "data_y"); });
+  EXPECT_NE(none.find("ends in its unit"), std::string::npos) << none;
+  const std::string extra = test::input_error_message([] { column_conversion("strain_um", "strain", "data_x"); });
+  EXPECT_NE(extra.find("a dimensionless column"), std::string::npos) << extra;
+}
+
+}  // namespace
+}  // namespace erythro

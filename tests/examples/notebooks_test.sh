@@ -7,9 +7,9 @@ set -euo pipefail
 src="$1" pydir="$2" cli="$3" out="$4"
 rm -rf "$out"
 mkdir -p "$out"
-export PYTHONPATH="$pydir" ERYTHRO_CLI="$cli" ERYTHRO_EXAMPLES_OUT="$out" MPLBACKEND=Agg
+export PYTHONPATH="$pydir" ERYTHRO_CLI="$cli" ERYTHRO_EXAMPLES_OUT="$out" ERYTHRO_SOURCE_DIR="$src" MPLBACKEND=Agg
 declare -A figure=([01_rest_evans_fung]=rest_evans_fung.png [02_afm_indentation]=afm_indentation.png
-                   [03_stretch_dao]=stretch_dao.png [04_sweep]=sweep.png)
+                   [03_stretch_dao]=stretch_dao.png [04_sweep]=sweep.png [05_measured_curve]=measured_curve.png)
 status=0 count=0
 for nb in "$src"/examples/*.ipynb; do
   name=$(basename "$nb" .ipynb)

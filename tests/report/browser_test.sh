@@ -34,7 +34,7 @@ broken() {  # broken NAME REPORT: must be caught
 run() { "$@" > "$out/run.log" 2>&1 || { rc=$?; [[ $rc == 3 ]] || { echo "FAIL: $* exited $rc"; cat "$out/run.log"; exit 1; }; }; }
 
 # Reports of each kind: rest 3D (refined: frames with their own meshes), indentation 2D, stretching
-# 3D, a validation (one case), a study.
+# 3D, a validation (one case), a study, a Hertz fit of a curve.
 run "$erythro" rest --preset T3.3 --n 122 --refine 1 --out "$out/rest" --quiet
 run "$erythro" indent --preset T4.1-2D --depths 0nm 100nm 200nm --out "$out/indent" --quiet
 run "$erythro" stretch --preset T6.1 --start-preset T3.3 --n 482 --stretches 0um 2um 4um --out "$out/stretch" --quiet
@@ -50,7 +50,9 @@ preset = "T3.2"
 "scale.k_b" = [0.5, 1.0, 2.0]
 TOML
 run "$erythro" sweep "$out/study/mini.toml" --jobs 2 --quiet
-for r in rest indent stretch validate; do check "$r" "$out/$r/report.html"; done
+printf 'depth_nm,force_nN\n0,0\n50,0.2\n100,0.910545\n150,1.8\n200,2.964407\n' > "$out/curve.csv"
+run "$erythro" hertz-fit "$out/curve.csv" --radius 2.5um --height 2.1um --out "$out/hertz-fit"
+for r in rest indent stretch validate hertz-fit; do check "$r" "$out/$r/report.html"; done
 check study "$out/study/mini.report/report.html"
 
 # Broken copies of the rest report: each must fail the check.

@@ -75,6 +75,69 @@ TEST(Calibration, RefusesBadFiles) {
             std::string::npos);
 }
 
+// --- a measured curve (data = "file.csv") --------------------------------------------------
+
+std::filesystem::path write_measured(const std::string& name, const std::string& text) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "calibration-measured";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / name) << text;
+  return dir;
+}
+
+CalibrationSpec parse_in(const std::filesystem::path& dir, const std::string& text) {
+  return parse_calibration_toml(text, "m.toml", dir, any_option);
+}
+
+const std::string kCurveTarget = "[[target]]\nfile = \"curve.csv\"\nx = \"depth_nm\"\ny = \"resultant_force_nN\"\n";
+
+TEST(Calibration, ReadsAMeasuredCurveInItsOwnUnits) {
+  // Depth in um and force in pN, the case's columns in nm and nN: converted on reading.
+  const auto dir = write_measured("afm.csv", "depth_um,force_pN,sigma_pN\n0.05,120,12\n0.1,400,20\n0.2,1500,60\n");
+  const CalibrationSpec s = parse_in(dir, kLoading + kCoeff + kCurveTarget +
+                                              "data = \"afm.csv\"\ndata_x = \"depth_um\"\ndata_y = \"force_pN\"\ndata_sigma = \"sigma_pN\"\n");
+  ASSERT_EQ(s.targets.size(), 1u);
+  const auto& d = s.targets[0].data_points;
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_DOUBLE_EQ(d[0].x, 50.0);
+  EXPECT_DOUBLE_EQ(d[1].y, 0.4);
+  EXPECT_DOUBLE_EQ(d[2].sigma, 0.06);
+  EXPECT_EQ(s.targets[0].name, "afm.csv:resultant_force_nN");
+  // Defaults: the first two columns; sigma in data_y's unit; relative_sigma of each value.
+  const CalibrationSpec a = parse_in(dir, kLoading + kCoeff + kCurveTarget + "data = \"afm.csv\"\nsigma = 30\n");
+  EXPECT_DOUBLE_EQ(a.targets[0].data_points[2].sigma, 0.03);  // 30 pN = 0.03 nN
+  const CalibrationSpec r = parse_in(dir, kLoading + kCoeff + kCurveTarget + "data = \"afm.csv\"\nrelative_sigma = 0.1\n");
+  EXPECT_DOUBLE_EQ(r.targets[0].data_points[1].sigma, 0.04);
+  // Bracketed units too.
+  const auto dir2 = write_measured("b.csv", "depth (nm),force [nN]\n10,0.1\n20,0.3\n");
+  const CalibrationSpec b = parse_in(dir2, kLoading + kCoeff + kCurveTarget + "data = \"b.csv\"\nsigma = 0.05\n");
+  EXPECT_DOUBLE_EQ(b.targets[0].data_points[1].x, 20.0);
+  EXPECT_DOUBLE_EQ(b.targets[0].data_points[1].y, 0.3);
+}
+
+TEST(Calibration, RefusesBadMeasuredCurves) {
+  const auto dir = write_measured("good.csv", "depth_nm,force_pN\n50,100\n100,300\n");
+  write_measured("nounit.csv", "depth,force\n50,100\n100,300\n");
+  write_measured("wrongkind.csv", "depth_nm,height_um\n50,1\n100,2\n");
+  write_measured("back.csv", "depth_nm,force_pN\n100,100\n50,300\n");
+  write_measured("zero.csv", "depth_nm,force_pN\n0,0\n50,300\n");
+  write_measured("one.csv", "depth_nm,force_pN\n50,300\n");
+  auto msg = [&](const std::string& target) {
+    return input_error_message([&] { parse_in(dir, kLoading + kCoeff + kCurveTarget + target); });
+  };
+  EXPECT_NE(msg("data = \"nounit.csv\"\nsigma = 1\n").find("ends in its unit"), std::string::npos);
+  EXPECT_NE(msg("data = \"wrongkind.csv\"\nsigma = 1\n").find("a column of a force"), std::string::npos);
+  EXPECT_NE(msg("data = \"back.csv\"\nsigma = 1\n").find("strictly increasing"), std::string::npos);
+  EXPECT_NE(msg("data = \"back.csv\"\nsigma = 1\n").find("back.csv row 3"), std::string::npos);
+  EXPECT_NE(msg("data = \"zero.csv\"\nrelative_sigma = 0.1\n").find("an error > 0"), std::string::npos);
+  EXPECT_NE(msg("data = \"one.csv\"\nsigma = 1\n").find("at least two points"), std::string::npos);
+  EXPECT_NE(msg("data = \"good.csv\"\ndata_y = \"force_nN\"\nsigma = 1\n").find("it has: depth_nm, force_pN"),
+            std::string::npos);
+  EXPECT_NE(msg("data = \"good.csv\"\ndata_sigma = \"force_pN\"\nsigma = 1\n").find("not both"), std::string::npos);
+  EXPECT_NE(msg("data_sigma = \"s_pN\"\nreference = \"r_nN\"\nsigma = 1\n").find("data = "), std::string::npos);
+  EXPECT_NE(msg("data = \"good.csv\"\nreference = \"r_nN\"\nsigma = 1\n").find("one of reference"), std::string::npos);
+  EXPECT_NE(msg("data = \"missing.csv\"\nsigma = 1\n").find("missing.csv"), std::string::npos);
+}
+
 // --- recovery of a known set -------------------------------------------------------------
 
 std::string run(const std::string& args) {
@@ -184,6 +247,73 @@ x_min = 40
   const nlohmann::json again = nlohmann::json::parse(run("calibrate " + (dir / "synthetic.toml").string() + " --jobs 2 --quiet"));
   EXPECT_EQ(again.at("cases_run").get<long>(), 0) << again.dump(2);
   EXPECT_EQ(again["coefficients"][0]["fitted"].get<double>(), kb);
+}
+
+// A measured curve in a file (force in pN, depth in um: units other than the case's) gives back
+// the set it was made from: T4.1-2D at N = 100 with k_b twice the preset's, fitted from the preset.
+TEST(Calibration, RecoversAKnownSetFromAMeasuredCurveFile) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "calibration-measured-file";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string loading =
+      "--preset T4.1-2D --n 100 --coefficients literal --depths 0nm 40nm 80nm 120nm 160nm 200nm --no-shapes --quiet";
+  run("indent " + loading + " --set 'k_b=3.2e-14 J/rad' --out " + (dir / "truth").string());
+  std::ifstream curve(dir / "truth" / "curve.csv");
+  std::string header, line;
+  std::getline(curve, header);
+  std::vector<std::string> cols;
+  {
+    std::stringstream h(header);
+    std::string c;
+    while (std::getline(h, c, ',')) cols.push_back(c);
+  }
+  const auto col = [&cols](const std::string& n) {
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), n) - cols.begin());
+  };
+  // "Measured" at depths between the case's (interpolation along the model's curve), in um and pN.
+  std::vector<std::pair<double, double>> truth;
+  while (std::getline(curve, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, ',')) v.push_back(std::strtod(c.c_str(), nullptr));
+    truth.emplace_back(v.at(col("depth_nm")), v.at(col("resultant_force_nN")));
+  }
+  ASSERT_EQ(truth.size(), 6u);
+  std::ofstream data(dir / "measured.csv");
+  data << "depth_um,force_pN\n";
+  for (std::size_t i = 1; i + 1 < truth.size(); ++i)  // midpoints of the segments 40-80, ..., 160-200 nm
+    data << fmt::format("{:.17g},{:.17g}\n", 0.5e-3 * (truth[i].first + truth[i + 1].first),
+                        0.5e3 * (truth[i].second + truth[i + 1].second));
+  data.close();
+  std::ofstream(dir / "measured.toml") << R"(
+[calibration]
+name = "measured"
+max_iterations = 30
+[coefficients]
+k_b = { start = "1.6e-14 J/rad", lower = "1e-16 J/rad", upper = "1e-12 J/rad" }
+[loading.indent]
+scenario = "indent"
+preset = "T4.1-2D"
+n = 100
+coefficients = "literal"
+depths = ["0nm", "40nm", "80nm", "120nm", "160nm", "200nm"]
+no-shapes = true
+[[target]]
+name = "measured force"
+file = "curve.csv"
+x = "depth_nm"
+y = "resultant_force_nN"
+data = "measured.csv"
+relative_sigma = 0.01
+)";
+  const std::string out = run("calibrate " + (dir / "measured.toml").string() + " --jobs 2 --quiet");
+  const nlohmann::json r = nlohmann::json::parse(out);
+  const double kb = r["coefficients"][0]["fitted"], kb_sd = r["coefficients"][0]["log_sd"];
+  EXPECT_LT(std::abs(std::log(kb / 3.2e-14)), 3 * kb_sd) << out;
+  EXPECT_LT(kb_sd, 0.1) << out;
+  EXPECT_EQ(r.at("residuals").get<int>(), 4) << out;  // one per measured point
+  EXPECT_TRUE(r.at("all_within_error").get<bool>()) << out;
 }
 
 }  // namespace

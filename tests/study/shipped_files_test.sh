@@ -58,6 +58,7 @@ relative_sigma = 0.1
 TOML
 out=$("$erythro" calibrate "$dir/moduli-cal.toml" --list) || { echo "FAIL: a calibration of moduli refused"; exit 1; }
 grep -qF -- "mu=6 uN/m" <<<"$out" || { echo "FAIL: the calibration's start lacks mu"; echo "$out"; exit 1; }
+for d in "$src"/calibrations/*/; do cp -r "$d" "$dir/"; done   # data a calibration reads (measured curves)
 for f in "$src"/calibrations/*.toml; do
   cp "$f" "$dir/"
   out=$("$erythro" calibrate "$dir/$(basename "$f")" --list) || { echo "FAIL: $f refused"; exit 1; }

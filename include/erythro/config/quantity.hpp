@@ -31,4 +31,16 @@ std::string_view internal_unit(QuantityKind kind);
 // finite.
 double parse_quantity(std::string_view text, QuantityKind kind, std::string_view field);
 
+// The unit a table column's name carries, as erythro's CSV files and a user's measured curve name
+// them: the last '_'-separated part ("depth_nm" -> "nm", "force_pN" -> "pN"), "X_per_Y" for a
+// quotient ("k_L_N_per_m" -> "N/m"), or a bracketed unit at the end ("force (pN)", "depth [nm]");
+// "" when the name carries none that erythro knows (a dimensionless column, e.g. "reduced_volume").
+std::string column_unit(std::string_view column);
+
+// The factor that turns a value of column `from` into the unit of column `to` (both naming their
+// units, column_unit): e.g. "force_pN" -> "resultant_force_nN" is 1e-3; 1 when neither names one.
+// Throws InputError naming `field` and `from` when only one of them names a unit, or the two
+// units measure different quantities.
+double column_conversion(std::string_view from, std::string_view to, std::string_view field);
+
 }  // namespace erythro

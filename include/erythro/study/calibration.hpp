@@ -27,6 +27,17 @@
 //   reference = "reference_eq4_1_nN"     # or points = [[x, y], ...] (interpolated linearly)
 //   relative_sigma = 0.43                # or sigma = <absolute, in y's unit>
 //   x_min = 10; x_max = 200              # optional: the x range used
+//   [[target]]                      # a measured curve the user supplies: the model's curve at each
+//                                   # measured point (linear interpolation along the case's curve)
+//   name = "measured AFM"; loading = "indent"; file = "curve.csv"; x = "depth_nm"; y = "resultant_force_nN"
+//   data = "measured.csv"                # relative to the calibration file; a header row, numbers
+//   data_x = "depth_nm"; data_y = "force_pN"   # its columns (default: the first two); each name
+//                                        # ends in its unit (config/quantity.hpp column_unit) and
+//                                        # is converted to the case column's
+//   data_sigma = "sigma_pN"              # per-point error column; or sigma (in data_y's unit) or
+//                                        # relative_sigma (of each measured value)
+//   A measured point outside the case curve's x range counts as far off (the model did not reach
+//   it); x_min / x_max select the measured points used.
 // Every coefficient is given to every loading as --set KEY=VALUE: one set for all loadings.
 // Residual of a target point: (model - target) / sigma.
 #include <filesystem>
@@ -54,6 +65,11 @@ struct CalibrationTarget {
   double value = 0;
   std::string file, x, y, reference;
   std::vector<std::pair<double, double>> points;  // (x, y), x increasing
+  // A measured curve (data != ""): its points in the case columns' units, x increasing, each with
+  // its error (data_sigma, or from sigma / relative_sigma).
+  std::string data;
+  struct DataPoint { double x = 0, y = 0, sigma = 0; };
+  std::vector<DataPoint> data_points;
   double sigma = 0, relative_sigma = 0;            // one of them > 0
   double x_min = -1e300, x_max = 1e300;
 };
