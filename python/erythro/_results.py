@@ -58,30 +58,22 @@ def sweep(study: str, *, jobs: Optional[int] = None, retry: Optional[Sequence[st
           max_cases: Optional[int] = None, verbose: bool = False) -> str:
     """Runs a study file's cases (`erythro sweep STUDY`, its cases as erythro processes over the
     cores, each stored as it finishes; a rerun skips what is stored) and returns the path of its
-    results database (<study dir>/<study name>.sqlite), for read_results / results_table."""
-    import json
+    results database (by default <study dir>/<study name>.sqlite), for read_results / results_table."""
     import os
-    import subprocess
 
     from ._model import _input_error
 
     study = os.fspath(study)
     if not os.path.isfile(study):
         raise _input_error("study", study, "an existing study file (TOML, erythro sweep)")
-    args = [cli_path(), "sweep", study]
+    args = ["sweep", study]
     if jobs is not None:
         args += ["--jobs", str(int(jobs))]
     for status in retry or []:
         args += ["--retry", status]
     if max_cases is not None:
         args += ["--max-cases", str(int(max_cases))]
-    if not verbose:
-        args.append("--quiet")
-    done = subprocess.run(args, stdout=subprocess.PIPE, stderr=None if verbose else subprocess.PIPE, text=True)
-    if done.returncode not in (0, 3):
-        tail = (done.stderr or "").strip().splitlines()[-1:] or [f"exit {done.returncode}"]
-        raise _erythro.Error(f"erythro sweep {study} failed (exit {done.returncode}): {tail[0]}")
-    return json.loads(done.stdout)["database"]
+    return _run_cli_json(args, f"sweep {study}", verbose)["database"]
 
 
 def calibrate(calibration: str, *, jobs: Optional[int] = None, out: Optional[str] = None,
@@ -90,24 +82,32 @@ def calibrate(calibration: str, *, jobs: Optional[int] = None, out: Optional[str
     the cores, each stored in the calibration's database beside the file, so a rerun reuses them)
     and returns its summary (fitted set with uncertainties, targets, residual counts, verdict).
     out: also write summary.json and residuals.csv there."""
-    import json
     import os
-    import subprocess
 
     from ._model import _input_error
 
     calibration = os.fspath(calibration)
     if not os.path.isfile(calibration):
         raise _input_error("calibration", calibration, "an existing calibration file (TOML, erythro calibrate)")
-    args = [cli_path(), "calibrate", calibration]
+    args = ["calibrate", calibration]
     if jobs is not None:
         args += ["--jobs", str(int(jobs))]
     if out is not None:
         args += ["--out", os.fspath(out)]
+    return _run_cli_json(args, f"calibrate {calibration}", verbose)
+
+
+def _run_cli_json(args: list, what: str, verbose: bool) -> dict:
+    """Runs the erythro executable with args (quiet unless verbose) and returns its stdout's JSON;
+    an exit other than 0 or 3 (not converged / not all ok) raises Error with the last message."""
+    import json
+    import subprocess
+
     if not verbose:
-        args.append("--quiet")
-    done = subprocess.run(args, stdout=subprocess.PIPE, stderr=None if verbose else subprocess.PIPE, text=True)
+        args = args + ["--quiet"]
+    done = subprocess.run([cli_path()] + args, stdout=subprocess.PIPE, stderr=None if verbose else subprocess.PIPE,
+                          text=True)
     if done.returncode not in (0, 3):
         tail = (done.stderr or "").strip().splitlines()[-1:] or [f"exit {done.returncode}"]
-        raise _erythro.Error(f"erythro calibrate {calibration} failed (exit {done.returncode}): {tail[0]}")
+        raise _erythro.Error(f"erythro {what} failed (exit {done.returncode}): {tail[0]}")
     return json.loads(done.stdout)

@@ -20,6 +20,7 @@ void bind_errors(py::module_& m);
 void bind_presets(py::module_& m);
 void bind_mesh(py::module_& m);
 void bind_model(py::module_& m);
+void bind_minimize(py::module_& m);
 void bind_analysis(py::module_& m);
 void bind_results(py::module_& m);
 void bind_commands(py::module_& m);

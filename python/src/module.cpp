@@ -85,6 +85,7 @@ PYBIND11_MODULE(_erythro, m) {
   bind_presets(m);
   bind_mesh(m);
   bind_model(m);
+  bind_minimize(m);
   bind_analysis(m);
   bind_results(m);
   bind_commands(m);

@@ -150,6 +150,31 @@ std::string run(const std::string& args) {
   return out;
 }
 
+// A run's curve.csv: the rows as (depth_nm, resultant_force_nN).
+std::vector<std::pair<double, double>> force_depth(const std::filesystem::path& file) {
+  std::ifstream curve(file);
+  std::string header, line;
+  std::getline(curve, header);
+  std::vector<std::string> cols;
+  {
+    std::stringstream h(header);
+    std::string c;
+    while (std::getline(h, c, ',')) cols.push_back(c);
+  }
+  const auto col = [&cols](const std::string& n) {
+    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), n) - cols.begin());
+  };
+  std::vector<std::pair<double, double>> rows;
+  while (std::getline(curve, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, ',')) v.push_back(std::strtod(c.c_str(), nullptr));
+    rows.emplace_back(v.at(col("depth_nm")), v.at(col("resultant_force_nN")));
+  }
+  return rows;
+}
+
 TEST(Calibration, RecoversAKnownSetFromSyntheticTargetsFromAWrongStart) {
   const auto dir = std::filesystem::path(::testing::TempDir()) / "calibration-synthetic";
   std::filesystem::remove_all(dir);
@@ -166,26 +191,9 @@ TEST(Calibration, RecoversAKnownSetFromSyntheticTargetsFromAWrongStart) {
   const nlohmann::json truth =
       nlohmann::json::parse(run("indent " + loading + " --set 'k_b=3.2e-14 J/rad' --set 'R_A=0.55' --out " + truth_dir));
   const double height = truth.at("height_um").get<double>();
-  std::ifstream curve(dir / "truth" / "curve.csv");
-  std::string header, line;
-  std::getline(curve, header);
-  std::vector<std::string> cols;
-  {
-    std::stringstream h(header);
-    std::string c;
-    while (std::getline(h, c, ',')) cols.push_back(c);
-  }
-  const auto col = [&cols](const std::string& n) {
-    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), n) - cols.begin());
-  };
   std::string points;
-  while (std::getline(curve, line)) {
-    std::vector<double> v;
-    std::stringstream ls(line);
-    std::string c;
-    while (std::getline(ls, c, ',')) v.push_back(std::strtod(c.c_str(), nullptr));
-    points += fmt::format("{}[{:.17g}, {:.17g}]", points.empty() ? "" : ", ", v.at(col("depth_nm")), v.at(col("resultant_force_nN")));
-  }
+  for (const auto& [depth, force] : force_depth(dir / "truth" / "curve.csv"))
+    points += fmt::format("{}[{:.17g}, {:.17g}]", points.empty() ? "" : ", ", depth, force);
   ASSERT_FALSE(points.empty());
   std::ofstream(dir / "synthetic.toml") << fmt::format(R"(
 [calibration]
@@ -258,27 +266,8 @@ TEST(Calibration, RecoversAKnownSetFromAMeasuredCurveFile) {
   const std::string loading =
       "--preset T4.1-2D --n 100 --coefficients literal --depths 0nm 40nm 80nm 120nm 160nm 200nm --no-shapes --quiet";
   run("indent " + loading + " --set 'k_b=3.2e-14 J/rad' --out " + (dir / "truth").string());
-  std::ifstream curve(dir / "truth" / "curve.csv");
-  std::string header, line;
-  std::getline(curve, header);
-  std::vector<std::string> cols;
-  {
-    std::stringstream h(header);
-    std::string c;
-    while (std::getline(h, c, ',')) cols.push_back(c);
-  }
-  const auto col = [&cols](const std::string& n) {
-    return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), n) - cols.begin());
-  };
   // "Measured" at depths between the case's (interpolation along the model's curve), in um and pN.
-  std::vector<std::pair<double, double>> truth;
-  while (std::getline(curve, line)) {
-    std::vector<double> v;
-    std::stringstream ls(line);
-    std::string c;
-    while (std::getline(ls, c, ',')) v.push_back(std::strtod(c.c_str(), nullptr));
-    truth.emplace_back(v.at(col("depth_nm")), v.at(col("resultant_force_nN")));
-  }
+  const std::vector<std::pair<double, double>> truth = force_depth(dir / "truth" / "curve.csv");
   ASSERT_EQ(truth.size(), 6u);
   std::ofstream data(dir / "measured.csv");
   data << "depth_um,force_pN\n";
