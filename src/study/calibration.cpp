@@ -342,6 +342,9 @@ namespace {
 void read_measured_curve(const std::filesystem::path& directory, const TomlNode& t, const std::string& field,
                          const std::string& data_sigma, CalibrationTarget& g) {
   const std::filesystem::path path = std::filesystem::path(g.data).is_absolute() ? std::filesystem::path(g.data) : directory / g.data;
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec))
+    throw InputError(field + ".data", g.data, "a regular file (a CSV of the measured curve), not a device or a directory");
   const CsvTable table = read_csv(path);
   const std::vector<std::string>& cols = table.columns();
   auto column = [&](const char* key, std::string name, std::size_t fallback) {
@@ -512,6 +515,11 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
     const std::string data_sigma = string_in(t, "data_sigma", field);
     if (!data_sigma.empty() && g.data.empty())
       throw InputError(field + ".data_sigma", data_sigma, "a column of the measured curve's file: give data = \"<file.csv>\" too");
+    for (const char* k : {"data_x", "data_y"})
+      if (t.find(k) && g.data.empty())
+        throw InputError(field + "." + k, t.find(k)->text, "a column of the measured curve's file: give data = \"<file.csv>\" too");
+    if (!g.data.empty() && !g.key.empty())
+      throw InputError(field + ".data", g.data, "a curve target's (file, x, y): a summary number (key) has no measured curve");
     const bool per_point = !data_sigma.empty();
     if (per_point && (g.sigma > 0 || g.relative_sigma > 0))
       throw InputError(field + ".data_sigma", data_sigma, "either a per-point error column or sigma / relative_sigma, not both");

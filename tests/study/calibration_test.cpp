@@ -136,6 +136,12 @@ TEST(Calibration, RefusesBadMeasuredCurves) {
   EXPECT_NE(msg("data_sigma = \"s_pN\"\nreference = \"r_nN\"\nsigma = 1\n").find("data = "), std::string::npos);
   EXPECT_NE(msg("data = \"good.csv\"\nreference = \"r_nN\"\nsigma = 1\n").find("one of reference"), std::string::npos);
   EXPECT_NE(msg("data = \"missing.csv\"\nsigma = 1\n").find("missing.csv"), std::string::npos);
+  EXPECT_NE(msg("data = \"/dev/null\"\nsigma = 1\n").find("a regular file"), std::string::npos);
+  EXPECT_NE(msg("data_x = \"depth_nm\"\nreference = \"r_nN\"\nsigma = 1\n").find("target[0].data_x"), std::string::npos);
+  EXPECT_NE(input_error_message([&] {
+              parse_in(dir, kLoading + kCoeff + "[[target]]\nkey = \"height_um\"\nvalue = 2\ndata = \"good.csv\"\nsigma = 1\n");
+            }).find("a summary number (key) has no measured curve"),
+            std::string::npos);
 }
 
 // --- recovery of a known set -------------------------------------------------------------
