@@ -149,9 +149,11 @@ if(pybind11_FOUND)
     list(APPEND ERYTHRO_PY_COPIES ${ERYTHRO_PY_DIR}/${name})
   endforeach()
   add_custom_target(erythro_python ALL DEPENDS ${ERYTHRO_PY_COPIES} _erythro)
-  # cmake --install: the package into Python's site directory under the install prefix.
+  # cmake --install: the package into Python's site directory under the install prefix, e.g.
+  # lib/python3.11/dist-packages (Debian's scheme names it below "local/", which the prefix
+  # /usr/local already is: dropped, so that --prefix /usr/local lands where Python looks).
   execute_process(COMMAND ${Python_EXECUTABLE} -c
-                  "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '', 'base': ''}).lstrip('/'))"
+                  "import sysconfig; p = sysconfig.get_path('platlib', vars={'platbase': '', 'base': ''}).lstrip('/'); print(p[len('local/'):] if p.startswith('local/') else p)"
                   OUTPUT_VARIABLE ERYTHRO_PY_SITE OUTPUT_STRIP_TRAILING_WHITESPACE)
   set(ERYTHRO_PYTHON_INSTALL_DIR ${ERYTHRO_PY_SITE} CACHE STRING "where cmake --install puts the erythro package (below the prefix)")
   install(DIRECTORY ${ERYTHRO_PY_DIR} DESTINATION ${ERYTHRO_PYTHON_INSTALL_DIR})

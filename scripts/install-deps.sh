@@ -55,6 +55,7 @@ if ((want_test)); then
     libbenchmark-dev       # Google Benchmark: benchmarks
     libopenmpi-dev openmpi-bin   # OpenMPI: sweeps across the ranks of a cluster job (and its test)
     python3-pytest         # pytest: the Python package's tests (python/tests)
+    python3-pandas         # pandas: erythro.results_table as a DataFrame (tested)
     chromium               # headless Chromium: the browser test of report.html
     clang-14               # clang 14: the compiler of the `fuzz` preset (scripts/fuzz.sh)
     libclang-rt-14-dev     # compiler-rt: libFuzzer's runtime (-fsanitize=fuzzer) and clang's ASan/UBSan

@@ -36,7 +36,8 @@ def results_table(path: str, columns: Optional[Sequence[str]] = None):
 
 def cli_path() -> str:
     """The erythro executable: $ERYTHRO_CLI, else the one of this build tree
-    (build/<preset>/erythro beside build/<preset>/python), else `erythro` on PATH."""
+    (build/<preset>/erythro beside build/<preset>/python) or of this installation
+    (<prefix>/bin/erythro), else `erythro` on PATH."""
     import os
     import pathlib
     import shutil
@@ -44,9 +45,14 @@ def cli_path() -> str:
     env = os.environ.get("ERYTHRO_CLI")
     if env:
         return env
-    here = pathlib.Path(_erythro.__file__).resolve().parents[2] / "erythro"
-    if here.is_file() and os.access(here, os.X_OK):
-        return str(here)
+    module = pathlib.Path(_erythro.__file__).resolve()
+    # build/<preset>/python/erythro/ -> build/<preset>/erythro; cmake --install's
+    # <prefix>/lib/python3.X/dist-packages/erythro/ -> <prefix>/bin/erythro.
+    up = module.parents
+    candidates = ([up[2] / "erythro"] if len(up) > 2 else []) + ([up[4] / "bin" / "erythro"] if len(up) > 4 else [])
+    for here in candidates:
+        if here.is_file() and os.access(here, os.X_OK):
+            return str(here)
     found = shutil.which("erythro")
     if found:
         return found

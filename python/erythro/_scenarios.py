@@ -166,8 +166,12 @@ def _run(command: str, kwargs: Dict[str, Any]) -> Result:
         try:
             rc, _ = _erythro.run_command(args, on_message, bool(progress))
         except _erythro.InputError as e:
-            if e.field.startswith("--"):  # the flag's keyword
-                e.keyword = e.field[2:].replace("-", "_")
+            # The keyword of the flag: named by the field (a value the command refused), or by
+            # CLI11's message (a value it could not convert, e.g. "Could not convert: --n = many").
+            flag = e.field if e.field.startswith("--") else next(
+                (w for w in e.allowed.replace("=", " ").split() if w.startswith("--")), "")
+            if flag:
+                e.keyword = flag[2:].replace("-", "_")
             raise
         if rc == _ERROR or rc == _BAD_INPUT or not os.path.exists(os.path.join(out_dir, "summary.json")):
             last = "".join(log).strip().splitlines()[-1:] or ["(no message)"]

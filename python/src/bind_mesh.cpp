@@ -47,7 +47,7 @@ void bind_mesh(py::module_& m) {
       .def_property_readonly("triangles", &triangles, "3D: outward-oriented triangles, int32 array (T, 3); 2D: None")
       .def(
           "with_positions",
-          [](const Membrane& a, const py::array_t<double, py::array::c_style | py::array::forcecast>& x) {
+          [](const Membrane& a, const py::object& x) {
             auto b = std::make_shared<Membrane>(a);
             b->positions = positions_from(x, a.num_particles(), a.dim, "positions");
             return b;

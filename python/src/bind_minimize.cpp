@@ -32,7 +32,7 @@ py::dict summary_dict(const MinimizerSummary& s, const EnergyModel& e) {
 void bind_minimize(py::module_& m) {
   m.def(
       "minimize",
-      [](const Model& a, const std::optional<PositionArray>& x, const std::string& minimizer, double force_tolerance,
+      [](const Model& a, const py::object& x, const std::string& minimizer, double force_tolerance,
          long max_iterations, long max_evaluations, double max_wall_s, const py::object& callback, long callback_every,
          int lbfgs_memory) {
         MinimizerOptions o;

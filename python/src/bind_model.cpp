@@ -60,7 +60,7 @@ void bind_model(py::module_& m) {
                              "the force scale of relative tolerances, pN")
       .def(
           "energy",
-          [](const Model& a, const std::optional<PositionArray>& x) {
+          [](const Model& a, const py::object& x) {
             const Eigen::VectorXd p = a.positions(x);
             py::gil_scoped_release release;
             return a.energy.evaluate(cspan(p), {});
@@ -68,7 +68,7 @@ void bind_model(py::module_& m) {
           py::arg("x") = py::none(), "Total energy at x (default: the mesh's positions), pN*um.")
       .def(
           "gradient",
-          [](const Model& a, const std::optional<PositionArray>& x) {
+          [](const Model& a, const py::object& x) {
             const Eigen::VectorXd p = a.positions(x);
             Eigen::VectorXd g(p.size());
             {
@@ -80,7 +80,7 @@ void bind_model(py::module_& m) {
           py::arg("x") = py::none(), "dE/dx at x, pN, (N, dim) (minus the forces on the particles).")
       .def(
           "energy_and_gradient",
-          [](const Model& a, const std::optional<PositionArray>& x) {
+          [](const Model& a, const py::object& x) {
             const Eigen::VectorXd p = a.positions(x);
             Eigen::VectorXd g(p.size());
             double e = 0;
@@ -93,7 +93,7 @@ void bind_model(py::module_& m) {
           py::arg("x") = py::none(), "(energy pN*um, gradient pN (N, dim)) in one evaluation.")
       .def(
           "term_energies",
-          [](const Model& a, const std::optional<PositionArray>& x) {
+          [](const Model& a, const py::object& x) {
             const Eigen::VectorXd p = a.positions(x);
             std::vector<double> per(a.energy.num_terms());
             a.energy.evaluate(cspan(p), {}, per);
@@ -104,7 +104,7 @@ void bind_model(py::module_& m) {
           py::arg("x") = py::none(), "Each term's energy at x, pN*um, by term name.")
       .def(
           "max_force",
-          [](const Model& a, const std::optional<PositionArray>& x) {
+          [](const Model& a, const py::object& x) {
             const Eigen::VectorXd p = a.positions(x);
             Eigen::VectorXd g(p.size());
             a.energy.evaluate(cspan(p), mspan(g));

@@ -25,10 +25,10 @@ void bind_analysis(py::module_& m);
 void bind_results(py::module_& m);
 void bind_commands(py::module_& m);
 
-// Positions from a Python array: shape (n, dim) or (dim * n,), finite; InputError naming `field`
-// otherwise (a value that is no number array raises pybind11's TypeError before this).
-Eigen::VectorXd positions_from(const py::array_t<double, py::array::c_style | py::array::forcecast>& a, int n, int dim,
-                               const std::string& field);
+// Positions from a Python value (a numpy array, or anything numpy turns into float64): shape
+// (n, dim) or (dim * n,), finite; InputError naming `field` otherwise (strings, None inside, a
+// wrong shape, NaN).
+Eigen::VectorXd positions_from(const py::handle& value, int n, int dim, const std::string& field);
 // A flat size dim*n vector as a new (n, dim) float64 array.
 py::array_t<double> to_array(const Eigen::VectorXd& v, int dim);
 // A preset's parameters with the CLI's overrides applied, as `erythro rest --preset P --n N --set

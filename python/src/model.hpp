@@ -12,8 +12,6 @@
 
 namespace erythro::python {
 
-using PositionArray = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
 // A preset's parameters (with the overrides), the mesh, and the energy model built on it.
 struct Model {
   std::string preset;
@@ -21,8 +19,8 @@ struct Model {
   std::shared_ptr<Membrane> mesh;
   EnergyModel energy;
 
-  Eigen::VectorXd positions(const std::optional<PositionArray>& x) const {
-    return x ? positions_from(*x, mesh->num_particles(), mesh->dim, "x") : mesh->positions;
+  Eigen::VectorXd positions(const py::object& x) const {
+    return x.is_none() ? mesh->positions : positions_from(x, mesh->num_particles(), mesh->dim, "x");
   }
 };
 

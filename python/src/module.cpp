@@ -12,8 +12,16 @@
 
 namespace erythro::python {
 
-Eigen::VectorXd positions_from(const py::array_t<double, py::array::c_style | py::array::forcecast>& a, int n, int dim,
-                               const std::string& field) {
+Eigen::VectorXd positions_from(const py::handle& value, int n, int dim, const std::string& field) {
+  using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+  const Array a = Array::ensure(value);
+  if (!a) {
+    PyErr_Clear();
+    const std::string type = py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
+    throw InputError(field, "a " + type + " that is no array of numbers",
+                     "positions in um: a float64 array of shape (N, dim) = (" + std::to_string(n) + ", " +
+                         std::to_string(dim) + ")");
+  }
   std::string shape = "(";
   for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
   shape += a.ndim() == 1 ? ",)" : ")";

@@ -53,8 +53,9 @@ def test_with_positions_checks_shape_and_finiteness():
     with pytest.raises(erythro.InputError) as e:
         m.with_positions(bad)
     assert "NaN" in e.value.value and "particle 7" in e.value.value
-    with pytest.raises((TypeError, ValueError)):
+    with pytest.raises(erythro.InputError) as e:
         m.with_positions([["a", "b", "c"]] * 122)
+    assert e.value.field == "positions" and "list" in e.value.value
 
 
 def test_vtp_round_trip(tmp_path):

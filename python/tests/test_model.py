@@ -66,6 +66,9 @@ def test_bad_positions_are_refused():
     with pytest.raises(erythro.InputError):
         m.gradient(x)
     with pytest.raises(erythro.InputError) as e:
+        m.energy("not positions")
+    assert e.value.field == "x" and "str" in e.value.value
+    with pytest.raises(erythro.InputError) as e:
         erythro.Model("T3.3", erythro.ring(40))
     assert e.value.field == "mesh"
     with pytest.raises(erythro.InputError):

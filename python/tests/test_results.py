@@ -26,6 +26,13 @@ def test_read_results_and_the_table(cli, tmp_path):
     assert rows[0]["summary"]["n"] == 40 and "profile.csv" in rows[0]["curves"]
     table = erythro.results_table(str(db))
     assert len(table) == 2
+    try:
+        import pandas
+    except ImportError:  # rows without pandas
+        assert [row["status"] for row in table] == ["ok", "ok"]
+    else:  # a DataFrame where Debian's python3-pandas is installed (the test suite installs it)
+        assert isinstance(table, pandas.DataFrame)
+        assert list(table["status"]) == ["ok", "ok"] and "in:n" in table.columns
     with pytest.raises(erythro.Error):
         erythro.read_results(str(tmp_path / "none.sqlite"))
     with pytest.raises(erythro.InputError):

@@ -88,8 +88,9 @@ def test_bad_values_arrive_as_input_errors_with_the_keyword():
     with pytest.raises(erythro.InputError) as e:
         erythro.rest(preset="T3.3", n=483, verbose=False)
     assert e.value.field == "n"
-    with pytest.raises(erythro.InputError):
+    with pytest.raises(erythro.InputError) as e:
         erythro.rest(preset="T3.3", n="many", verbose=False)  # CLI11 refuses the conversion
+    assert e.value.keyword == "n"
     with pytest.raises(erythro.InputError):
         erythro.rest(preset="T3.3", quiet=True)
     with pytest.raises(erythro.InputError) as e:
