@@ -176,7 +176,7 @@ def _run(command: str, kwargs: Dict[str, Any]) -> Result:
         if rc == _ERROR or rc == _BAD_INPUT or not os.path.exists(os.path.join(out_dir, "summary.json")):
             last = "".join(log).strip().splitlines()[-1:] or ["(no message)"]
             raise _erythro.Error(f"erythro {command} failed (exit {rc}): {last[0]}")
-        result = Result(args[:-2], rc, out_dir, keep, log, _dimension(result_summary_dim(out_dir)))
+        result = Result(args[:-2], rc, out_dir, keep, log, _dimension(_summary_dim(out_dir)))
     finally:
         if not keep:
             shutil.rmtree(out_dir, ignore_errors=True)
@@ -186,7 +186,7 @@ def _run(command: str, kwargs: Dict[str, Any]) -> Result:
     return result
 
 
-def result_summary_dim(out_dir: str) -> int:
+def _summary_dim(out_dir: str) -> int:
     with open(os.path.join(out_dir, "summary.json"), encoding="utf-8") as f:
         return int(json.load(f).get("dim", 3))
 
