@@ -4,8 +4,8 @@
 # plots drawn, the 3D view drawn). Then breaks copies of a report (its data, its script, its
 # shapes) and checks that the same test fails on each: a test that could not fail proves nothing.
 #   browser_test.sh ERYTHRO WEB_DIR OUT_DIR
-# Screenshots: OUT_DIR/*.png. Without Chromium or web/node_modules the test is skipped (exit 77),
-# unless ERYTHRO_REQUIRE_BROWSER=1 (CI sets it), where that is a failure.
+# Screenshots: OUT_DIR/*.png. Without Chromium, web/node_modules or a Node.js of 20 or newer the
+# test is skipped (exit 77), unless ERYTHRO_REQUIRE_BROWSER=1 (CI sets it), where that is a failure.
 set -uo pipefail
 erythro=$1 web=$2 out=$3
 skip() {
@@ -15,6 +15,9 @@ skip() {
 [[ -x /usr/bin/chromium ]] || skip "no /usr/bin/chromium (apt-get install chromium)"
 [[ -d "$web/node_modules/playwright-core" ]] || skip "no $web/node_modules (cd web && npm ci)"
 command -v node > /dev/null || skip "no node"
+# playwright-core (web/package-lock.json) needs Node.js 20 or newer; Debian 12's nodejs is 18.
+node_major=$(node -p 'process.versions.node.split(".")[0]' 2> /dev/null || echo 0)
+(( node_major >= 20 )) || skip "node $(node --version 2> /dev/null) is older than playwright-core needs (20 or newer; Debian 12's nodejs is 18)"
 rm -rf "$out" && mkdir -p "$out"
 fail=0
 check() {  # check NAME REPORT: must render
