@@ -63,7 +63,7 @@ class Result:
     time in the scenario's unit: stretch um, depth um, iteration). mesh(name): one shape file
     (e.g. "shape.vtp") as a Mesh."""
 
-    def __init__(self, command: List[str], exit_code: int, out_dir: str, keep: bool, log: List[str], dim: int):
+    def __init__(self, command: List[str], exit_code: int, out_dir: str, keep: bool, log: List[str]):
         self.command = command
         self.exit_code = exit_code
         self.log = "".join(log)
@@ -77,7 +77,7 @@ class Result:
             if rel.endswith(".csv") and os.sep not in rel:
                 with open(os.path.join(out_dir, rel), encoding="utf-8") as f:
                     self.curves[rel[:-4]] = read_csv_text(f.read())
-        self._dim = dim
+        dim = self.summary.get("dim", 3)
         self._meshes: Dict[str, _erythro.Mesh] = {}
         for rel in self.files:  # read now: a temporary directory goes when the run returns
             if rel.endswith(".vtp") and not rel.startswith("beads" + os.sep):
@@ -176,7 +176,7 @@ def _run(command: str, kwargs: Dict[str, Any]) -> Result:
         if rc == _ERROR or rc == _BAD_INPUT or not os.path.exists(os.path.join(out_dir, "summary.json")):
             last = "".join(log).strip().splitlines()[-1:] or ["(no message)"]
             raise _erythro.Error(f"erythro {command} failed (exit {rc}): {last[0]}")
-        result = Result(args[:-2], rc, out_dir, keep, log, _dimension(_summary_dim(out_dir)))
+        result = Result(args[:-2], rc, out_dir, keep, log)
     finally:
         if not keep:
             shutil.rmtree(out_dir, ignore_errors=True)
@@ -184,15 +184,6 @@ def _run(command: str, kwargs: Dict[str, Any]) -> Result:
         warnings.warn(f"erythro {command}: {'diverged' if rc == _DIVERGED else 'not converged'} "
                       f"(exit {rc}); see Result.summary", NotConvergedWarning, stacklevel=3)
     return result
-
-
-def _summary_dim(out_dir: str) -> int:
-    with open(os.path.join(out_dir, "summary.json"), encoding="utf-8") as f:
-        return int(json.load(f).get("dim", 3))
-
-
-def _dimension(dim: int) -> int:
-    return dim if dim in (2, 3) else 3
 
 
 def _scenario(command: str):

@@ -15,15 +15,12 @@
 namespace erythro::python {
 namespace {
 
-py::dict summary_dict(const MinimizerSummary& s, const EnergyModel& e) {
+py::dict summary_dict(const MinimizerSummary& s, const Model& model) {
   py::dict d = from_json(minimizer_summary_json(s).dump());
   d["minimizer"] = to_string(s.kind);
   d["converged"] = s.converged();
   d["factorisations"] = s.factorisations;
-  py::dict terms;
-  for (std::size_t t = 0; t < e.num_terms() && t < s.term_energy.size(); ++t)
-    terms[py::str(std::string(e.term(t).name()))] = s.term_energy[t] / units::J;
-  d["term_energy_J"] = terms;
+  d["term_energy_J"] = model.by_term(s.term_energy, 1.0 / units::J);
   return d;
 }
 
@@ -77,7 +74,7 @@ void bind_minimize(py::module_& m) {
         }
         if (raised) throw std::move(*raised);
         guard.throw_if_interrupted();
-        return py::make_tuple(to_array(p, dim), summary_dict(s, a.energy));
+        return py::make_tuple(to_array(p, dim), summary_dict(s, a));
       },
       py::arg("model"), py::arg("x") = py::none(), py::arg("minimizer") = "lbfgs", py::arg("force_tolerance") = 1e-6,
       py::arg("max_iterations") = 0, py::arg("max_evaluations") = 0, py::arg("max_wall_s") = 0.0,

@@ -69,25 +69,16 @@ void bind_model(py::module_& m) {
       .def(
           "gradient",
           [](const Model& a, const py::object& x) {
-            const Eigen::VectorXd p = a.positions(x);
-            Eigen::VectorXd g(p.size());
-            {
-              py::gil_scoped_release release;
-              a.energy.evaluate(cspan(p), mspan(g));
-            }
+            Eigen::VectorXd g;
+            a.evaluate(x, g);
             return to_array(g, a.mesh->dim);
           },
           py::arg("x") = py::none(), "dE/dx at x, pN, (N, dim) (minus the forces on the particles).")
       .def(
           "energy_and_gradient",
           [](const Model& a, const py::object& x) {
-            const Eigen::VectorXd p = a.positions(x);
-            Eigen::VectorXd g(p.size());
-            double e = 0;
-            {
-              py::gil_scoped_release release;
-              e = a.energy.evaluate(cspan(p), mspan(g));
-            }
+            Eigen::VectorXd g;
+            const double e = a.evaluate(x, g);
             return py::make_tuple(e, to_array(g, a.mesh->dim));
           },
           py::arg("x") = py::none(), "(energy pN*um, gradient pN (N, dim)) in one evaluation.")
@@ -97,17 +88,14 @@ void bind_model(py::module_& m) {
             const Eigen::VectorXd p = a.positions(x);
             std::vector<double> per(a.energy.num_terms());
             a.energy.evaluate(cspan(p), {}, per);
-            py::dict d;
-            for (std::size_t t = 0; t < per.size(); ++t) d[py::str(std::string(a.energy.term(t).name()))] = per[t];
-            return d;
+            return a.by_term(per);
           },
           py::arg("x") = py::none(), "Each term's energy at x, pN*um, by term name.")
       .def(
           "max_force",
           [](const Model& a, const py::object& x) {
-            const Eigen::VectorXd p = a.positions(x);
-            Eigen::VectorXd g(p.size());
-            a.energy.evaluate(cspan(p), mspan(g));
+            Eigen::VectorXd g;
+            a.evaluate(x, g);
             return a.energy.max_particle_force(cspan(g));
           },
           py::arg("x") = py::none(), "Largest particle force |dE/dx_i| at x, pN.")

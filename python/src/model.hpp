@@ -5,6 +5,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <vector>
 
 #include "bindings.hpp"
 #include "erythro/energy/energy_model.hpp"
@@ -21,6 +22,20 @@ struct Model {
 
   Eigen::VectorXd positions(const py::object& x) const {
     return x.is_none() ? mesh->positions : positions_from(x, mesh->num_particles(), mesh->dim, "x");
+  }
+  // The energy (pN*um) and the gradient (pN, flat) at x, one evaluation with the GIL released.
+  double evaluate(const py::object& x, Eigen::VectorXd& grad) const {
+    const Eigen::VectorXd p = positions(x);
+    grad.resize(p.size());
+    py::gil_scoped_release release;
+    return energy.evaluate({p.data(), static_cast<std::size_t>(p.size())}, {grad.data(), static_cast<std::size_t>(grad.size())});
+  }
+  // name -> value for per-term values in the model's term order.
+  py::dict by_term(const std::vector<double>& values, double scale = 1.0) const {
+    py::dict d;
+    for (std::size_t t = 0; t < energy.num_terms() && t < values.size(); ++t)
+      d[py::str(std::string(energy.term(t).name()))] = values[t] * scale;
+    return d;
   }
 };
 

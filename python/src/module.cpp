@@ -22,14 +22,15 @@ Eigen::VectorXd positions_from(const py::handle& value, int n, int dim, const st
                      "positions in um: a float64 array of shape (N, dim) = (" + std::to_string(n) + ", " +
                          std::to_string(dim) + ")");
   }
-  std::string shape = "(";
-  for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
-  shape += a.ndim() == 1 ? ",)" : ")";
   const bool ok = (a.ndim() == 2 && a.shape(0) == n && a.shape(1) == dim) || (a.ndim() == 1 && a.shape(0) == dim * n);
-  if (!ok)
+  if (!ok) {
+    std::string shape = "(";
+    for (py::ssize_t k = 0; k < a.ndim(); ++k) shape += (k ? ", " : "") + std::to_string(a.shape(k));
+    shape += a.ndim() == 1 ? ",)" : ")";
     throw InputError(field, "an array of shape " + shape,
                      "an array of shape (N, dim) = (" + std::to_string(n) + ", " + std::to_string(dim) + ") or (" +
                          std::to_string(dim * n) + ",), in um");
+  }
   Eigen::VectorXd x(dim * n);
   const double* p = a.data();
   for (Eigen::Index i = 0; i < x.size(); ++i) {
