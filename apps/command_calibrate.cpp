@@ -1,4 +1,5 @@
 // erythro calibrate: fit coefficients to experimental targets through the sweep machinery.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -29,9 +30,17 @@ int list_calibration(const CalibrationSpec& spec) {
                 k.unit.c_str());
     start.push_back(k.start);
   }
-  for (const CalibrationTarget& t : spec.targets)
-    std::printf("target\t%s\tloading %s\t%s\n", t.name.c_str(), t.loading.c_str(),
-                t.sigma > 0 ? fmt::format("sigma {:g}", t.sigma).c_str() : fmt::format("relative sigma {:g}", t.relative_sigma).c_str());
+  for (const CalibrationTarget& t : spec.targets) {
+    std::string error = t.sigma > 0 ? fmt::format("sigma {:g}", t.sigma) : fmt::format("relative sigma {:g}", t.relative_sigma);
+    if (!t.data.empty() && t.sigma == 0 && t.relative_sigma == 0) error = "its own error per measured point";
+    if (!t.data.empty()) {
+      int used = 0;
+      for (const CalibrationTarget::DataPoint& d : t.data_points) used += d.x >= t.x_min && d.x <= t.x_max;
+      error += fmt::format("; {} of the {} measured points of {}", used, t.data_points.size(), t.data);
+    }
+    std::printf("target\t%s\tloading %s\t%s%s\n", t.name.c_str(), t.loading.c_str(), error.c_str(),
+                t.held_back ? "\theld back (reported, not fitted)" : "");
+  }
   for (std::size_t l = 0; l < spec.loadings.size(); ++l) {
     const StudyCase c = calibration_case(spec, l, start);
     std::printf("start case\t%s\t%s\t%s\n", spec.loading_names[l].c_str(), c.hash.c_str(), command_line(c.args).c_str());
@@ -53,9 +62,10 @@ int run_calibrate_command(const CalibrateArgs& a) {
     };
   const auto r = run_calibration(spec, o);
   if (!r) return kExitOk;  // an MPI rank other than 0
-  std::string csv = "target,x,model,reference,sigma,residual\n";
+  std::string csv = "target,x,model,reference,sigma,residual,held_back\n";
   for (const TargetResidual& t : r->points)
-    csv += fmt::format("\"{}\",{:.10g},{:.10g},{:.10g},{:.10g},{:.6g}\n", t.target, t.x, t.model, t.reference, t.sigma, t.residual);
+    csv += fmt::format("\"{}\",{:.10g},{:.10g},{:.10g},{:.10g},{:.6g},{}\n", t.target, t.x, t.model, t.reference, t.sigma, t.residual,
+                       t.held_back ? 1 : 0);
   write_file_atomic(out / "residuals.csv", csv);
   const std::string json = calibration_json(spec, *r);
   write_file_atomic(out / "summary.json", json);
@@ -65,6 +75,9 @@ int run_calibrate_command(const CalibrateArgs& a) {
                spec.name.c_str(), r->converged ? "converged" : "NOT converged", r->iterations, r->cases_run, r->cases_reused,
                r->wall_s, fitted.c_str(), r->cost_start, r->cost, r->chi2_per_dof,
                r->all_within_error ? "every target within its error" : "some target outside its error");
+  if (std::any_of(spec.targets.begin(), spec.targets.end(), [](const CalibrationTarget& g) { return g.held_back; }))
+    std::fprintf(stderr, "erythro calibrate %s: held-back targets (not fitted): chi2 per point %.3g; %s\n", spec.name.c_str(),
+                 r->held_back_chi2_per_point, r->held_back_within_error ? "every one within its error" : "some outside its error");
   std::fprintf(stderr, "erythro calibrate %s: files in %s (summary.json, residuals.csv)\n", spec.name.c_str(), out.string().c_str());
   return r->converged ? kExitOk : kExitNotConverged;
 }

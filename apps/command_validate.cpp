@@ -18,6 +18,7 @@ struct ValidateArgs {
   int jobs = 0;
   double timeout_s = 900;
   std::vector<std::string> cases;
+  std::string sets = "thesis";
   bool list = false, quiet = false;
 };
 
@@ -25,9 +26,15 @@ int run_validate_command(const ValidateArgs& a) {
   if (a.list) {
     for (const ValidationCase& c : validation_cases()) {
       std::printf("%s\t%s\t%s\n", c.name.c_str(), c.title.c_str(), command_line(case_arguments(c.scenario, c.parameters)).c_str());
+      if (c.erythro_parameters.empty())
+        std::printf("%s-erythro\t(none: %s)\n", c.name.c_str(), c.erythro_missing.c_str());
+      else
+        std::printf("%s-erythro\twith erythro's set\t%s\n", c.name.c_str(),
+                    command_line(case_arguments(c.scenario, c.erythro_parameters)).c_str());
     }
     return kExitOk;
   }
+  const ValidationSets sets = parse_validation_sets(a.sets);
   check_output_directory(a.out, "--out");
   ValidationOptions o;
   o.executable = own_executable();
@@ -35,6 +42,7 @@ int run_validate_command(const ValidateArgs& a) {
   o.jobs = a.jobs;
   o.timeout_s = a.timeout_s;
   o.cases = a.cases;
+  o.sets = sets;
   if (!a.quiet)
     o.progress = [](const ValidationCaseOutcome& c, int done, int total) {
       std::fprintf(stderr, "erythro validate: [%d/%d] %s: %s in %.1f s%s%s\n", done, total, c.name.c_str(), c.status.c_str(), c.wall_s,
@@ -42,13 +50,36 @@ int run_validate_command(const ValidateArgs& a) {
     };
   const ValidationResult r = run_validation(o);
   write_validation_outputs(r, o);
-  std::printf("%-16s %-40s %12s %12s %12s %9s %-12s %s\n", "case", "quantity", "experiment", "erythro", "deviation", "dev (%)", "tolerance",
-              "result");
-  for (const ValidationRow& v : r.rows)
-    std::printf("%-16s %-40s %12.4g %12.4g %12.4g %9.1f %-12s %s\n", v.case_name.c_str(), (v.quantity + " (" + v.unit + ")").c_str(),
-                v.experiment, v.erythro, v.deviation(), 100 * v.relative_deviation(), v.tolerance.c_str(), v.status.c_str());
-  std::fprintf(stderr, "erythro validate: %d of %zu checks pass, %d fail (%.1f s); report %s\n", r.passed(), r.rows.size(), r.failed(),
-               r.wall_s, (o.out / "report.html").string().c_str());
+  // One line per check; a column group (value, deviation, result) per set that ran.
+  const std::vector<std::string> present = validation_sets_present(r);
+  // The experiment's value per set: where it is read at the run's own force (Dao et al.'s trend at
+  // the force the 7 um stretch takes) it differs between the sets.
+  std::printf("%-16s %-46s %-11s", "case", "quantity", "tolerance");
+  for (const std::string& set : present)
+    std::printf(" | %-12s %10s %10s %7s %-14s%s", set == "thesis" ? "thesis set" : "erythro set", "value", "experiment", "dev (%)", "result",
+                set == "erythro" ? " fitted/held back" : "");
+  std::printf("\n");
+  for (std::size_t i = 0; i < r.rows.size(); ++i) {
+    const ValidationRow& first = r.rows[i];
+    if (i > 0 && r.rows[i - 1].case_name == first.case_name && r.rows[i - 1].quantity == first.quantity) continue;
+    std::printf("%-16s %-46s %-11s", first.case_name.c_str(), (first.quantity + " (" + first.unit + ")").c_str(), first.tolerance.c_str());
+    for (const std::string& set : present) {
+      for (std::size_t k = i; k < r.rows.size() && r.rows[k].case_name == first.case_name && r.rows[k].quantity == first.quantity; ++k) {
+        const ValidationRow& v = r.rows[k];
+        if (v.set != set) continue;
+        std::printf(" | %-12s %10.4g %10.4g %7.1f %-14s", v.preset.empty() ? "-" : v.preset.c_str(), v.erythro, v.experiment,
+                    100 * v.relative_deviation(), v.status.c_str());
+        if (set == "erythro") std::printf(" %s", v.role.c_str());
+      }
+    }
+    std::printf("\n");
+  }
+  for (const std::string& set : present)
+    std::fprintf(stderr, "erythro validate: %s: %d of %d checks pass\n", set == "thesis" ? "the thesis's tables" : "erythro's sets",
+                 r.passed(set), r.checks(set));
+  std::fprintf(stderr, "erythro validate: the exit code follows %s: %d of %d pass, %d fail (%.1f s); report %s\n",
+               r.deciding_set == "thesis" ? "the thesis's tables" : "erythro's sets", r.passed(), r.checks(), r.failed(), r.wall_s,
+               (o.out / "report.html").string().c_str());
   return r.all_passed() ? kExitOk : kExitNotConverged;
 }
 
@@ -64,6 +95,11 @@ Runner add_validate_command(CLI::App& app) {
   sub->add_option("--jobs", a->jobs, "cases at once (0 = the machine's cores)")->capture_default_str();
   sub->add_option("--timeout", a->timeout_s, "seconds per case before it is killed")->capture_default_str();
   sub->add_option("--cases", a->cases, "run only these cases (see --list)");
+  sub->add_option("--sets", a->sets,
+                  "whose parameters: thesis (the thesis's tables, as the cases name them), erythro (erythro's fitted sets, "
+                  "erythro presets; rows without one say so and fail) or both side by side; the exit code follows the set asked "
+                  "for, erythro's with both")
+      ->capture_default_str();
   sub->add_flag("--list", a->list, "print the cases and their command lines, and stop");
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   return [a] { return run_validate_command(*a); };

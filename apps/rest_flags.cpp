@@ -32,6 +32,11 @@ void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
   sub->add_flag("--compare-starts", f.compare_starts,
                 "rest shape: run every candidate start (the one asked for, the preset's default, the sphere) and list "
                 "them in summary.json's start block (the one kept is chosen as without the flag)");
+  sub->add_option("--branch", f.branch,
+                  "rest shape: which state to keep: first-expected (default: the first start that rests as the preset's "
+                  "expected class, in the order asked for, preset default, sphere) or lowest (every start and three more "
+                  "paths from the sphere run, and the lowest-energy converged state is kept, whatever its class: an answer "
+                  "that does not depend on the path; ~4x the time); default: the preset's own rule (erythro presets --show)");
   sub->add_option("--start-preset", f.start_preset, "rest shape: the same as --start preset:NAME");
   sub->add_option("--case", f.case_file, "TOML case file with [case], [model], [run] (flags override it)");
   sub->add_option("--n", f.n, "particles of the first rest stage (3D: a geodesic count, e.g. 122, 482, 1922)");
@@ -80,6 +85,13 @@ void choose_start(const RestFlags& a, const CaseFile& cf, const Preset& preset, 
   b.preset_start = preset.start;
   b.expected = preset.expected_shape;
   b.compare_starts = a.compare_starts;
+  b.keep_lowest = preset.branch_lowest;  // the preset's rule unless --branch says otherwise
+  if (a.branch == "first-expected") b.keep_lowest = false;
+  if (a.branch == "lowest") {
+    b.keep_lowest = true;
+  } else if (!a.branch.empty() && a.branch != "first-expected") {
+    throw InputError("--branch", a.branch, "first-expected (the default) or lowest");
+  }
   b.start = preset.start;
   b.origin = "preset default";
   if (!a.start.empty()) {

@@ -27,6 +27,7 @@ struct RestFlags {
   std::string command;                    // the subcommand (add_rest_flags): what --case FILE's [case] scenario must be for
   std::string start;                      // --start sphere|preset:NAME|FILE
   bool compare_starts = false;            // --compare-starts
+  std::string branch;                     // --branch first-expected|lowest
   std::string coarse_start;               // --coarse-start auto|off|N
 };
 

@@ -36,6 +36,24 @@ py::dict preset_dict(const Preset& p) {
   d["expected_shape"] = p.expected_shape ? py::object(py::str(p.expected_shape->text())) : py::object(py::none());
   d["model"] = from_json(model_parameters_json(p.params).dump());
   d["physical_moduli"] = from_json(physical_moduli_json(physical_moduli(p.params)).dump());
+  if (p.fit) {
+    const PresetFit& f = *p.fit;
+    py::dict fit;
+    fit["calibration"] = f.calibration;
+    fit["erythro_version"] = f.erythro_version;
+    fit["n"] = f.n;
+    fit["checked_at"] = f.checked_at;
+    fit["chi2_per_dof"] = f.chi2_per_dof;
+    fit["residuals"] = f.residuals;
+    fit["held_back"] = f.held_back;
+    fit["uncertainties"] = f.uncertainties;
+    fit["correlation"] = f.correlation;
+    fit["wall_s"] = f.wall_s;
+    fit["machine"] = f.machine;
+    d["fit"] = fit;
+  } else {
+    d["fit"] = py::none();
+  }
   return d;
 }
 
@@ -53,7 +71,9 @@ void bind_presets(py::module_& m) {
   m.def(
       "preset", [](const std::string& name) { return preset_dict(find_preset(name)); }, py::arg("name"),
       "One preset as a dict: name, title, provenance, notes, dim, n, start, expected_shape, model (its parameters "
-      "with units, as summary.json's 'model' block) and physical_moduli (at its table's N).");
+      "with units, as summary.json's 'model' block), physical_moduli (at its table's N) and fit (erythro's fitted "
+      "sets: the calibration file, erythro version, N, chi2/dof, residuals, held-back checks, uncertainties, "
+      "correlation, wall time; None for a published set).");
   m.def(
       "model_parameters",
       [](const std::string& preset, int n, const std::vector<std::string>& sets, const std::vector<std::string>& scales,

@@ -20,6 +20,17 @@ def test_preset_dict_has_provenance_and_units():
     assert any(k.startswith("k_B") for k in p["model"])  # keys carry their units
 
 
+def test_fitted_sets_carry_their_fit_and_published_ones_none(cli):
+    assert erythro.preset("T3.3")["fit"] is None
+    p = erythro.preset("E-rest-3D")
+    fit = p["fit"]
+    assert fit["calibration"] == "calibrations/erythro/rest-3d.toml"
+    assert fit["n"] == 1922 and fit["chi2_per_dof"] >= 0
+    # The same provenance as `erythro presets --show` prints.
+    text = subprocess.run([cli, "presets", "--show", "E-rest-3D"], check=True, capture_output=True, text=True).stdout
+    assert fit["calibration"] in text and fit["residuals"] in text and fit["held_back"] in text
+
+
 def test_moduli_match_the_cli_presets_listing(cli):
     # `erythro presets` prints "mu = 779.4 uN/m, K_A = ... " from the same table N: an independent
     # formatting path of the same numbers.

@@ -24,8 +24,46 @@ using config_detail::TomlNode;
 constexpr std::string_view kTextKeys[] = {"title", "provenance", "notes"};
 
 std::string allowed_keys(int dim) {
-  return fmt::format("title, provenance, notes, start, expected_shape, dim, {}",
+  return fmt::format("title, provenance, notes, start, expected_shape, branch, fit, dim, {}",
                      config_detail::join(config_detail::model_keys(dim)));
+}
+
+// The `fit` table of a fitted set. Every key is required except checked_at and held_back.
+PresetFit read_fit(const TomlNode& t, const std::string& field) {
+  if (t.type != TomlNode::Type::Table) throw InputError(field, t.text, "a table [\"NAME\".fit] with the calibration's provenance");
+  constexpr std::string_view kKeys[] = {"calibration", "erythro_version", "n", "checked_at", "chi2_per_dof", "residuals",
+                                        "held_back", "uncertainties", "correlation", "wall_s", "machine"};
+  for (const TomlNode& m : t.members)
+    if (std::find(std::begin(kKeys), std::end(kKeys), m.key) == std::end(kKeys))
+      throw InputError(field + "." + m.key, m.text,
+                       "unknown key; allowed: calibration, erythro_version, n, checked_at, chi2_per_dof, residuals, held_back, "
+                       "uncertainties, correlation, wall_s, machine");
+  auto need = [&](const char* key) -> const TomlNode& {
+    const TomlNode* v = t.find(key);
+    if (v == nullptr) throw InputError(field + "." + key, "(missing)", "a required key of a fitted set's provenance");
+    return *v;
+  };
+  auto text = [&](const char* key, bool required) {
+    if (const TomlNode* v = t.find(key)) return config_detail::read_string(*v, field + "." + key);
+    if (required) need(key);
+    return std::string();
+  };
+  PresetFit f;
+  f.calibration = text("calibration", true);
+  f.erythro_version = text("erythro_version", true);
+  f.n = static_cast<int>(config_detail::read_integer(need("n"), field + ".n"));
+  if (f.n < 4) throw InputError(field + ".n", need("n").text, "the particle count the set was fitted at (>= 4)");
+  f.checked_at = text("checked_at", false);
+  f.chi2_per_dof = config_detail::read_number(need("chi2_per_dof"), field + ".chi2_per_dof");
+  f.residuals = text("residuals", true);
+  f.held_back = text("held_back", false);
+  f.uncertainties = text("uncertainties", true);
+  f.correlation = text("correlation", true);
+  f.wall_s = config_detail::read_number(need("wall_s"), field + ".wall_s");
+  f.machine = text("machine", true);
+  if (!(f.chi2_per_dof >= 0)) throw InputError(field + ".chi2_per_dof", need("chi2_per_dof").text, "a number >= 0");
+  if (!(f.wall_s >= 0)) throw InputError(field + ".wall_s", need("wall_s").text, "seconds >= 0");
+  return f;
 }
 
 Preset read_preset(const TomlNode& table, const std::string& source) {
@@ -56,6 +94,12 @@ Preset read_preset(const TomlNode& table, const std::string& source) {
         throw InputError(field, member.text, "sphere or preset:NAME (a preset's start cannot be a file)");
     } else if (member.key == "expected_shape") {
       preset.expected_shape = parse_shape_class(config_detail::read_string(member, field), dim, field);
+    } else if (member.key == "branch") {
+      const std::string rule = config_detail::read_string(member, field);
+      if (rule != "lowest" && rule != "first-expected") throw InputError(field, member.text, "first-expected (the default) or lowest");
+      preset.branch_lowest = rule == "lowest";
+    } else if (member.key == "fit") {
+      preset.fit = read_fit(member, field);
     } else {
       switch (config_detail::read_model_key(member, dim, field, model)) {
         case ModelKeyStatus::Stored: break;
@@ -78,13 +122,20 @@ Preset read_preset(const TomlNode& table, const std::string& source) {
     if (k == "scaling" || k == "coefficients" || find_modulus(k) != nullptr) continue;
     if (std::find(family_keys.begin(), family_keys.end(), k) != family_keys.end()) continue;
     if (field_family && (find_coefficient(k) != nullptr || k == "alpha0")) continue;
+    // A coefficient whose term is given by a modulus (mu for k_L, ...) is not needed, and may not be
+    // given beside it (apply_overrides refuses both).
+    const bool by_modulus = std::any_of(model.moduli.begin(), model.moduli.end(), [&](const auto& m) {
+      const ModulusRow* row = find_modulus(m.first);
+      return row != nullptr && row->coefficient == k;
+    });
+    if (by_modulus) continue;
     required.push_back(k);
   }
   for (std::string_view k : required) {
     if (table.find(k) == nullptr)
       throw InputError(prefix + std::string(k), "(missing)",
-                       fmt::format("a required key of a {}D preset (required: dim, {}; optional: scaling, coefficients, "
-                                   "start, expected_shape)",
+                       fmt::format("a required key of a {}D preset (required: dim, {}, each coefficient or a modulus of "
+                                   "its term; optional: scaling, coefficients, start, expected_shape, branch, fit)",
                                    dim,
                                    config_detail::join(required)));
   }

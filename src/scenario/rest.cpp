@@ -194,6 +194,8 @@ RestResult run_rest(const RestOptions& options) {
   res.metrics = measure_shape(res.membrane);
   res.evans_fung = compare_to_reference(res.metrics.section, evans_fung_1972());
   res.ponder = compare_to_reference(res.metrics.section, ponder_fit());
+  const std::vector<double> radii = default_thickness_radii_um();
+  res.thickness = thickness_profile(res.membrane, res.metrics, radii);
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -131,6 +131,9 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   j["max_force_pN"] = last.max_force;
   j["force_tolerance_pN"] = last.force_tolerance_abs;
   add_shape_metrics_json(j, mt, r.evans_fung, r.ponder);
+  // The thickness at every radius against the reference profiles (thickness.csv), r <= R0 of each.
+  j["evans_fung"]["thickness_rms_um"] = thickness_rms_um(r.thickness, evans_fung_1972(), evans_fung_1972().R0_um);
+  j["ponder"]["thickness_rms_um"] = thickness_rms_um(r.thickness, ponder_fit(), ponder_fit().R0_um);
   j["saddle_escapes"] = r.saddle_escapes;
   ordered_json stages = ordered_json::array();
   for (const RestStage& s : r.stages) {
@@ -151,12 +154,21 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
 
 namespace {
 
-// profile.csv, evans_fung.csv, ponder.csv, energy.csv.
+// profile.csv, thickness.csv, evans_fung.csv, ponder.csv, energy.csv.
 void write_rest_tables(RunDirectory& dir, const RestResult& r) {
   {
     CsvTable t({"x_um", "z_um"});
     for (const auto& q : r.metrics.section) t.add_row({q.x(), q.y()});
     dir.csv("profile.csv", t);
+  }
+  {
+    // Thickness against the distance from the axis, with the references' 2 z(r) (0 beyond R0).
+    CsvTable t({"r_um", "thickness_um", "thickness_min_um", "thickness_max_um", "evans_fung_thickness_um", "ponder_thickness_um"});
+    const ThicknessProfile& p = r.thickness;
+    for (std::size_t i = 0; i < p.r_um.size(); ++i)
+      t.add_row({p.r_um[i], p.mean_um[i], p.min_um[i], p.max_um[i], 2 * evans_fung_1972().half_thickness(p.r_um[i]),
+                 2 * ponder_fit().half_thickness(p.r_um[i])});
+    dir.csv("thickness.csv", t);
   }
   for (const DiscocyteProfile* ref : {&evans_fung_1972(), &ponder_fit()}) {
     CsvTable t({"x_um", "z_um"});
@@ -221,6 +233,7 @@ void fill_rest_report(RunReport& report, const RestResult& r, const RestOptions&
   t.rows.push_back({"maximum thickness", m.thickness_max_um, ef.thickness_max_um(), "um"});
   t.rows.push_back({"thickness at the centre", m.thickness_min_um, ef.thickness_at_centre_um(), "um"});
   t.rows.push_back({"profile rms distance to Evans-Fung", r.evans_fung.rms_um, nullptr, "um"});
+  t.rows.push_back({"thickness rms against Evans-Fung (every 0.25 um to R0)", thickness_rms_um(r.thickness, ef, ef.R0_um), nullptr, "um"});
   t.rows.push_back({"shape", m.branch + ", " + m.concavity, "biconcave", ""});
   t.rows.push_back({"converged", r.converged ? "yes" : "no", nullptr, ""});
   report.tables.push_back(std::move(t));

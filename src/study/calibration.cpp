@@ -91,7 +91,10 @@ double interpolate(const std::vector<std::pair<double, double>>& pts, double x) 
 }
 
 // The model curve (x, y in the case's row order) at x, by linear interpolation on the first segment
-// holding x; NaN where no segment does (the model's curve did not reach x).
+// holding x; a point beyond the curve's first or last x by at most kCurveEndSlack of the curve's x
+// span takes that end's y (a measured point at 0 pN against a run whose unloaded state carries a
+// residual 3e-4 pN); NaN where no segment holds x (the model's curve did not reach it).
+constexpr double kCurveEndSlack = 1e-4;
 double model_at(const std::vector<std::pair<double, double>>& curve, double x) {
   for (std::size_t i = 1; i < curve.size(); ++i) {
     const auto [x0, y0] = curve[i - 1];
@@ -100,6 +103,11 @@ double model_at(const std::vector<std::pair<double, double>>& curve, double x) {
     if ((x >= x0 && x <= x1) || (x >= x1 && x <= x0)) return x1 == x0 ? y0 : y0 + (x - x0) / (x1 - x0) * (y1 - y0);
   }
   if (curve.size() == 1 && curve[0].first == x) return curve[0].second;
+  if (curve.size() >= 2 && std::isfinite(curve.front().first) && std::isfinite(curve.back().first)) {
+    const double span = std::abs(curve.back().first - curve.front().first);
+    for (const auto& end : {curve.front(), curve.back()})
+      if (span > 0 && std::abs(x - end.first) <= kCurveEndSlack * span) return end.second;
+  }
   return std::nan("");
 }
 
@@ -129,7 +137,9 @@ class Evaluator {
   }
 
   // Residuals of each point (values in the coefficients' units). Runs what the database lacks,
-  // all points' cases as one batch. A point whose case failed gets an empty vector.
+  // all points' cases as one batch. A point whose case of a fitted target's loading failed gets an
+  // empty vector; a failed case of a loading only held-back targets read leaves their residuals
+  // missing (far off), so held-back data never steer the fit.
   std::vector<std::vector<TargetResidual>> evaluate(const std::vector<std::vector<double>>& points) {
     std::vector<std::vector<StudyCase>> cases(points.size());
     std::vector<BatchCase> batch;
@@ -149,11 +159,13 @@ class Evaluator {
     for (std::size_t p = 0; p < points.size(); ++p) {
       std::vector<std::optional<CaseRecord>> recs;
       bool ok = true;
-      for (const StudyCase& c : cases[p]) {
-        recs.push_back(db_.find(c.hash));
-        if (!recs.back() || recs.back()->summary_json.empty() ||
-            (recs.back()->status != CaseStatus::Ok && recs.back()->status != CaseStatus::NotConverged))
-          ok = false;
+      for (std::size_t l = 0; l < cases[p].size(); ++l) {
+        recs.push_back(db_.find(cases[p][l].hash));
+        const bool usable = recs.back() && !recs.back()->summary_json.empty() &&
+                            (recs.back()->status == CaseStatus::Ok || recs.back()->status == CaseStatus::NotConverged);
+        if (usable) continue;
+        recs.back().reset();
+        if (fitted_loading(l)) ok = false;
       }
       if (!ok) {
         out.emplace_back();
@@ -166,6 +178,11 @@ class Evaluator {
 
   long run() const { return run_; }
   long reused() const { return reused_; }
+  // Whether a fitted (not held-back) target reads loading l.
+  bool fitted_loading(std::size_t l) const {
+    return std::any_of(spec_.targets.begin(), spec_.targets.end(),
+                       [&](const CalibrationTarget& t) { return !t.held_back && t.loading == spec_.loading_names[l]; });
+  }
   // The number of residuals (from the start point's curves); set once.
   std::vector<std::size_t> counts;  // per target
 
@@ -176,12 +193,17 @@ class Evaluator {
       const CalibrationTarget& tg = spec_.targets[t];
       const auto li = static_cast<std::size_t>(
           std::find(spec_.loading_names.begin(), spec_.loading_names.end(), tg.loading) - spec_.loading_names.begin());
-      const CaseRecord& r = *recs[li];
       std::vector<TargetResidual> part;
-      if (!tg.key.empty()) {
+      if (!recs[li]) {  // a held-back target's loading failed here: its points count as missing
+        const std::size_t n = t < counts.size() && counts[t] > 0 ? counts[t] : 1;
+        for (std::size_t k = 0; k < n; ++k)
+          part.push_back(TargetResidual{tg.name, std::nan(""), std::nan(""), std::nan(""), 0, kMissingResidual, tg.held_back});
+        out.insert(out.end(), part.begin(), part.end());
+        continue;
+      } else if (const CaseRecord& r = *recs[li]; !tg.key.empty()) {
         const nlohmann::json j = nlohmann::json::parse(r.summary_json);
         const nlohmann::json* v = json_path(j, tg.key);
-        TargetResidual res{tg.name, std::nan(""), std::nan(""), tg.value, tg.sigma, kMissingResidual};
+        TargetResidual res{tg.name, std::nan(""), std::nan(""), tg.value, tg.sigma, kMissingResidual, tg.held_back};
         if (v && v->is_number()) {
           res.model = v->get<double>();
           res.residual = (res.model - tg.value) / tg.sigma;
@@ -202,7 +224,7 @@ class Evaluator {
             for (const CalibrationTarget::DataPoint& d : tg.data_points) {
               if (!(d.x >= tg.x_min && d.x <= tg.x_max)) continue;
               const double y = model_at(curve, d.x);
-              TargetResidual res{tg.name, d.x, y, d.y, d.sigma, (y - d.y) / d.sigma};
+              TargetResidual res{tg.name, d.x, y, d.y, d.sigma, (y - d.y) / d.sigma, tg.held_back};
               if (!std::isfinite(res.residual)) res.residual = kMissingResidual;
               part.push_back(res);
             }
@@ -214,7 +236,7 @@ class Evaluator {
             const double ref = cr >= 0 ? row[static_cast<std::size_t>(cr)] : interpolate(tg.points, x);
             const double sigma = tg.sigma > 0 ? tg.sigma : tg.relative_sigma * std::abs(ref);
             const double y = row[static_cast<std::size_t>(cy)];
-            TargetResidual res{tg.name, x, y, ref, sigma, (y - ref) / sigma};
+            TargetResidual res{tg.name, x, y, ref, sigma, (y - ref) / sigma, tg.held_back};
             if (!std::isfinite(res.residual)) res.residual = kMissingResidual;
             part.push_back(res);
           }
@@ -223,7 +245,7 @@ class Evaluator {
       if (counts.size() < spec_.targets.size()) counts.resize(spec_.targets.size(), 0);
       if (counts[t] == 0) counts[t] = part.size();
       // a run that stopped early: its missing points count as far off; extra points are dropped
-      while (part.size() < counts[t]) part.push_back(TargetResidual{tg.name, std::nan(""), std::nan(""), std::nan(""), 0, kMissingResidual});
+      while (part.size() < counts[t]) part.push_back(TargetResidual{tg.name, std::nan(""), std::nan(""), std::nan(""), 0, kMissingResidual, tg.held_back});
       part.resize(counts[t]);
       out.insert(out.end(), part.begin(), part.end());
     }
@@ -236,6 +258,12 @@ class Evaluator {
   long run_ = 0, reused_ = 0;
   long next_position_ = 0;
 };
+
+// The residuals of the fitted targets (held-back ones dropped), in order.
+std::vector<TargetResidual> fitted_only(std::vector<TargetResidual> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](const TargetResidual& t) { return t.held_back; }), v.end());
+  return v;
+}
 
 // The finite-difference step of coefficient i at log value theta_i: forward, or backward where a
 // forward step would leave the upper bound.
@@ -262,8 +290,9 @@ class CalibrationCost final : public ceres::CostFunction {
         t[i] += steps[i];
         points.push_back(ev_.to_values(t.data()));
       }
-    const auto res = ev_.evaluate(points);
+    auto res = ev_.evaluate(points);
     if (res[0].empty()) return false;
+    for (auto& r : res) r = fitted_only(std::move(r));
     const int m = num_residuals();
     for (int k = 0; k < m; ++k) residuals[k] = res[0][static_cast<std::size_t>(k)].residual;
     if (jac) {
@@ -492,13 +521,14 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
   for (const TomlNode& t : targets->members) {
     const std::string field = fmt::format("{}: target[{}]", source, idx++);
     if (t.type != TomlNode::Type::Table) throw InputError(field, t.text, "a [[target]] table");
-    const std::set<std::string> allowed = {"name", "loading", "key", "value", "file", "x", "y", "reference", "points",
-                                           "data", "data_x", "data_y", "data_sigma", "sigma", "relative_sigma", "x_min", "x_max"};
+    const std::set<std::string> allowed = {"name",  "loading", "key",    "value",      "file",  "x",     "y",
+                                           "reference", "points", "data", "data_x", "data_y", "data_sigma", "sigma",
+                                           "relative_sigma", "x_min", "x_max", "held_back"};
     for (const TomlNode& m : t.members)
       if (!allowed.count(m.key))
         throw InputError(field + "." + m.key, m.text,
                          "unknown key; allowed: name, loading, key, value, file, x, y, reference, points, data, data_x, "
-                         "data_y, data_sigma, sigma, relative_sigma, x_min, x_max");
+                         "data_y, data_sigma, sigma, relative_sigma, x_min, x_max, held_back");
     CalibrationTarget g;
     g.name = string_in(t, "name", field);
     g.loading = string_in(t, "loading", field);
@@ -557,8 +587,16 @@ CalibrationSpec parse_calibration_toml(std::string_view text, std::string_view s
                          "reference = \"<column of the same file>\", points = [[x, y], ...] or data = \"<measured curve.csv>\"");
       }
     }
+    if (const TomlNode* hb = t.find("held_back")) {
+      if (hb->type != TomlNode::Type::Boolean) throw InputError(field + ".held_back", hb->text, "true or false");
+      g.held_back = hb->text == "true";
+    }
+    if (std::any_of(spec.targets.begin(), spec.targets.end(), [&](const CalibrationTarget& o) { return o.name == g.name; }))
+      throw InputError(field + ".name", g.name, "a name no other target of the file has (residuals are reported by target name)");
     spec.targets.push_back(std::move(g));
   }
+  if (std::all_of(spec.targets.begin(), spec.targets.end(), [](const CalibrationTarget& g) { return g.held_back; }))
+    throw InputError(source + ": target", "(every one held_back)", "at least one target that is fitted (held_back = false)");
   return spec;
 }
 
@@ -589,9 +627,10 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
   if (first[0].empty())
     throw Error("calibration: the model failed at the start point (see `erythro results " + spec.database_path().string() +
                 "`); choose another start");
-  const int m = static_cast<int>(first[0].size());
+  const std::vector<TargetResidual> first_fitted = fitted_only(first[0]);
+  const int m = static_cast<int>(first_fitted.size());
   double c0 = 0;
-  for (const TargetResidual& t : first[0]) c0 += 0.5 * t.residual * t.residual;
+  for (const TargetResidual& t : first_fitted) c0 += 0.5 * t.residual * t.residual;
   r.cost_start = c0;
   if (options.log) options.log(fmt::format("start: cost {:.6g} over {} residuals", c0, m));
 
@@ -643,13 +682,24 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
   }
   r.points = res[0];
   r.residuals = m;
-  double ss = 0;
-  for (const TargetResidual& t : r.points) ss += t.residual * t.residual;
+  double ss = 0, ss_held = 0;
+  int n_held = 0;
+  for (const TargetResidual& t : r.points) {
+    if (t.held_back) {
+      ss_held += t.residual * t.residual;
+      ++n_held;
+    } else {
+      ss += t.residual * t.residual;
+    }
+  }
   r.cost = 0.5 * ss;
   r.chi2_per_dof = ss / std::max<double>(1.0, static_cast<double>(m) - static_cast<double>(p));
+  r.held_back_chi2_per_point = n_held ? ss_held / n_held : 0.0;
   r.all_within_error = true;
+  r.held_back_within_error = true;
   for (const CalibrationTarget& tg : spec.targets) {
     CalibrationResult::TargetFit f{tg.name};
+    f.held_back = tg.held_back;
     double s2 = 0;
     for (const TargetResidual& t : r.points)
       if (t.target == tg.name) {
@@ -658,8 +708,9 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
         ++f.points;
       }
     f.rms = f.points ? std::sqrt(s2 / f.points) : 0;
-    f.within_error = f.rms <= 1.0;
-    r.all_within_error = r.all_within_error && f.within_error;
+    f.within_error = f.points > 0 && f.rms <= 1.0;
+    bool& all = tg.held_back ? r.held_back_within_error : r.all_within_error;
+    all = all && f.within_error;
     r.targets.push_back(f);
   }
   // The log-space step of each coefficient's finite-difference point, and d r_k / d ln k_i for
@@ -706,13 +757,15 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
   {
     Eigen::MatrixXd J(m, static_cast<Eigen::Index>(p));
     bool ok = true;
+    const std::vector<TargetResidual> base = fitted_only(res[0]);
     for (std::size_t i = 0; i < p && ok; ++i) {
-      if (res[i + 1].size() != static_cast<std::size_t>(m)) {
+      const std::vector<TargetResidual> moved = fitted_only(res[i + 1]);
+      if (moved.size() != static_cast<std::size_t>(m) || base.size() != static_cast<std::size_t>(m)) {
         ok = false;
         break;
       }
       for (int k = 0; k < m; ++k)
-        J(k, static_cast<Eigen::Index>(i)) = (res[i + 1][static_cast<std::size_t>(k)].residual - res[0][static_cast<std::size_t>(k)].residual) / h[i];
+        J(k, static_cast<Eigen::Index>(i)) = (moved[static_cast<std::size_t>(k)].residual - base[static_cast<std::size_t>(k)].residual) / h[i];
     }
     r.log_sd.assign(p, std::numeric_limits<double>::infinity());
     if (ok) {
@@ -724,6 +777,13 @@ std::optional<CalibrationResult> run_calibration(const CalibrationSpec& spec, co
           const double v = cov(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
           if (v >= 0) r.log_sd[i] = std::sqrt(v);
         }
+        r.log_correlation.assign(p, std::vector<double>(p, std::nan("")));
+        for (std::size_t i = 0; i < p; ++i)
+          for (std::size_t k = 0; k < p; ++k) {
+            const auto a = static_cast<Eigen::Index>(i), b = static_cast<Eigen::Index>(k);
+            const double d = std::sqrt(cov(a, a) * cov(b, b));
+            if (d > 0) r.log_correlation[i][k] = cov(a, b) / d;
+          }
       }
     }
   }
@@ -767,7 +827,7 @@ std::string calibration_json(const CalibrationSpec& spec, const CalibrationResul
       sens[spec.coefficients[i].key] = num(r.sensitivity[t][i]);
       rsens[spec.coefficients[i].key] = num(r.residual_sensitivity[t][i]);
     }
-    nlohmann::json tj = {{"name", f.name},           {"loading", spec.targets[t].loading}, {"points", f.points},
+    nlohmann::json tj = {{"name", f.name},           {"loading", spec.targets[t].loading}, {"held_back", f.held_back}, {"points", f.points},
                          {"rms_residual", f.rms},    {"max_abs_residual", f.max_abs},     {"within_error", f.within_error},
                          {"sensitivity_dlnmodel_dlncoefficient", sens},
                          {"sensitivity_dresidual_dlncoefficient", rsens}};
@@ -782,6 +842,21 @@ std::string calibration_json(const CalibrationSpec& spec, const CalibrationResul
     targets.push_back(tj);
   }
   j["targets"] = targets;
+  if (!r.log_correlation.empty()) {
+    nlohmann::json corr = nlohmann::json::object();
+    for (std::size_t i = 0; i < spec.coefficients.size(); ++i) {
+      nlohmann::json row = nlohmann::json::object();
+      for (std::size_t k = 0; k < spec.coefficients.size(); ++k) row[spec.coefficients[k].key] = num(r.log_correlation[i][k]);
+      corr[spec.coefficients[i].key] = row;
+    }
+    j["log_correlation"] = corr;
+  } else {
+    j["log_correlation"] = nullptr;
+  }
+  const bool any_held = std::any_of(spec.targets.begin(), spec.targets.end(), [](const CalibrationTarget& g) { return g.held_back; });
+  j["held_back"] = any_held ? nlohmann::json{{"within_error", r.held_back_within_error}, {"chi2_per_point", r.held_back_chi2_per_point},
+                                             {"note", "targets computed at the fitted set and not fitted: data the set was not fitted to"}}
+                            : nlohmann::json(nullptr);
   j["all_within_error"] = r.all_within_error;
   j["verdict"] = r.all_within_error
                      ? "one coefficient set fits every target within its experimental error (RMS residual <= 1 sigma per target)"

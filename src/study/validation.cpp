@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include <fmt/format.h>
@@ -70,7 +71,44 @@ struct CheckSpec {
   std::string experiment_source, thesis;
   double tolerance_rel = 0, tolerance_abs = 0;    // one of them
   std::string tolerance_basis;
+  // For erythro's set of the case: whether it was fitted to this quantity's data ("fitted ...") or
+  // not ("held back ..."), from its calibration file (calibrations/erythro/); null: no set.
+  std::function<std::string(const json&)> erythro_role = nullptr;
+  // Set: the value is the case's curve (cases/<run>/<file>, column y against column x) at x = at,
+  // by linear interpolation (NaN where the curve does not reach it), not a summary number.
+  struct CurvePoint {
+    std::string file, x, y;
+    double at = 0;
+  };
+  std::optional<CurvePoint> curve = std::nullopt;
 };
+
+// A case's curve file, column y at x = at (linear interpolation between the rows around it, x
+// increasing or decreasing); NaN when the file, a column or a bracketing pair of rows is missing.
+double curve_value(const std::filesystem::path& dir, const CheckSpec::CurvePoint& c) {
+  const std::filesystem::path f = dir / c.file;
+  if (!std::filesystem::exists(f)) return kNaN;
+  const CsvTable t = read_csv(f);
+  const auto& cols = t.columns();
+  const auto xi = std::find(cols.begin(), cols.end(), c.x), yi = std::find(cols.begin(), cols.end(), c.y);
+  if (xi == cols.end() || yi == cols.end()) return kNaN;
+  const auto X = static_cast<std::size_t>(xi - cols.begin()), Y = static_cast<std::size_t>(yi - cols.begin());
+  for (std::size_t i = 1; i < t.num_rows(); ++i) {
+    const double x0 = t.row(i - 1)[X], x1 = t.row(i)[X];
+    if ((c.at >= x0 && c.at <= x1) || (c.at <= x0 && c.at >= x1))
+      return x1 == x0 ? t.row(i)[Y] : t.row(i - 1)[Y] + (c.at - x0) / (x1 - x0) * (t.row(i)[Y] - t.row(i - 1)[Y]);
+  }
+  return kNaN;
+}
+
+std::function<std::string(const json&)> role(std::string text) {
+  return [t = std::move(text)](const json&) { return t; };
+}
+
+// The stretching set was fitted to Dao et al.'s trends up to 100 pN (calibrations/erythro/stretching-3d.toml).
+constexpr double kStretchFitMaxForce_pN = 100;
+// The range over which the trends are the targets (data/targets/dao_2003_stretching.csv).
+constexpr double kDaoTargetMaxForce_pN = 190;
 
 std::function<double(const json&)> value_at(std::string pointer) {
   return [p = std::move(pointer)](const json& j) { return at(j, p); };
@@ -91,35 +129,68 @@ std::vector<CheckSpec> checks() {
                  kAssumedShape});
     c.push_back({name, "thickness at the centre", "um", value_at("/thickness_min_um"), constant(ef.thickness_at_centre_um()), ef_source,
                  "-", 0.10, 0, kAssumedShape});
+    if (name == "rest-3d") {
+      // The whole profile: the quantity erythro's rest set was fitted to.
+      for (std::size_t i = c.size() - 3; i < c.size(); ++i) c[i].erythro_role = role("fitted (the thickness profile, 0-3.75 um)");
+      c.push_back({name, "thickness rms against Evans-Fung (0-3.75 um)", "um", value_at("/evans_fung/thickness_rms_um"), constant(0.0),
+                   ef_source + ": 2 z(r) every 0.25 um", "-", 0, 0.26,
+                   "assumed: 10% of Evans-Fung's maximum thickness at every radius (data/targets/README.md)",
+                   role("fitted (the thickness profile, 0-3.75 um)")});
+    }
   }
   const std::string indent_source = "thesis Sec. 4.2.1 (Barns et al. 2017, n = 26 cells)";
   const std::string eq41 = "thesis Eq. 4.1 (E 7.57 kPa, R 2.5 um, h 2.1 um)";
   for (const std::string name : {"indent-3d", "indent-2d"}) {
+    // erythro's indentation set was fitted to the Dimitriadis E at the centre and the adhered height
+    // (calibrations/erythro/indentation-3d.toml); the contact area and the forces are held back.
+    const bool three = name == "indent-3d";
+    auto r = [&](const char* text) { return three ? role(text) : nullptr; };
     c.push_back({name, "adhered height", "um", value_at("/height_um"), constant(kAdheredHeight_um), indent_source, "within 5%", 0.10, 0,
-                 kAssumedAdhered});
-    if (name == "indent-3d")
+                 kAssumedAdhered, r("fitted (the adhered height)")});
+    if (three)
       c.push_back({name, "contact area", "um^2", value_at("/contact_area_um2"), constant(kContactArea_um2), indent_source, "within 5%", 0.10,
-                   0, kAssumedAdhered});
+                   0, kAssumedAdhered, r("held back (not fitted)")});
     c.push_back({name, "force at 100 nm", "nN", value_at("/force_100nm_nN"),
                  constant(units::to_nanonewton(reference_indentation_force(0.1))), eq41, "good agreement (Fig. 4.6)",
-                 kIndentE_sd_kPa / kIndentE_kPa, 0, kForceSpread});
+                 kIndentE_sd_kPa / kIndentE_kPa, 0, kForceSpread, r("held back (the curve was not fitted, its E was)")});
     c.push_back({name, "force at 200 nm", "nN", value_at("/force_200nm_nN"),
                  constant(units::to_nanonewton(reference_indentation_force(0.2))), eq41, "good agreement (Fig. 4.6)",
-                 kIndentE_sd_kPa / kIndentE_kPa, 0, kForceSpread});
+                 kIndentE_sd_kPa / kIndentE_kPa, 0, kForceSpread, r("held back (the curve was not fitted, its E was)")});
     c.push_back({name, "E, Dimitriadis fit 0-200 nm", "kPa", value_at("/hertz/dimitriadis/E_kPa"), constant(kIndentE_kPa), indent_source, "-",
-                 0, kIndentE_sd_kPa, "the measured standard deviation over the 26 cells (3.25 kPa)"});
+                 0, kIndentE_sd_kPa, "the measured standard deviation over the 26 cells (3.25 kPa)", r("fitted")});
   }
   const std::string dao = "Dao et al. 2003 (thesis Eqs. 6.1, 6.2)";
+  // erythro's stretching set was fitted to the trends at 0-100 pN: a row at a larger force is held back.
+  const auto stretch_role = [](const json& j) {
+    const double f = at(j, "/force_at_max_pN");
+    if (!std::isfinite(f)) return std::string("-");
+    if (f <= kStretchFitMaxForce_pN) return fmt::format("fitted (0-100 pN; here {:.0f} pN)", f);
+    if (f <= kDaoTargetMaxForce_pN) return fmt::format("held back (fitted to 0-100 pN; here {:.0f} pN)", f);
+    return fmt::format("held back; here {:.0f} pN, beyond the 0-190 pN of the targets: Dao et al.'s trend extrapolated", f);
+  };
   c.push_back({"stretch-3d", "axial diameter, rest with beads", "um", value_at("/rest_axial_um"), constant(dao_axial_diameter(0)),
-               dao + " at 0 pN", "7.6", 0, 0.5, kAssumedDao});
+               dao + " at 0 pN", "7.6", 0, 0.5, kAssumedDao, role("fitted (0-100 pN; here 0 pN)")});
   c.push_back({"stretch-3d", "transverse diameter, rest with beads", "um", value_at("/rest_transverse_um"), constant(dao_transverse_diameter(0)),
-               dao + " at 0 pN", "-", 0, 0.5, kAssumedDao});
+               dao + " at 0 pN", "-", 0, 0.5, kAssumedDao, role("fitted (0-100 pN; here 0 pN)")});
+  // At fixed forces within Dao et al.'s range (up to 193 pN): 50 pN inside erythro's stretching
+  // set's fitted range, 150 pN beyond it (held back).
+  for (const double f : {50.0, 150.0}) {
+    const std::string r = f <= kStretchFitMaxForce_pN ? "fitted (0-100 pN)" : "held back (fitted to 0-100 pN)";
+    CheckSpec ax{"stretch-3d", fmt::format("axial diameter at {:g} pN", f), "um", nullptr, constant(dao_axial_diameter(f)),
+                 dao + fmt::format(" at {:g} pN", f), "-", 0, 0.5, kAssumedDao, role(r)};
+    ax.curve = CheckSpec::CurvePoint{"curve.csv", "force_pN", "axial_um", f};
+    c.push_back(ax);
+    CheckSpec tr{"stretch-3d", fmt::format("transverse diameter at {:g} pN", f), "um", nullptr, constant(dao_transverse_diameter(f)),
+                 dao + fmt::format(" at {:g} pN", f), "-", 0, 0.5, kAssumedDao, role(r)};
+    tr.curve = CheckSpec::CurvePoint{"curve.csv", "force_pN", "transverse_um", f};
+    c.push_back(tr);
+  }
   c.push_back({"stretch-3d", "axial diameter at the 7 um stretch", "um", value_at("/axial_at_max_um"),
                [](const json& j) { return dao_axial_diameter(at(j, "/force_at_max_pN")); }, dao + " at erythro's force there", "14.6 (Fig. 6.5)",
-               0, 0.5, kAssumedDao});
+               0, 0.5, kAssumedDao, stretch_role});
   c.push_back({"stretch-3d", "transverse diameter at the 7 um stretch", "um", value_at("/transverse_at_max_um"),
                [](const json& j) { return dao_transverse_diameter(at(j, "/force_at_max_pN")); }, dao + " at erythro's force there", "-", 0,
-               0.5, kAssumedDao});
+               0.5, kAssumedDao, stretch_role});
   for (const StageReference& s : kStages) {
     const std::string name = std::string(s.stage) + "-3d";
     c.push_back({name, "spicules", "1", value_at("/morphology/spicules_detected"), constant(s.count), "thesis Table 7.2 (3D, mean)",
@@ -153,6 +224,21 @@ const std::vector<ValidationCase>& validation_cases() {
     for (const StageReference& s : kStages)
       v.push_back({std::string(s.stage) + "-3d", fmt::format("{}, 3D (thesis Ch. 7, T7.1-3D, Table 7.2)", s.stage), "shape",
                    {opt("preset", {"T7.1-3D"}), opt("stage", {s.stage})}});
+    // erythro's own sets (data/presets.toml, fitted by calibrations/erythro/*.toml), each at the N it
+    // was fitted at, with its own preset start.
+    for (ValidationCase& c : v) {
+      if (c.name == "rest-3d") {
+        c.erythro_parameters = {opt("preset", {"E-rest-3D"}), opt("n", {"1922"})};
+      } else if (c.name == "stretch-3d") {
+        c.erythro_parameters = {opt("preset", {"E-stretch-3D"}), opt("n", {"1922"})};
+      } else if (c.name == "indent-3d") {
+        c.erythro_parameters = {opt("preset", {"E-indent-3D"}), opt("n", {"1922"})};
+      } else if (c.name.ends_with("-2d")) {
+        c.erythro_missing = "erythro's fitted sets are 3D";
+      } else {
+        c.erythro_missing = "erythro has no fitted morphology set yet (issue 18)";
+      }
+    }
     // Each case runs a scenario of the registry (its command and its study cases).
     for (const ValidationCase& c : v)
       if (find_scenario(c.scenario) == nullptr)
@@ -177,13 +263,62 @@ void ValidationOptions::validate() const {
   }
 }
 
-int ValidationResult::passed() const {
+ValidationSets parse_validation_sets(const std::string& text) {
+  if (text == "thesis") return ValidationSets::Thesis;
+  if (text == "erythro") return ValidationSets::Erythro;
+  if (text == "both") return ValidationSets::Both;
+  throw InputError("--sets", text, "thesis (the thesis's tables), erythro (erythro's fitted sets) or both");
+}
+
+std::string to_string(ValidationSets s) {
+  switch (s) {
+    case ValidationSets::Thesis: return "thesis";
+    case ValidationSets::Erythro: return "erythro";
+    case ValidationSets::Both: return "both";
+  }
+  return "thesis";
+}
+
+int ValidationResult::passed(const std::string& set) const {
   int n = 0;
-  for (const ValidationRow& r : rows) n += r.status == "pass";
+  for (const ValidationRow& r : rows) n += r.set == set && r.status == "pass";
   return n;
 }
 
-int ValidationResult::failed() const { return static_cast<int>(rows.size()) - passed(); }
+int ValidationResult::checks(const std::string& set) const {
+  int n = 0;
+  for (const ValidationRow& r : rows) n += r.set == set;
+  return n;
+}
+
+int ValidationResult::passed() const { return passed(deciding_set); }
+int ValidationResult::checks() const { return checks(deciding_set); }
+int ValidationResult::failed() const { return checks() - passed(); }
+
+std::vector<std::string> validation_sets_present(const ValidationResult& r) {
+  std::vector<std::string> sets;
+  for (const char* set : {"thesis", "erythro"})
+    if (r.checks(set) > 0) sets.push_back(set);
+  return sets;
+}
+
+namespace {
+
+std::string preset_of(const std::vector<std::pair<std::string, StudyValue>>& parameters) {
+  for (const auto& [key, value] : parameters)
+    if (key == "preset" && !value.args.empty()) return value.args.front();
+  return "";
+}
+
+// One run of the pool: a case with one set's parameters.
+struct ValidationRun {
+  const ValidationCase* c = nullptr;
+  std::string set;   // "thesis" or "erythro"
+  std::string name;  // <case> or <case>-erythro: its outcome's name and directory
+  const std::vector<std::pair<std::string, StudyValue>>* parameters = nullptr;
+};
+
+}  // namespace
 
 ValidationResult run_validation(const ValidationOptions& o) {
   o.validate();
@@ -191,72 +326,105 @@ ValidationResult run_validation(const ValidationOptions& o) {
   std::vector<const ValidationCase*> todo;
   for (const ValidationCase& c : validation_cases())
     if (o.cases.empty() || std::find(o.cases.begin(), o.cases.end(), c.name) != o.cases.end()) todo.push_back(&c);
+  std::vector<std::string> sets;
+  if (o.sets != ValidationSets::Erythro) sets.push_back("thesis");
+  if (o.sets != ValidationSets::Thesis) sets.push_back("erythro");
+  std::vector<ValidationRun> runs;
+  for (const ValidationCase* c : todo)
+    for (const std::string& set : sets) {
+      if (set == "thesis") runs.push_back({c, set, c->name, &c->parameters});
+      else if (!c->erythro_parameters.empty()) runs.push_back({c, set, c->name + "-erythro", &c->erythro_parameters});
+    }
   std::filesystem::create_directories(o.out / "cases");
   std::filesystem::remove(o.out / "summary.json");  // a stale summary must not vouch for this run's cases
-  std::vector<StudySpec> specs(todo.size());
-  std::vector<StudyCase> study_cases(todo.size());
-  for (std::size_t i = 0; i < todo.size(); ++i) {
-    specs[i].name = "validate-" + todo[i]->name;
-    specs[i].scenario = todo[i]->scenario;
+  std::vector<StudySpec> specs(runs.size());
+  std::vector<StudyCase> study_cases(runs.size());
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const ValidationRun& run = runs[i];
+    specs[i].name = "validate-" + run.name;
+    specs[i].scenario = run.c->scenario;
     specs[i].directory = o.out;
     specs[i].timeout_s = o.timeout_s;
     specs[i].keep_outputs = true;
-    study_cases[i].parameters = todo[i]->parameters;
-    study_cases[i].args = case_arguments(todo[i]->scenario, todo[i]->parameters);
-    study_cases[i].hash = case_hash(todo[i]->scenario, todo[i]->parameters);
-    study_cases[i].label = todo[i]->name;
+    study_cases[i].parameters = *run.parameters;
+    study_cases[i].args = case_arguments(run.c->scenario, *run.parameters);
+    study_cases[i].hash = case_hash(run.c->scenario, *run.parameters);
+    study_cases[i].label = run.name;
   }
   const int slots = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   CasePool pool(o.executable, slots, "local");
-  std::map<std::string, CaseRecord> records;
+  std::map<std::string, CaseRecord> records;  // by run name
   std::size_t next = 0;
   ValidationResult result;
-  while (records.size() < todo.size()) {
-    while (next < todo.size() && pool.has_free_slot()) {
-      const std::filesystem::path dir = o.out / "cases" / todo[next]->name;
+  result.deciding_set = o.sets == ValidationSets::Thesis ? "thesis" : "erythro";
+  while (records.size() < runs.size()) {
+    while (next < runs.size() && pool.has_free_slot()) {
+      const std::filesystem::path dir = o.out / "cases" / runs[next].name;
       std::filesystem::remove_all(dir);  // a stale case must not be read as this run's
       pool.start(specs[next], study_cases[next], static_cast<long>(next), dir);
       ++next;
     }
     for (CaseRecord& r : pool.collect(500)) {
-      const ValidationCase& c = *todo[static_cast<std::size_t>(r.position)];
-      ValidationCaseOutcome out{c.name, c.title, to_string(r.status), r.message, r.exit_code, r.wall_s, o.out / "cases" / c.name};
+      const ValidationRun& run = runs[static_cast<std::size_t>(r.position)];
+      const std::string title = run.set == "thesis" ? run.c->title
+                                                    : fmt::format("{}, with erythro's set {}", run.c->title, preset_of(*run.parameters));
+      ValidationCaseOutcome out{run.name, title, to_string(r.status), r.message, r.exit_code, r.wall_s, o.out / "cases" / run.name, run.set};
       result.cases.push_back(out);
-      if (o.progress) o.progress(out, static_cast<int>(records.size()) + 1, static_cast<int>(todo.size()));
-      records.emplace(c.name, std::move(r));
+      if (o.progress) o.progress(out, static_cast<int>(records.size()) + 1, static_cast<int>(runs.size()));
+      records.emplace(run.name, std::move(r));
     }
   }
   // Cases in the table's order.
   std::vector<ValidationCaseOutcome> ordered;
-  for (const ValidationCase* c : todo)
+  for (const ValidationRun& run : runs)
     for (const ValidationCaseOutcome& oc : result.cases)
-      if (oc.name == c->name) ordered.push_back(oc);
+      if (oc.name == run.name) ordered.push_back(oc);
   result.cases = std::move(ordered);
+  const auto asked = [&](const std::string& name) {
+    return std::any_of(todo.begin(), todo.end(), [&](const ValidationCase* c) { return c->name == name; });
+  };
   for (const CheckSpec& s : checks()) {
-    const auto it = records.find(s.case_name);
-    if (it == records.end()) continue;  // not asked for
-    ValidationRow row;
-    row.case_name = s.case_name;
-    row.quantity = s.quantity;
-    row.unit = s.unit;
-    row.experiment_source = s.experiment_source;
-    row.thesis = s.thesis;
-    row.tolerance = tolerance_text(s, s.unit);
-    row.tolerance_basis = s.tolerance_basis;
-    json summary;
-    const bool have = !it->second.summary_json.empty();
-    if (have) summary = json::parse(it->second.summary_json);
-    row.erythro = have ? s.erythro(summary) : kNaN;
-    row.experiment = s.experiment(have ? summary : json::object());
-    row.tolerance_abs = s.tolerance_rel > 0 ? s.tolerance_rel * std::abs(row.experiment) : s.tolerance_abs;
-    const CaseStatus st = it->second.status;
-    if (!have || !std::isfinite(row.erythro) || !std::isfinite(row.experiment))
-      row.status = "not run";
-    else if (st != CaseStatus::Ok)
-      row.status = "fail (" + to_string(st) + ")";  // an unconverged run does not validate anything
-    else
-      row.status = std::abs(row.deviation()) <= row.tolerance_abs ? "pass" : "fail";
-    result.rows.push_back(std::move(row));
+    if (!asked(s.case_name)) continue;
+    const ValidationCase& vc = **std::find_if(todo.begin(), todo.end(), [&](const ValidationCase* c) { return c->name == s.case_name; });
+    for (const std::string& set : sets) {
+      ValidationRow row;
+      row.case_name = s.case_name;
+      row.quantity = s.quantity;
+      row.unit = s.unit;
+      row.set = set;
+      row.experiment_source = s.experiment_source;
+      row.thesis = s.thesis;
+      row.tolerance = tolerance_text(s, s.unit);
+      row.tolerance_basis = s.tolerance_basis;
+      const bool erythro_set = set == "erythro";
+      row.preset = preset_of(erythro_set ? vc.erythro_parameters : vc.parameters);
+      if (erythro_set && (vc.erythro_parameters.empty() || !s.erythro_role)) {
+        row.erythro = kNaN;
+        row.experiment = s.experiment(json::object());
+        row.tolerance_abs = s.tolerance_rel > 0 ? s.tolerance_rel * std::abs(row.experiment) : s.tolerance_abs;
+        row.status = "no erythro set";
+        row.role = vc.erythro_missing.empty() ? "no erythro set for this quantity" : vc.erythro_missing;
+        result.rows.push_back(std::move(row));
+        continue;
+      }
+      const auto it = records.find(erythro_set ? s.case_name + "-erythro" : s.case_name);
+      json summary;
+      const bool have = it != records.end() && !it->second.summary_json.empty();
+      if (have) summary = json::parse(it->second.summary_json);
+      const std::string run_name = erythro_set ? s.case_name + "-erythro" : s.case_name;
+      row.erythro = !have ? kNaN : s.curve ? curve_value(o.out / "cases" / run_name, *s.curve) : s.erythro(summary);
+      row.experiment = s.experiment(have ? summary : json::object());
+      row.tolerance_abs = s.tolerance_rel > 0 ? s.tolerance_rel * std::abs(row.experiment) : s.tolerance_abs;
+      if (erythro_set) row.role = s.erythro_role(have ? summary : json::object());
+      const CaseStatus st = it != records.end() ? it->second.status : CaseStatus::Error;
+      if (!have || !std::isfinite(row.erythro) || !std::isfinite(row.experiment))
+        row.status = "not run";
+      else if (st != CaseStatus::Ok)
+        row.status = "fail (" + to_string(st) + ")";  // an unconverged run does not validate anything
+      else
+        row.status = std::abs(row.deviation()) <= row.tolerance_abs ? "pass" : "fail";
+      result.rows.push_back(std::move(row));
+    }
   }
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
@@ -304,7 +472,7 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
   std::filesystem::remove(dir / "summary.json");
   // validation.csv: one row per check (text columns quoted).
   {
-    std::string csv = "case,quantity,unit,experiment,experiment_source,thesis,erythro,deviation,relative_deviation,tolerance,"
+    std::string csv = "case,quantity,unit,set,preset,role,experiment,experiment_source,thesis,erythro,deviation,relative_deviation,tolerance,"
                       "tolerance_abs,tolerance_basis,status\n";
     auto q = [](const std::string& s) {
       std::string out = "\"";
@@ -312,27 +480,66 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
       return out + "\"";
     };
     for (const ValidationRow& v : r.rows)
-      csv += fmt::format("{},{},{},{:.10g},{},{},{:.10g},{:.6g},{:.6g},{},{:.6g},{},{}\n", q(v.case_name), q(v.quantity), q(v.unit), v.experiment,
+      csv += fmt::format("{},{},{},{},{},{},{:.10g},{},{},{:.10g},{:.6g},{:.6g},{},{:.6g},{},{}\n", q(v.case_name), q(v.quantity), q(v.unit),
+                         q(v.set), q(v.preset), q(v.role), v.experiment,
                          q(v.experiment_source), q(v.thesis), v.erythro, v.deviation(), v.relative_deviation(), q(v.tolerance),
                          v.tolerance_abs, q(v.tolerance_basis), q(v.status));
     write_file_atomic(dir / "validation.csv", csv);
   }
+  const std::vector<std::string> sets = validation_sets_present(r);
   RunReport report;
-  report.title = "erythro validate: the thesis's validation cases against the experiments";
-  report.subtitle = fmt::format("{} of {} checks pass, {} fail; {} cases in {:.1f} s. Tolerances and their bases are in the table; "
+  report.title = "erythro validate: the validation cases against the experiments";
+  std::string counts;
+  for (const std::string& set : sets)
+    counts += fmt::format("{}{}: {} of {} checks pass", counts.empty() ? "" : "; ", set == "thesis" ? "the thesis's tables" : "erythro's sets",
+                          r.passed(set), r.checks(set));
+  report.subtitle = fmt::format("{} (the verdict follows {}); {} cases in {:.1f} s. Tolerances and their bases are in the table; "
                                 "'assumed' marks a tolerance the experiment gives no spread for.",
-                                r.passed(), r.rows.size(), r.failed(), r.cases.size(), r.wall_s);
-  ReportTable t{"Validation", "deviation = erythro - experiment; pass when |deviation| <= tolerance (and the run converged)",
-                {"case", "quantity", "unit", "experiment", "thesis", "erythro", "deviation", "deviation (%)", "tolerance", "result",
-                 "experiment's source", "tolerance's basis"},
-                {},
-                9,
-                2};
-  for (const ValidationRow& v : r.rows)
-    t.rows.push_back({v.case_name, v.quantity, v.unit, number_or_null(v.experiment), v.thesis, number_or_null(v.erythro),
-                      number_or_null(v.deviation()), number_or_null(100 * v.relative_deviation()), v.tolerance, v.status,
-                      v.experiment_source, v.tolerance_basis});
-  report.tables.push_back(std::move(t));
+                                counts, r.deciding_set == "thesis" ? "the thesis's tables" : "erythro's sets", r.cases.size(), r.wall_s);
+  {
+    // One row per check, a column group per set (its preset, value, deviation, result; erythro's
+    // also whether the set was fitted to that quantity or it was held back).
+    // The experiment per set: read at the run's own force (Dao et al. at the 7 um stretch) it differs.
+    std::vector<std::string> cols = {"case", "quantity", "unit", "thesis (text)"};
+    for (const std::string& set : sets) {
+      const std::string who = set == "thesis" ? "thesis's table" : "erythro's set";
+      cols.insert(cols.end(), {who + ": preset", who + ": value", who + ": experiment", who + ": deviation (%)", who + ": result"});
+      if (set == "erythro") cols.push_back("erythro's set: fitted / held back");
+    }
+    cols.insert(cols.end(), {"tolerance", "experiment's source", "tolerance's basis"});
+    // The deciding set's result column is the table's status column.
+    int status_column = 4;
+    for (const std::string& set : sets) {
+      if (set == r.deciding_set) {
+        status_column += 4;
+        break;
+      }
+      status_column += set == "erythro" ? 6 : 5;
+    }
+    ReportTable t{"Validation", "deviation = value - experiment; pass when |deviation| <= tolerance (and the run converged)", cols, {},
+                  status_column, 2};
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+      const ValidationRow& first = r.rows[i];
+      if (i > 0 && r.rows[i - 1].case_name == first.case_name && r.rows[i - 1].quantity == first.quantity) continue;
+      std::vector<ordered_json> row = {first.case_name, first.quantity, first.unit, first.thesis};
+      for (const std::string& set : sets) {
+        const ValidationRow* v = nullptr;
+        for (std::size_t k = i; k < r.rows.size() && r.rows[k].case_name == first.case_name && r.rows[k].quantity == first.quantity; ++k)
+          if (r.rows[k].set == set) v = &r.rows[k];
+        if (v == nullptr) {
+          row.insert(row.end(), {"-", nullptr, nullptr, nullptr, "-"});
+          if (set == "erythro") row.push_back("-");
+          continue;
+        }
+        row.insert(row.end(), {v->preset.empty() ? "-" : v->preset, number_or_null(v->erythro), number_or_null(v->experiment),
+                               number_or_null(100 * v->relative_deviation()), v->status});
+        if (set == "erythro") row.push_back(v->role);
+      }
+      row.insert(row.end(), {first.tolerance, first.experiment_source, first.tolerance_basis});
+      t.rows.push_back(std::move(row));
+    }
+    report.tables.push_back(std::move(t));
+  }
   ReportTable ct{"Cases", "each case's own report: cases/<case>/report.html", {"case", "what", "status", "exit code", "wall (s)", "message"}, {}, -1};
   for (const ValidationCaseOutcome& c : r.cases)
     ct.rows.push_back({c.name, c.title, c.status, c.exit_code, c.wall_s, c.message});
@@ -340,28 +547,43 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
 
   // Figures: each against its reference, with the thesis figure to compare named in the caption.
   {
-    PlotSeries dev{"deviation / tolerance", {}, {}, "#1f77b4"};
+    // One bar per check and set (a set without a value there: no bar).
     std::vector<std::string> cats;
-    for (const ValidationRow& v : r.rows) {
+    std::vector<PlotSeries> devs;
+    for (const std::string& set : sets)
+      devs.push_back({set == "thesis" ? "thesis's tables" : "erythro's sets", {}, {}, set == "thesis" ? "#1f77b4" : "#2ca02c"});
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+      const ValidationRow& v = r.rows[i];
+      if (i > 0 && r.rows[i - 1].case_name == v.case_name && r.rows[i - 1].quantity == v.quantity) continue;
       cats.push_back(v.case_name + ": " + v.quantity);
-      dev.y.push_back(v.deviation_in_tolerances());
+      for (std::size_t k = 0; k < sets.size(); ++k) {
+        double y = kNaN;
+        for (std::size_t j = i; j < r.rows.size() && r.rows[j].case_name == v.case_name && r.rows[j].quantity == v.quantity; ++j)
+          if (r.rows[j].set == sets[k] && std::isfinite(r.rows[j].erythro)) y = r.rows[j].deviation_in_tolerances();
+        devs[k].y.push_back(std::isfinite(y) ? y : 0.0);
+      }
     }
     if (!cats.empty())
       report.figures.push_back(write_figure(
           dir, {"deviations", {"Deviation from the experiment in units of the tolerance", "check", "deviation / tolerance", false, false, 980, 560},
-                {dev}, cats, "A check passes when its bar lies within -1 .. +1.", {}}));
+                devs, cats, "A check passes when its bar lies within -1 .. +1 (a missing value is drawn as 0: see the table).", {}}));
   }
   const std::filesystem::path cases = dir / "cases";
-  if (std::filesystem::exists(cases / "rest-3d" / "profile.csv") || std::filesystem::exists(cases / "rest-2d" / "profile.csv")) {
+  if (std::filesystem::exists(cases / "rest-3d" / "profile.csv") || std::filesystem::exists(cases / "rest-2d" / "profile.csv") ||
+      std::filesystem::exists(cases / "rest-3d-erythro" / "profile.csv")) {
     std::vector<PlotSeries> s = {outline(cases / "rest-3d" / "profile.csv", "erythro 3D (T3.3)", "#1f77b4", false),
                                  outline(cases / "rest-2d" / "profile.csv", "erythro 2D (T3.2)", "#ff7f0e", false),
+                                 outline(cases / "rest-3d-erythro" / "profile.csv", "erythro 3D, erythro's set (E-rest-3D)", "#2ca02c", false),
                                  outline(cases / "rest-3d" / "evans_fung.csv", "Evans-Fung 1972", "#d62728", true)};
     report.figures.push_back(write_figure(dir, {"rest_sections", {"Resting cross-sections against Evans-Fung", "x (um)", "z (um)", false, true},
                                                 s, {}, "Compare with the thesis's Figs. 3.7c (2D) and 3.9a (3D).", {}}));
   }
-  if (std::filesystem::exists(cases / "indent-3d" / "curve.csv") || std::filesystem::exists(cases / "indent-2d" / "curve.csv")) {
+  if (std::filesystem::exists(cases / "indent-3d" / "curve.csv") || std::filesystem::exists(cases / "indent-2d" / "curve.csv") ||
+      std::filesystem::exists(cases / "indent-3d-erythro" / "curve.csv")) {
     std::vector<PlotSeries> s = {curve(cases / "indent-3d" / "curve.csv", "depth_nm", "resultant_force_nN", "erythro 3D (T4.1-3D)", "#1f77b4"),
-                                 curve(cases / "indent-2d" / "curve.csv", "depth_nm", "resultant_force_nN", "erythro 2D (T4.1-2D)", "#ff7f0e")};
+                                 curve(cases / "indent-2d" / "curve.csv", "depth_nm", "resultant_force_nN", "erythro 2D (T4.1-2D)", "#ff7f0e"),
+                                 curve(cases / "indent-3d-erythro" / "curve.csv", "depth_nm", "resultant_force_nN",
+                                       "erythro 3D, erythro's set (E-indent-3D)", "#2ca02c")};
     PlotSeries ref{"Eq. 4.1, 7.57 kPa", {}, {}, "#d62728", true}, lo{"Eq. 4.1, 7.57 - 3.25 kPa", {}, {}, "#d62728", true},
         hi{"Eq. 4.1, 7.57 + 3.25 kPa", {}, {}, "#d62728", true};
     for (int k = 0; k <= 20; ++k) {
@@ -376,21 +598,28 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     report.figures.push_back(write_figure(dir, {"indentation", {"Force against depth, 5 um bead at the centre", "depth (nm)", "force (nN)"}, s,
                                                 {}, "The band is the experiment's spread of E (n = 26). Compare with the thesis's Fig. 4.6.", {}}));
   }
-  if (std::filesystem::exists(cases / "stretch-3d" / "curve.csv")) {
-    const std::filesystem::path f = cases / "stretch-3d" / "curve.csv";
-    PlotSeries ax = curve(f, "force_pN", "axial_um", "axial (erythro)", "#1f77b4"), tr = curve(f, "force_pN", "transverse_um", "transverse (erythro)", "#ff7f0e");
-    ax.points = tr.points = true;
+  if (std::filesystem::exists(cases / "stretch-3d" / "curve.csv") || std::filesystem::exists(cases / "stretch-3d-erythro" / "curve.csv")) {
+    const std::filesystem::path f = cases / "stretch-3d" / "curve.csv", fe = cases / "stretch-3d-erythro" / "curve.csv";
+    PlotSeries ax = curve(f, "force_pN", "axial_um", "axial (T6.1)", "#1f77b4"), tr = curve(f, "force_pN", "transverse_um", "transverse (T6.1)", "#ff7f0e");
+    PlotSeries axe = curve(fe, "force_pN", "axial_um", "axial (erythro's set E-stretch-3D)", "#1f77b4"),
+               tre = curve(fe, "force_pN", "transverse_um", "transverse (erythro's set E-stretch-3D)", "#ff7f0e");
+    ax.points = tr.points = axe.points = tre.points = true;
+    axe.color = "#2ca02c";
+    tre.color = "#9467bd";
     PlotSeries dax{"axial, Dao et al.", {0, kDaoMaxForce_pN}, {dao_axial_diameter(0), dao_axial_diameter(kDaoMaxForce_pN)}, "#1f77b4", true};
     PlotSeries dtr{"transverse, Dao et al.", {0, kDaoMaxForce_pN}, {dao_transverse_diameter(0), dao_transverse_diameter(kDaoMaxForce_pN)},
                    "#ff7f0e", true};
     report.figures.push_back(write_figure(dir, {"stretching", {"Diameters against the force per bead (T6.1)", "force per bead (pN)", "diameter (um)"},
-                                                {ax, tr, dax, dtr}, {}, "Compare with the thesis's Fig. 6.7.", {}}));
+                                                {ax, tr, axe, tre, dax, dtr}, {},
+                                                "erythro's set was fitted to the trends at 0-100 pN (larger forces: held back). Compare with the "
+                                                "thesis's Fig. 6.7.",
+                                                {}}));
   }
   {
     std::vector<std::string> cats;
     PlotSeries ours{"erythro (detected)", {}, {}, "#1f77b4"}, table{"Table 7.2", {}, {}, "#d62728"};
     for (const ValidationRow& v : r.rows)
-      if (v.quantity == "spicules") {
+      if (v.quantity == "spicules" && v.set == "thesis") {
         cats.push_back(v.case_name);
         ours.y.push_back(v.erythro);
         table.y.push_back(v.experiment);
@@ -402,18 +631,25 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
   ordered_json summary;
   summary["erythro_version"] = ERYTHRO_VERSION;
   summary["command"] = "validate";
-  summary["checks"] = r.rows.size();
+  summary["sets"] = to_string(o.sets);
+  summary["deciding_set"] = r.deciding_set;
+  summary["checks"] = r.checks();
   summary["passed"] = r.passed();
   summary["failed"] = r.failed();
   summary["all_passed"] = r.all_passed();
+  ordered_json per_set = ordered_json::object();
+  for (const std::string& set : sets) per_set[set] = {{"checks", r.checks(set)}, {"passed", r.passed(set)}};
+  summary["per_set"] = per_set;
   summary["wall_s"] = r.wall_s;
   ordered_json cj = ordered_json::array();
   for (const ValidationCaseOutcome& c : r.cases)
-    cj.push_back({{"name", c.name}, {"title", c.title}, {"status", c.status}, {"exit_code", c.exit_code}, {"wall_s", c.wall_s}, {"message", c.message}});
+    cj.push_back({{"name", c.name}, {"set", c.set}, {"title", c.title}, {"status", c.status}, {"exit_code", c.exit_code}, {"wall_s", c.wall_s},
+                  {"message", c.message}});
   summary["cases"] = cj;
   ordered_json rows = ordered_json::array();
   for (const ValidationRow& v : r.rows)
-    rows.push_back({{"case", v.case_name}, {"quantity", v.quantity}, {"unit", v.unit}, {"experiment", number_or_null(v.experiment)},
+    rows.push_back({{"case", v.case_name}, {"quantity", v.quantity}, {"unit", v.unit}, {"set", v.set}, {"preset", v.preset}, {"role", v.role},
+                    {"experiment", number_or_null(v.experiment)},
                     {"experiment_source", v.experiment_source}, {"thesis", v.thesis}, {"erythro", number_or_null(v.erythro)},
                     {"deviation", number_or_null(v.deviation())}, {"tolerance", v.tolerance}, {"tolerance_abs", v.tolerance_abs},
                     {"tolerance_basis", v.tolerance_basis}, {"status", v.status}});
@@ -422,13 +658,15 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
   ordered_json settings;
   settings["cases"] = ordered_json::array();
   for (const ValidationCaseOutcome& c : r.cases) {
-    for (const ValidationCase& vc : validation_cases())
-      if (vc.name == c.name) {
-        std::string line = "erythro";
-        for (const std::string& a : case_arguments(vc.scenario, vc.parameters)) line += " " + a;
-        settings["cases"].push_back(c.name + ": " + line);
-      }
+    for (const ValidationCase& vc : validation_cases()) {
+      const bool erythro_set = c.set == "erythro";
+      if ((erythro_set ? vc.name + "-erythro" : vc.name) != c.name) continue;
+      std::string line = "erythro";
+      for (const std::string& a : case_arguments(vc.scenario, erythro_set ? vc.erythro_parameters : vc.parameters)) line += " " + a;
+      settings["cases"].push_back(c.name + ": " + line);
+    }
   }
+  settings["sets"] = to_string(o.sets);
   settings["jobs"] = o.jobs;
   settings["timeout_s"] = o.timeout_s;
   report.settings = settings;

@@ -51,6 +51,24 @@ TEST(Cli, ValidateRefusesUnknownCasesAndBadTimeout) {
   expect_refused("validate --cases rest-4d --out " + temp("v").string(), "invalid --cases = rest-4d");
   expect_refused("validate --timeout 0 --out " + temp("v").string(), "invalid --timeout = 0");
 }
+TEST(Cli, ValidateRefusesUnknownSetsAndRestUnknownBranchRule) {
+  expect_refused("validate --sets mine --out " + temp("v").string(), "invalid --sets = mine: thesis");
+  expect_refused("rest --preset T3.3 --branch deepest --out " + temp("x").string(), "invalid --branch = deepest: first-expected");
+}
+// `presets --show`: a fitted set whole, its fit included; a published one says it has none; an
+// unknown name is refused with the names.
+TEST(Cli, PresetsShowPrintsAFittedSetsFit) {
+  const RunResult r = run_cli("presets --show E-stretch-3D");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  for (const char* part : {"calibrations/erythro/stretching-3d.toml", "chi2/dof", "held back", "uncertainty", "correlation", "mu = 29.59 uN/m"})
+    EXPECT_NE(r.output.find(part), std::string::npos) << part << "\n" << r.output;
+  const RunResult t = run_cli("presets --show T3.3");
+  EXPECT_EQ(t.exit_code, 0);
+  EXPECT_NE(t.output.find("fit         none"), std::string::npos) << t.output;
+  expect_refused("presets --show T9.9", "invalid preset = T9.9");
+  const RunResult all = run_cli("presets");
+  EXPECT_NE(all.output.find("fitted by erythro at N=1922"), std::string::npos) << all.output;
+}
 TEST(Cli, RefusesLengthWithoutUnit) { expect_refused("mesh --n 482 --radius 3.3 --out " + temp("m.off").string(), "--radius"); }
 TEST(Cli, RefusesWrongUnitKind) { expect_refused("mesh --n 482 --radius 3.3N/m --out " + temp("m.off").string(), "--radius"); }
 

@@ -1,5 +1,6 @@
 #include "erythro/config/presets.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -7,6 +8,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "support/input_error.hpp"
 
@@ -66,8 +68,10 @@ void expect_values(const Preset& p, const Expected& e) {
   EXPECT_THAT(p.provenance, HasSubstr("Table"));
 }
 
-// The presets of the field's model families follow the thesis's (issue 21), in document order.
+// The presets of the field's model families follow the thesis's (issue 21), in document order,
+// then erythro's own fitted sets (issue 18).
 constexpr const char* kFamilyPresets[] = {"F2010", "L2002"};
+constexpr const char* kErythroPresets[] = {"E-rest-3D", "E-stretch-3D", "E-indent-3D"};
 
 void expect_family_presets(const std::vector<Preset>& presets) {
   for (std::size_t i = 0; i < std::size(kFamilyPresets); ++i) {
@@ -76,12 +80,20 @@ void expect_family_presets(const std::vector<Preset>& presets) {
     EXPECT_NE(p.params.family, ModelFamily::Cgpm) << p.name;
     EXPECT_EQ(p.params.k_stretch, 0.0) << p.name;  // no CGPM coefficients
     EXPECT_FALSE(p.provenance.empty()) << p.name;
+    EXPECT_FALSE(p.fit) << p.name;
+  }
+  for (std::size_t i = 0; i < std::size(kErythroPresets); ++i) {
+    const Preset& p = presets[std::size(kExpected) + std::size(kFamilyPresets) + i];
+    EXPECT_EQ(p.name, kErythroPresets[i]);
+    ASSERT_TRUE(p.fit) << p.name << ": a fitted set carries its fit's provenance";
+    EXPECT_EQ(p.params.family, ModelFamily::Cgpm) << p.name;
+    EXPECT_TRUE(p.params.moduli.mu && p.params.moduli.kappa && p.params.moduli.K_A && p.params.moduli.beta_V) << p.name << ": given as moduli";
   }
 }
 
 TEST(Presets, EveryBuiltinPresetHasItsTableValues) {
   const std::vector<Preset>& presets = builtin_presets();
-  ASSERT_EQ(presets.size(), std::size(kExpected) + std::size(kFamilyPresets));
+  ASSERT_EQ(presets.size(), std::size(kExpected) + std::size(kFamilyPresets) + std::size(kErythroPresets));
   for (std::size_t i = 0; i < std::size(kExpected); ++i) expect_values(presets[i], kExpected[i]);  // document order
   expect_family_presets(presets);
   EXPECT_THAT(find_preset("T3.2").notes, HasSubstr("3.3e-10"));
@@ -94,7 +106,7 @@ TEST(Presets, DataFileOnDiskMatchesEmbeddedText) {
   text << in.rdbuf();
   EXPECT_EQ(text.str(), embedded_presets_toml());
   const std::vector<Preset> from_disk = parse_presets(text.str(), "data/presets.toml");
-  ASSERT_EQ(from_disk.size(), std::size(kExpected) + std::size(kFamilyPresets));
+  ASSERT_EQ(from_disk.size(), std::size(kExpected) + std::size(kFamilyPresets) + std::size(kErythroPresets));
   for (std::size_t i = 0; i < std::size(kExpected); ++i) expect_values(from_disk[i], kExpected[i]);
   expect_family_presets(from_disk);
 }
@@ -168,6 +180,104 @@ TEST(Presets, CustomTextParses) {
   const std::vector<Preset> scaled = parse_presets(kValid3D + "scaling = \"multiply_by_n\"\n", "test.toml");
   EXPECT_EQ(scaled[0].params.scaling, CoefficientScaling::MultiplyByN);
   EXPECT_DOUBLE_EQ(scaled[0].params.local_factor(), 482.0);
+}
+
+// A fitted set: moduli in place of the coefficients (the coefficient of a term given by a modulus
+// is not required) and its fit's provenance, every key read; the refusals name the key.
+const std::string kFitted3D = R"(["F"]
+title = "fitted"
+provenance = "erythro calibrate x.toml"
+notes = ""
+dim = 3
+n = 1922
+radius = "3.3 um"
+R_V = 0.62
+mu = "779.42 uN/m"
+K_A = "5.4e-3 N/m"
+kappa = "2.5e-16 J"
+beta_V = "1.12e6 Pa"
+alpha0 = "180 deg"
+
+["F".fit]
+calibration = "calibrations/erythro/rest-3d.toml"
+erythro_version = "0.1.0"
+n = 1922
+chi2_per_dof = 0.05
+residuals = "r"
+held_back = "h"
+uncertainties = "u"
+correlation = "c"
+wall_s = 127
+machine = "m"
+)";
+
+TEST(Presets, FittedSetWithModuliAndItsProvenanceParses) {
+  const std::vector<Preset> p = parse_presets(kFitted3D, "test.toml");
+  ASSERT_EQ(p.size(), 1u);
+  ASSERT_TRUE(p[0].params.moduli.mu);
+  EXPECT_NEAR(*p[0].params.moduli.mu, 779.42, 1e-9);          // pN/um
+  EXPECT_NEAR(*p[0].params.moduli.kappa, 2.5e-16 * 1e18, 1e-9);  // pN*um
+  EXPECT_NEAR(*p[0].params.moduli.K_A, 5.4e3, 1e-9);           // pN/um
+  ASSERT_TRUE(p[0].fit);
+  const PresetFit& f = *p[0].fit;
+  EXPECT_EQ(f.calibration, "calibrations/erythro/rest-3d.toml");
+  EXPECT_EQ(f.erythro_version, "0.1.0");
+  EXPECT_EQ(f.n, 1922);
+  EXPECT_DOUBLE_EQ(f.chi2_per_dof, 0.05);
+  EXPECT_EQ(f.held_back, "h");
+  EXPECT_DOUBLE_EQ(f.wall_s, 127);
+  EXPECT_TRUE(f.checked_at.empty());  // optional
+  // A thesis-style preset has no fit.
+  EXPECT_FALSE(parse_presets(kValid3D, "test.toml")[0].fit);
+}
+
+TEST(Presets, FittedSetRefusals) {
+  // A modulus beside its own term's coefficient.
+  EXPECT_THAT(preset_error(with_line(kFitted3D, "mu", "mu = \"779.42 uN/m\"\nk_L = \"1.8e-3 N/m\"")), HasSubstr("k_L"));
+  // A term given neither way.
+  EXPECT_THAT(preset_error(with_line(kFitted3D, "kappa", "")), HasSubstr("k_B"));
+  // The fit table: an unknown key, a missing key, a wrong type, a value out of range.
+  EXPECT_THAT(preset_error(with_line(kFitted3D, "machine", "machine = \"m\"\nseed = 3")), HasSubstr("preset F: fit.seed"));
+  EXPECT_THAT(preset_error(with_line(kFitted3D, "calibration", "")), HasSubstr("fit.calibration"));
+  EXPECT_THAT(preset_error(with_line(kFitted3D, "chi2_per_dof", "chi2_per_dof = \"small\"")), HasSubstr("fit.chi2_per_dof"));
+  EXPECT_THAT(preset_error(with_line(kFitted3D, "wall_s", "wall_s = -1")), HasSubstr("fit.wall_s"));
+  std::string small_n = kFitted3D;
+  small_n.replace(small_n.find("n = 1922\nchi2_per_dof"), 8, "n = 2");
+  EXPECT_THAT(preset_error(small_n), HasSubstr("fit.n"));
+}
+
+// Each erythro set's moduli are the fitted values its calibration reported (the summary.json kept
+// beside the study, docs/studies/fitted-sets/), to the 4 digits the preset writes; the fit's
+// calibration file exists.
+TEST(Presets, ErythroSetsAreTheirCalibrationsFittedValues) {
+  const std::filesystem::path root = std::filesystem::path(ERYTHRO_DATA_DIR).parent_path();
+  for (const char* name : kErythroPresets) {
+    SCOPED_TRACE(name);
+    const Preset& p = find_preset(name);
+    ASSERT_TRUE(p.fit);
+    EXPECT_TRUE(std::filesystem::exists(root / p.fit->calibration)) << p.fit->calibration;
+    const std::filesystem::path summary =
+        root / "docs/studies/fitted-sets" / (std::filesystem::path(p.fit->calibration).stem().string() + ".summary.json");
+    std::ifstream in(summary);
+    ASSERT_TRUE(in) << summary;
+    const nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j.at("erythro_version").get<std::string>(), p.fit->erythro_version);
+    int checked = 0;
+    for (const nlohmann::json& c : j.at("coefficients")) {
+      const std::string key = c.at("key");
+      const double v = c.at("fitted");
+      double preset_value = 0;  // in the calibration's unit
+      if (key == "mu") preset_value = *p.params.moduli.mu * 1e-6;        // pN/um -> N/m
+      else if (key == "K_A") preset_value = *p.params.moduli.K_A * 1e-6;  // pN/um -> N/m
+      else if (key == "kappa") preset_value = *p.params.moduli.kappa * 1e-18;  // pN*um -> J
+      else if (key == "R_V") preset_value = p.params.reduction;
+      else ADD_FAILURE() << "a fitted key the test does not know: " << key;
+      EXPECT_NEAR(preset_value, v, 5e-4 * std::abs(v)) << key;
+      ++checked;
+    }
+    EXPECT_GT(checked, 0);
+    EXPECT_NEAR(p.fit->chi2_per_dof, j.at("chi2_per_dof").get<double>(), 5e-3 * j.at("chi2_per_dof").get<double>() + 1e-4);
+  }
 }
 
 // The start that gives the thesis's shape (issue 15): T4.1-3D from the sphere rests as a triaxial

@@ -129,8 +129,7 @@ TEST(RestBranches, SecondStartOfTheExpectedClassIsKept3D) {
 // An explicit start is honoured, never replaced, with a warning naming a start to try; with
 // --compare-starts the others are run and listed but the explicit one is still kept.
 TEST(RestBranches, ExplicitStartIsHonouredWithAWarning) {
-  RestBranchOptions b;
-  b.start = StartSpec{};
+  RestBranchOptions b{.start = StartSpec{}};  // the sphere (initialised here: GCC 12 warns, wrongly, on assigning it)
   b.origin = "--start";
   b.explicit_start = true;
   b.preset_start = StartSpec{StartSpec::Kind::Preset, "T4.1-2D"};
@@ -181,6 +180,75 @@ TEST(RestBranches, RefusedDefaultStartIsSkippedAndExplicitOneThrows) {
     EXPECT_EQ(e.field(), "--start");
     EXPECT_THAT(e.allowed(), HasSubstr("T3.3"));  // the names listed
   }
+}
+
+}  // namespace
+}  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// --branch lowest: every candidate and the sphere's other paths run (3D: the direct start without
+// the coarse-to-fine levels, and two other seeds), each listed with the energy a separate run of
+// that path gives, and the lowest-energy converged one is kept.
+TEST(RestBranches, LowestRuleRunsTheOtherPathsAndKeepsTheLowest) {
+  RestOptions base;
+  base.preset = "T3.3";
+  base.params = find_preset("T3.3").params;
+  base.params.n = 482;  // coarse-to-fine 122 -> 482 by default, so the direct path differs
+  base.snapshot_every = 0;
+  RestBranchOptions b;
+  b.start = StartSpec{};
+  b.preset_start = StartSpec{};
+  b.expected = ShapeClass{"biconcave", "oblate-axisymmetric"};
+  b.keep_lowest = true;
+  const RestResult r = run_rest_branches(base, b);
+  ASSERT_TRUE(r.start);
+  const RestStartRecord& rec = *r.start;
+  ASSERT_EQ(rec.branches.size(), 4u);
+  EXPECT_EQ(rec.branches[0].start, "sphere");
+  EXPECT_EQ(rec.branches[1].start, "sphere (direct)");
+  EXPECT_EQ(rec.branches[2].start, "sphere (seed 2)");
+  EXPECT_EQ(rec.branches[3].start, "sphere (seed 3)");
+  // The direct path is the run without coarse levels; seed 2 the run with that seed.
+  RestOptions d = base;
+  d.coarse_start_min_n = 0;
+  EXPECT_DOUBLE_EQ(rec.branches[1].energy_J, energy_J(run_rest(d), base.params));
+  RestOptions s2 = base;
+  s2.seed = 2;
+  EXPECT_DOUBLE_EQ(rec.branches[2].energy_J, energy_J(run_rest(s2), base.params));
+  // The kept one is the run returned, and no converged path is lower.
+  int kept = 0;
+  for (const RestBranch& x : rec.branches) {
+    kept += x.kept;
+    if (x.kept) {
+      EXPECT_DOUBLE_EQ(x.energy_J, energy_J(r, base.params));
+    }
+  }
+  ASSERT_EQ(kept, 1);
+  for (const RestBranch& x : rec.branches)
+    for (const RestBranch& y : rec.branches) {
+      if (y.kept && x.converged) {
+        EXPECT_LE(y.energy_J, x.energy_J) << x.start;
+      }
+    }
+  EXPECT_THAT(rec.kept_reason, HasSubstr("--branch lowest"));
+}
+
+// 2D has no coarse-to-fine start: the other paths are the two seeds.
+TEST(RestBranches, LowestRuleIn2DTriesTheOtherSeeds) {
+  RestBranchOptions b;
+  b.start = StartSpec{};
+  b.preset_start = StartSpec{};
+  b.keep_lowest = true;
+  const RestResult r = run_rest_branches(ring("T3.2"), b);
+  ASSERT_TRUE(r.start);
+  ASSERT_EQ(r.start->branches.size(), 3u);
+  EXPECT_EQ(r.start->branches[1].start, "sphere (seed 2)");
+  double lowest = 1e300;
+  for (const RestBranch& x : r.start->branches)
+    if (x.converged) lowest = std::min(lowest, x.energy_J);
+  EXPECT_DOUBLE_EQ(energy_J(r, ring("T3.2").params), lowest);
 }
 
 }  // namespace

@@ -75,6 +75,19 @@ TEST(Calibration, RefusesBadFiles) {
             std::string::npos);
 }
 
+TEST(Calibration, ParsesHeldBackTargetsAndRefusesBadOnes) {
+  const CalibrationSpec s = parse(kLoading + kCoeff + kTarget + "[[target]]\nname = \"later\"\nkey = \"contact_um\"\nvalue = 8\nsigma = 1\nheld_back = true\n");
+  ASSERT_EQ(s.targets.size(), 2u);
+  EXPECT_FALSE(s.targets[0].held_back);
+  EXPECT_TRUE(s.targets[1].held_back);
+  auto msg = [](const std::string& text) { return input_error_message([&] { parse(text); }); };
+  EXPECT_NE(msg(kLoading + kCoeff + kTarget + "held_back = \"yes\"\n").find("target[0].held_back"), std::string::npos);
+  // Every target held back: nothing to fit.
+  EXPECT_NE(msg(kLoading + kCoeff + kTarget + "held_back = true\n").find("at least one target that is fitted"), std::string::npos);
+  // Two targets of one name (residuals are reported by name).
+  EXPECT_NE(msg(kLoading + kCoeff + kTarget + kTarget).find("target[1].name"), std::string::npos);
+}
+
 // --- a measured curve (data = "file.csv") --------------------------------------------------
 
 std::filesystem::path write_measured(const std::string& name, const std::string& text) {
@@ -309,6 +322,86 @@ relative_sigma = 0.01
   EXPECT_LT(kb_sd, 0.1) << out;
   EXPECT_EQ(r.at("residuals").get<int>(), 4) << out;  // one per measured point
   EXPECT_TRUE(r.at("all_within_error").get<bool>()) << out;
+}
+
+// A held-back target is computed at the fitted set and reported, but does not move the fit: the
+// same file with one more target, held back and far off, lands on the same set with the same cost
+// and residual count (its own cases all reused), and reports the held-back target outside its error.
+TEST(Calibration, HeldBackTargetIsReportedNotFitted) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / "calibration-held-back";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string base = R"(
+[calibration]
+name = "held"
+max_iterations = 30
+[coefficients]
+k_b = { start = "1.6e-14 J/rad", lower = "1e-16 J/rad", upper = "1e-12 J/rad" }
+[loading.indent]
+scenario = "indent"
+preset = "T4.1-2D"
+n = 100
+coefficients = "literal"
+depths = ["0nm", "100nm", "200nm"]
+no-shapes = true
+[[target]]
+name = "force"
+loading = "indent"
+file = "curve.csv"
+x = "depth_nm"
+y = "resultant_force_nN"
+points = [[0, 0], [100, 0.9], [200, 2.4]]
+relative_sigma = 0.05
+x_min = 50
+)";
+  std::ofstream(dir / "held.toml") << base;
+  const nlohmann::json a = nlohmann::json::parse(run("calibrate " + (dir / "held.toml").string() + " --jobs 2 --quiet"));
+  std::ofstream(dir / "held.toml") << base << R"(
+[[target]]
+name = "adhered height, held back"
+loading = "indent"
+key = "height_um"
+value = 10.0
+sigma = 0.1
+held_back = true
+)";
+  const nlohmann::json b = nlohmann::json::parse(run("calibrate " + (dir / "held.toml").string() + " --jobs 2 --quiet"));
+  EXPECT_EQ(b.at("cases_run").get<long>(), 0) << b.dump(2);  // the same path: every case from the database
+  EXPECT_EQ(b["coefficients"][0]["fitted"].get<double>(), a["coefficients"][0]["fitted"].get<double>());
+  EXPECT_EQ(b.at("cost").get<double>(), a.at("cost").get<double>());
+  EXPECT_EQ(b.at("residuals").get<int>(), a.at("residuals").get<int>());
+  ASSERT_EQ(b.at("targets").size(), 2u);
+  EXPECT_FALSE(b["targets"][0]["held_back"].get<bool>());
+  EXPECT_TRUE(b["targets"][1]["held_back"].get<bool>());
+  EXPECT_GT(b["targets"][1]["rms_residual"].get<double>(), 10.0);  // 2-3 um against 10 um in 0.1 um
+  EXPECT_FALSE(b.at("held_back").at("within_error").get<bool>());
+  EXPECT_TRUE(a.at("held_back").is_null());
+  // One coefficient: its correlation with itself.
+  EXPECT_DOUBLE_EQ(b.at("log_correlation").at("k_b").at("k_b").get<double>(), 1.0);
+  // A loading only a held-back target reads, failing at every point (the probe driven below the
+  // substrate): the fit is the same, the held-back target counts as missing, far off.
+  std::ofstream(dir / "held.toml") << base << R"(
+[loading.broken]
+scenario = "indent"
+preset = "T4.1-2D"
+n = 100
+coefficients = "literal"
+depth-max = "5um"
+no-shapes = true
+[[target]]
+name = "from a failing loading, held back"
+loading = "broken"
+key = "height_um"
+value = 2.1
+sigma = 0.2
+held_back = true
+)";
+  const std::string out = run("calibrate " + (dir / "held.toml").string() + " --jobs 2 --quiet");
+  const nlohmann::json c = nlohmann::json::parse(out);
+  EXPECT_EQ(c["coefficients"][0]["fitted"].get<double>(), a["coefficients"][0]["fitted"].get<double>()) << out;
+  EXPECT_EQ(c.at("cost").get<double>(), a.at("cost").get<double>());
+  EXPECT_GE(c["targets"][1]["rms_residual"].get<double>(), 10.0) << out;  // missing: the far-off residual
+  EXPECT_FALSE(c.at("held_back").at("within_error").get<bool>());
 }
 
 }  // namespace

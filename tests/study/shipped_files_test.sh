@@ -67,6 +67,18 @@ for f in "$src"/calibrations/*.toml; do
   echo "ok $(basename "$f"): $starts loadings"
   n=$((n + 1))
 done
+# erythro's fitted sets (docs/studies/fitted-sets.md): their targets are read from data/targets/, as in
+# the repository's tree; every one is fitted in moduli mode at N = 1922 and holds something back.
+mkdir -p "$dir/tree/calibrations/erythro" "$dir/tree/data"
+cp -r "$src/data/targets" "$dir/tree/data/"
+for f in "$src"/calibrations/erythro/*.toml; do
+  cp "$f" "$dir/tree/calibrations/erythro/"
+  out=$("$erythro" calibrate "$dir/tree/calibrations/erythro/$(basename "$f")" --list) || { echo "FAIL: $f refused"; exit 1; }
+  grep -q -- "--n 1922 --coefficients moduli" <<<"$out" || { echo "FAIL: $f is not fitted in moduli mode at N = 1922"; echo "$out"; exit 1; }
+  grep -q "held back" <<<"$out" || { echo "FAIL: $f holds nothing back"; echo "$out"; exit 1; }
+  echo "ok $(basename "$f") (erythro's set)"
+  n=$((n + 1))
+done
 for f in "$src"/docs/studies/model-families/*.toml; do   # the model families' universality fits (docs/studies/model-families.md)
   cp "$f" "$dir/"
   out=$("$erythro" calibrate "$dir/$(basename "$f")" --list) || { echo "FAIL: $f refused"; exit 1; }

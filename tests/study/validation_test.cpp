@@ -109,5 +109,91 @@ TEST(Validation, ACaseThatCannotRunFailsItsRows) {
   EXPECT_FALSE(r.all_passed());
 }
 
+TEST(Validation, SetsParseAndRefuse) {
+  EXPECT_EQ(parse_validation_sets("thesis"), ValidationSets::Thesis);
+  EXPECT_EQ(parse_validation_sets("erythro"), ValidationSets::Erythro);
+  EXPECT_EQ(parse_validation_sets("both"), ValidationSets::Both);
+  try {
+    parse_validation_sets("mine");
+    FAIL() << "accepted an unknown set";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--sets");
+    EXPECT_NE(std::string(e.what()).find("thesis"), std::string::npos);
+  }
+  // Every erythro set a case names is a preset; a case without one says why.
+  for (const ValidationCase& c : validation_cases()) {
+    if (c.erythro_parameters.empty()) {
+      EXPECT_FALSE(c.erythro_missing.empty()) << c.name;
+      continue;
+    }
+    std::string preset;
+    for (const auto& [key, value] : c.erythro_parameters)
+      if (key == "preset") preset = value.args.at(0);
+    ASSERT_FALSE(preset.empty()) << c.name;
+    EXPECT_TRUE(find_preset(preset).fit) << c.name << ": " << preset << " is not one of erythro's fitted sets";
+  }
+}
+
+// Both sets on a case erythro has no set for: the thesis's rows as before, erythro's rows say so
+// and fail, and the verdict follows erythro's.
+TEST(Validation, BothSetsWithoutAnErythroSetSayWhyAndFail) {
+  ValidationOptions o;
+  o.executable = ERYTHRO_CLI_PATH;
+  o.out = fresh_dir("both2d");
+  o.cases = {"rest-2d"};
+  o.jobs = 1;
+  o.sets = ValidationSets::Both;
+  const ValidationResult r = run_validation(o);
+  write_validation_outputs(r, o);
+  ASSERT_EQ(r.rows.size(), 6u);
+  EXPECT_EQ(r.checks("thesis"), 3);
+  EXPECT_EQ(r.checks("erythro"), 3);
+  EXPECT_EQ(r.deciding_set, "erythro");
+  for (const ValidationRow& v : r.rows) {
+    if (v.set == "thesis") {
+      EXPECT_EQ(v.preset, "T3.2");
+      EXPECT_TRUE(v.status == "pass" || v.status == "fail") << v.status;
+    } else {
+      EXPECT_EQ(v.status, "no erythro set");
+      EXPECT_NE(v.role.find("3D"), std::string::npos) << v.role;
+      EXPECT_TRUE(std::isnan(v.erythro));
+    }
+  }
+  EXPECT_FALSE(r.all_passed());
+  EXPECT_EQ(r.cases.size(), 1u);  // nothing ran for the missing set
+  const auto out = read_json(o.out / "summary.json");
+  EXPECT_EQ(out["deciding_set"].get<std::string>(), "erythro");
+  EXPECT_EQ(out["per_set"]["thesis"]["checks"].get<int>(), 3);
+  EXPECT_EQ(out["rows"][1]["set"].get<std::string>(), "erythro");
+}
+
+// erythro's rest set on the 3D rest: the case runs with E-rest-3D at its fitted N, every row
+// names the preset, says it was fitted to that quantity, and takes its value from the case.
+TEST(Validation, ErythroSetRunsItsPresetAndMarksFittedRows) {
+  ValidationOptions o;
+  o.executable = ERYTHRO_CLI_PATH;
+  o.out = fresh_dir("erythro3d");
+  o.cases = {"rest-3d"};
+  o.jobs = 1;
+  o.sets = ValidationSets::Erythro;
+  const ValidationResult r = run_validation(o);
+  write_validation_outputs(r, o);
+  ASSERT_EQ(r.cases.size(), 1u);
+  EXPECT_EQ(r.cases[0].name, "rest-3d-erythro");
+  EXPECT_EQ(r.cases[0].status, "ok") << r.cases[0].message;
+  const auto summary = read_json(o.out / "cases" / "rest-3d-erythro" / "summary.json");
+  EXPECT_EQ(summary["preset"].get<std::string>(), "E-rest-3D");
+  EXPECT_EQ(summary["n"].get<int>(), 1922);
+  ASSERT_EQ(r.rows.size(), 4u);
+  for (const ValidationRow& v : r.rows) {
+    EXPECT_EQ(v.set, "erythro");
+    EXPECT_EQ(v.preset, "E-rest-3D");
+    EXPECT_EQ(v.role.rfind("fitted", 0), 0u) << v.role;
+  }
+  EXPECT_DOUBLE_EQ(r.rows[0].erythro, summary["diameter_um"].get<double>());
+  EXPECT_DOUBLE_EQ(r.rows[3].erythro, summary["evans_fung"]["thickness_rms_um"].get<double>());
+  EXPECT_TRUE(std::filesystem::exists(o.out / "rest_sections.png"));
+}
+
 }  // namespace
 }  // namespace erythro

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "erythro/analysis/shape_metrics.hpp"
+#include "erythro/analysis/thickness_profile.hpp"
 #include "erythro/config/model_parameters.hpp"
 #include "erythro/config/rest_start.hpp"
 #include "erythro/io/mesh_io.hpp"
@@ -133,6 +134,8 @@ struct RestResult {
   std::vector<Snapshot> snapshots;
   ShapeMetrics metrics;
   ProfileDeviation evans_fung, ponder;
+  // Thickness against the distance from the axis (thickness.csv), at default_thickness_radii_um().
+  ThicknessProfile thickness;
   bool converged = false;               // every stage converged
   std::string termination;              // of the last stage (or the first non-converged one)
   long iterations = 0, evaluations = 0;

@@ -18,12 +18,20 @@ namespace erythro {
 struct RestBranchOptions {
   // Run first; none: base's own start as set (set_rest_start, or start_params / start_shape
   // set directly; neither: the sphere).
-  std::optional<StartSpec> start;
+  std::optional<StartSpec> start = std::nullopt;
   std::string origin = "preset default"; // where it came from: "preset default", "--start", "case file", ...
   bool explicit_start = false;           // the user's own: honoured, never replaced (a warning when off-class)
-  StartSpec preset_start;                // the preset's default start (a candidate besides the sphere)
-  std::optional<ShapeClass> expected;    // the class of the thesis's case; none: the first start is kept
+  StartSpec preset_start = {};           // the preset's default start (a candidate besides the sphere)
+  std::optional<ShapeClass> expected = std::nullopt;  // the class of the thesis's case; none: the first start is kept
   bool compare_starts = false;           // run every candidate anyway and list them (kept by the same rule)
+  // Keep the lowest-energy state instead (--branch lowest): every candidate runs, and so do three
+  // more paths from the sphere (3D: the sphere of N directly, without the coarse-to-fine start;
+  // and the coarse-to-fine start with the perturbation's seed + 1 and + 2; 2D: the seeds only),
+  // and the converged run with the lowest energy is kept, whatever its class (a warning says when
+  // it is not the expected one). For fits and studies whose answer must not depend on the path:
+  // a model with several minima otherwise rests on whichever the default path reaches, which may
+  // be a state far above the lowest one found (docs/studies/fitted-sets.md).
+  bool keep_lowest = false;
   int sphere_n = 0;                      // particles of the other candidates' first stage (0: base.params.n;
                                          // give it when base starts from a file, whose count n follows)
 };
@@ -50,7 +58,10 @@ void set_rest_start(RestOptions& o, const StartSpec& s, std::string_view field =
 // - otherwise the first candidate that converges to the expected class is kept (no expectation:
 //   the first); if none does, the lowest-energy converged one (or the first if none converged),
 //   with a warning;
-// - compare_starts: every candidate runs and is listed, kept by the same rule.
+// - compare_starts: every candidate runs and is listed, kept by the same rule;
+// - keep_lowest: every candidate and the sphere's other paths run; the lowest-energy converged one
+//   is kept, whatever its class (warned when off-class); an explicit start is one of the
+//   candidates, not kept as such.
 // Candidates other than the first whose start is refused for this model (another dimension,
 // radius or reduction) are skipped and named in kept_reason. InputErrors of the first start
 // (refused before computing) propagate.

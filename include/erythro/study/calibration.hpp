@@ -37,7 +37,13 @@
 //   data_sigma = "sigma_pN"              # per-point error column; or sigma (in data_y's unit) or
 //                                        # relative_sigma (of each measured value)
 //   A measured point outside the case curve's x range counts as far off (the model did not reach
-//   it); x_min / x_max select the measured points used.
+//   it), except within 1e-4 of the curve's x span of an end, where it takes that end's value (a
+//   point at 0 pN against an unloaded state with a residual force of 3e-4 pN); x_min / x_max
+//   select the measured points used.
+//   held_back = true                     # any target: computed at the fitted set and reported
+//                                        # beside the fit (summary.json held_back), but not fitted:
+//                                        # data the set was not fitted to (e.g. the same curve at
+//                                        # larger forces). At least one target must be fitted.
 // Every coefficient is given to every loading as --set KEY=VALUE: one set for all loadings.
 // Residual of a target point: (model - target) / sigma.
 #include <filesystem>
@@ -72,6 +78,7 @@ struct CalibrationTarget {
   std::vector<DataPoint> data_points;
   double sigma = 0, relative_sigma = 0;            // one of them > 0
   double x_min = -1e300, x_max = 1e300;
+  bool held_back = false;  // reported at the fitted set, not fitted
 };
 
 struct CalibrationSpec {
@@ -108,19 +115,22 @@ struct TargetResidual {
   double x = 0;           // curve point's x (NaN for a summary number)
   double model = 0, reference = 0, sigma = 0;
   double residual = 0;    // (model - reference) / sigma
+  bool held_back = false; // of a held-back target: not in the cost
 };
 
 struct CalibrationResult {
   std::vector<double> start, fitted;              // per coefficient, in its unit
   std::vector<bool> at_bound;
-  double cost_start = 0, cost = 0;                // 1/2 sum r^2
-  int residuals = 0;
+  double cost_start = 0, cost = 0;                // 1/2 sum r^2 over the fitted targets
+  int residuals = 0;                              // of the fitted targets
   double chi2_per_dof = 0;                        // sum r^2 / max(1, m - P)
   std::vector<TargetResidual> points;             // at the fitted set
   // per target: RMS and max |r| at the fitted set, and whether it is within the error (RMS <= 1)
-  struct TargetFit { std::string name; double rms = 0, max_abs = 0; int points = 0; bool within_error = false; };
+  struct TargetFit { std::string name; double rms = 0, max_abs = 0; int points = 0; bool within_error = false; bool held_back = false; };
   std::vector<TargetFit> targets;
-  bool all_within_error = false;
+  bool all_within_error = false;        // every fitted target
+  bool held_back_within_error = true;   // every held-back target (true when there is none)
+  double held_back_chi2_per_point = 0;  // sum r^2 / points over the held-back targets (0 when none)
   // d ln(target) / d ln(coefficient) at the fitted set: a summary number's own value, a curve's
   // mean model value; [target][coefficient]
   std::vector<std::vector<double>> sensitivity;
@@ -133,6 +143,9 @@ struct CalibrationResult {
   // (J^T J)^-1 of the sigma-weighted residuals (finite-difference J): the fitted value is known
   // to a factor exp(+-log_sd). Infinite when the targets do not determine the coefficient.
   std::vector<double> log_sd;
+  // Correlation of the log coefficients from the same covariance, [i][j] (1 on the diagonal);
+  // empty when the covariance is not available.
+  std::vector<std::vector<double>> log_correlation;
   std::string termination;    // Ceres's message
   bool converged = false;
   int iterations = 0;
