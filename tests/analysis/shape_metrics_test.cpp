@@ -11,6 +11,7 @@
 #include "erythro/analysis/cross_section.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/mesh/generators.hpp"
+#include "support/known_shapes.hpp"
 
 namespace erythro {
 namespace {
@@ -19,19 +20,8 @@ constexpr double kPi = std::numbers::pi;
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 
-Membrane map_vertices(Membrane m, const std::function<Vector3d(const Vector3d&)>& f) {
-  for (int i = 0; i < m.num_particles(); ++i) m.positions.segment<3>(3 * i) = f(m.positions.segment<3>(3 * i));
-  return m;
-}
-
-// Unit sphere point (sin t cos p, sin t sin p, cos t) -> (R0 sin t cos p, R0 sin t sin p,
-// sign(cos t) z(R0 sin t)) with z of Eq. 2.1.
-Membrane discocyte_mesh(const DiscocyteProfile& prof, int n) {
-  return map_vertices(make_icosphere(GeodesicClass::II, n, 1.0), [&](const Vector3d& u) {
-    const double r = prof.R0_um * std::hypot(u.x(), u.y());
-    return Vector3d(prof.R0_um * u.x(), prof.R0_um * u.y(), std::copysign(prof.half_thickness(r), u.z()));
-  });
-}
+using test::discocyte_mesh;
+using test::map_vertices;
 
 double max_edge_length(const Membrane& m) {
   double h = 0;

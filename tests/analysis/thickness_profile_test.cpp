@@ -10,25 +10,15 @@
 
 #include "erythro/core/error.hpp"
 #include "erythro/mesh/generators.hpp"
+#include "support/known_shapes.hpp"
 
 namespace erythro {
 namespace {
 
 using Eigen::Vector3d;
 
-Membrane map_vertices(Membrane m, const std::function<Vector3d(const Vector3d&)>& f) {
-  for (int i = 0; i < m.num_particles(); ++i) m.positions.segment<3>(3 * i) = f(m.positions.segment<3>(3 * i));
-  return m;
-}
-
-// The Evans-Fung discocyte (Eq. 2.1) as a mesh: the unit sphere's point at polar radius s goes to
-// radius R0 s and height +-z(R0 s).
-Membrane discocyte_mesh(const DiscocyteProfile& prof, int n) {
-  return map_vertices(make_icosphere(GeodesicClass::II, n, 1.0), [&](const Vector3d& u) {
-    const double r = prof.R0_um * std::hypot(u.x(), u.y());
-    return Vector3d(prof.R0_um * u.x(), prof.R0_um * u.y(), std::copysign(prof.half_thickness(r), u.z()));
-  });
-}
+using test::discocyte_mesh;
+using test::map_vertices;
 
 TEST(ThicknessProfile, OblateSpheroidGivesItsClosedForm) {
   // x^2/a^2 + y^2/a^2 + z^2/c^2 = 1: thickness 2 c sqrt(1 - r^2/a^2), the same in every direction.

@@ -76,7 +76,7 @@ for f in "$src"/calibrations/erythro/*.toml; do
   out=$("$erythro" calibrate "$dir/tree/calibrations/erythro/$(basename "$f")" --list) || { echo "FAIL: $f refused"; exit 1; }
   grep -q -- "--n 1922 --coefficients moduli" <<<"$out" || { echo "FAIL: $f is not fitted in moduli mode at N = 1922"; echo "$out"; exit 1; }
   grep -q "held back" <<<"$out" || { echo "FAIL: $f holds nothing back"; echo "$out"; exit 1; }
-  echo "ok $(basename "$f") (erythro's set)"
+  echo "ok $(basename "$f") (erythro's fits)"
   n=$((n + 1))
 done
 for f in "$src"/docs/studies/model-families/*.toml; do   # the model families' universality fits (docs/studies/model-families.md)

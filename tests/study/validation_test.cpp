@@ -1,11 +1,13 @@
 #include "erythro/study/validation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -20,6 +22,17 @@ std::filesystem::path fresh_dir(const std::string& name) {
   const auto dir = std::filesystem::path(testing::TempDir()) / ("erythro_validation_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   return dir;
+}
+
+// Options running one case with the given sets, one case at a time, into a fresh directory.
+ValidationOptions one_case(const std::string& dir, const std::string& case_name, ValidationSets sets) {
+  ValidationOptions o;
+  o.executable = ERYTHRO_CLI_PATH;
+  o.out = fresh_dir(dir);
+  o.cases = {case_name};
+  o.jobs = 1;
+  o.sets = sets;
+  return o;
 }
 
 nlohmann::json read_json(const std::filesystem::path& p) {
@@ -68,11 +81,7 @@ TEST(Validation, RefusesUnknownCasesAndBadOptions) {
 // the experiment value is Evans & Fung's (thesis Table 2.1: D 7.82 um, centre 0.81 um), and pass
 // means |deviation| <= 10% of it.
 TEST(Validation, RestTwoDRowsComeFromTheCaseAndFollowTheTolerance) {
-  ValidationOptions o;
-  o.executable = ERYTHRO_CLI_PATH;
-  o.out = fresh_dir("rest2d");
-  o.cases = {"rest-2d"};
-  o.jobs = 1;
+  const ValidationOptions o = one_case("rest2d", "rest-2d", ValidationSets::Thesis);
   const ValidationResult r = run_validation(o);
   write_validation_outputs(r, o);
   ASSERT_EQ(r.cases.size(), 1u);
@@ -137,12 +146,7 @@ TEST(Validation, SetsParseAndRefuse) {
 // Both sets on a case erythro has no set for: the thesis's rows as before, erythro's rows say so
 // and fail, and the verdict follows erythro's.
 TEST(Validation, BothSetsWithoutAnErythroSetSayWhyAndFail) {
-  ValidationOptions o;
-  o.executable = ERYTHRO_CLI_PATH;
-  o.out = fresh_dir("both2d");
-  o.cases = {"rest-2d"};
-  o.jobs = 1;
-  o.sets = ValidationSets::Both;
+  const ValidationOptions o = one_case("both2d", "rest-2d", ValidationSets::Both);
   const ValidationResult r = run_validation(o);
   write_validation_outputs(r, o);
   ASSERT_EQ(r.rows.size(), 6u);
@@ -170,12 +174,7 @@ TEST(Validation, BothSetsWithoutAnErythroSetSayWhyAndFail) {
 // erythro's rest set on the 3D rest: the case runs with E-rest-3D at its fitted N, every row
 // names the preset, says it was fitted to that quantity, and takes its value from the case.
 TEST(Validation, ErythroSetRunsItsPresetAndMarksFittedRows) {
-  ValidationOptions o;
-  o.executable = ERYTHRO_CLI_PATH;
-  o.out = fresh_dir("erythro3d");
-  o.cases = {"rest-3d"};
-  o.jobs = 1;
-  o.sets = ValidationSets::Erythro;
+  const ValidationOptions o = one_case("erythro3d", "rest-3d", ValidationSets::Erythro);
   const ValidationResult r = run_validation(o);
   write_validation_outputs(r, o);
   ASSERT_EQ(r.cases.size(), 1u);
@@ -193,6 +192,52 @@ TEST(Validation, ErythroSetRunsItsPresetAndMarksFittedRows) {
   EXPECT_DOUBLE_EQ(r.rows[0].erythro, summary["diameter_um"].get<double>());
   EXPECT_DOUBLE_EQ(r.rows[3].erythro, summary["evans_fung"]["thickness_rms_um"].get<double>());
   EXPECT_TRUE(std::filesystem::exists(o.out / "rest_sections.png"));
+}
+
+// The stretching rows at fixed forces are read off the case's own force-diameter curve: here
+// recomputed from its curve.csv by linear interpolation, and compared with Dao et al.'s trend there.
+TEST(Validation, StretchRowsAtFixedForcesComeFromTheCasesCurve) {
+  const ValidationOptions o = one_case("stretch", "stretch-3d", ValidationSets::Thesis);
+  const ValidationResult r = run_validation(o);
+  ASSERT_EQ(r.cases.size(), 1u);
+  ASSERT_EQ(r.cases[0].status, "ok") << r.cases[0].message;
+  std::ifstream in(o.out / "cases" / "stretch-3d" / "curve.csv");
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> cols;
+  {
+    std::stringstream h(header);
+    std::string c;
+    while (std::getline(h, c, ',')) cols.push_back(c);
+  }
+  const auto col = [&](const std::string& n) { return static_cast<std::size_t>(std::find(cols.begin(), cols.end(), n) - cols.begin()); };
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> v;
+    std::stringstream ls(line);
+    std::string c;
+    while (std::getline(ls, c, ',')) v.push_back(std::strtod(c.c_str(), nullptr));
+    rows.push_back(v);
+  }
+  const auto at = [&](double f, const std::string& y) {
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+      const double f0 = rows[i - 1][col("force_pN")], f1 = rows[i][col("force_pN")];
+      if (f >= f0 && f <= f1) return rows[i - 1][col(y)] + (f - f0) / (f1 - f0) * (rows[i][col(y)] - rows[i - 1][col(y)]);
+    }
+    return std::nan("");
+  };
+  int seen = 0;
+  for (const ValidationRow& v : r.rows) {
+    for (const double f : {50.0, 150.0})
+      for (const char* which : {"axial", "transverse"}) {
+        if (v.quantity != fmt::format("{} diameter at {:g} pN", which, f)) continue;
+        ++seen;
+        EXPECT_NEAR(v.erythro, at(f, std::string(which) + "_um"), 1e-9) << v.quantity;
+        const double dao = std::string(which) == "axial" ? 0.016 * f + 7.6165 : -0.0059 * f + 6.7801;  // thesis Eqs. 6.1, 6.2
+        EXPECT_NEAR(v.experiment, dao, 1e-9) << v.quantity;
+      }
+  }
+  EXPECT_EQ(seen, 4);
 }
 
 }  // namespace
