@@ -334,7 +334,7 @@ TEST(Calibration, HeldBackTargetIsReportedNotFitted) {
   const std::string base = R"(
 [calibration]
 name = "held"
-max_iterations = 30
+max_iterations = 4   # the same path with and without the held-back target is the point, not convergence
 [coefficients]
 k_b = { start = "1.6e-14 J/rad", lower = "1e-16 J/rad", upper = "1e-12 J/rad" }
 [loading.indent]
