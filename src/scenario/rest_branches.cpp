@@ -89,8 +89,12 @@ RestStartRecord start_record(const std::vector<StartSpec>& candidates, const std
     const std::string try_start = suggestion(tried, o, rec.path);
     const std::string what =
         tried[keep].converged ? "rested as " + shape_text(tried[keep]) : "did not converge (" + tried[keep].termination + ")";
-    rec.warning = fmt::format("{} {}, not the {} of the thesis's case{}", rec.path, what, rec.expected_shape,
-                              try_start.empty() ? std::string() : "; try --start " + try_start);
+    // With --branch lowest the kept state is the lowest by choice; the first-expected rule is the way
+    // back to the thesis's class (a path label such as "sphere (seed 2)" is no --start value).
+    const std::string hint = o.keep_lowest ? std::string("; --branch first-expected keeps the first start of the expected class")
+                             : try_start.empty() ? std::string()
+                                                 : "; try --start " + try_start;
+    rec.warning = fmt::format("{} {}, not the {} of the thesis's case{}", rec.path, what, rec.expected_shape, hint);
   }
   rec.branches = std::move(tried);
   return rec;
