@@ -61,16 +61,14 @@ int run_validate_command(const ValidateArgs& a) {
   std::printf("\n");
   for (std::size_t i = 0; i < r.rows.size(); ++i) {
     const ValidationRow& first = r.rows[i];
-    if (i > 0 && r.rows[i - 1].case_name == first.case_name && r.rows[i - 1].quantity == first.quantity) continue;
+    if (!opens_check(r, i)) continue;
     std::printf("%-16s %-46s %-11s", first.case_name.c_str(), (first.quantity + " (" + first.unit + ")").c_str(), first.tolerance.c_str());
     for (const std::string& set : present) {
-      for (std::size_t k = i; k < r.rows.size() && r.rows[k].case_name == first.case_name && r.rows[k].quantity == first.quantity; ++k) {
-        const ValidationRow& v = r.rows[k];
-        if (v.set != set) continue;
-        std::printf(" | %-12s %10.4g %10.4g %7.1f %-14s", v.preset.empty() ? "-" : v.preset.c_str(), v.erythro, v.experiment,
-                    100 * v.relative_deviation(), v.status.c_str());
-        if (set == "erythro") std::printf(" %s", v.role.c_str());
-      }
+      const ValidationRow* v = check_row(r, i, set);
+      if (v == nullptr) continue;
+      std::printf(" | %-12s %10.4g %10.4g %7.1f %-14s", v->preset.empty() ? "-" : v->preset.c_str(), v->erythro, v->experiment,
+                  100 * v->relative_deviation(), v->status.c_str());
+      if (set == "erythro") std::printf(" %s", v->role.c_str());
     }
     std::printf("\n");
   }

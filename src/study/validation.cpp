@@ -83,20 +83,30 @@ struct CheckSpec {
   std::optional<CurvePoint> curve = std::nullopt;
 };
 
+// Columns of a case's curve.csv by name (empty series when missing).
+PlotSeries curve(const std::filesystem::path& file, const std::string& xcol, const std::string& ycol, std::string label, std::string color,
+                 bool dashed = false) {
+  PlotSeries s{std::move(label), {}, {}, std::move(color), dashed};
+  if (!std::filesystem::exists(file)) return s;
+  const CsvTable t = read_csv(file);
+  const auto& cols = t.columns();
+  const auto xi = std::find(cols.begin(), cols.end(), xcol), yi = std::find(cols.begin(), cols.end(), ycol);
+  if (xi == cols.end() || yi == cols.end()) return s;
+  for (std::size_t i = 0; i < t.num_rows(); ++i) {
+    s.x.push_back(t.row(i)[static_cast<std::size_t>(xi - cols.begin())]);
+    s.y.push_back(t.row(i)[static_cast<std::size_t>(yi - cols.begin())]);
+  }
+  return s;
+}
+
 // A case's curve file, column y at x = at (linear interpolation between the rows around it, x
 // increasing or decreasing); NaN when the file, a column or a bracketing pair of rows is missing.
 double curve_value(const std::filesystem::path& dir, const CheckSpec::CurvePoint& c) {
-  const std::filesystem::path f = dir / c.file;
-  if (!std::filesystem::exists(f)) return kNaN;
-  const CsvTable t = read_csv(f);
-  const auto& cols = t.columns();
-  const auto xi = std::find(cols.begin(), cols.end(), c.x), yi = std::find(cols.begin(), cols.end(), c.y);
-  if (xi == cols.end() || yi == cols.end()) return kNaN;
-  const auto X = static_cast<std::size_t>(xi - cols.begin()), Y = static_cast<std::size_t>(yi - cols.begin());
-  for (std::size_t i = 1; i < t.num_rows(); ++i) {
-    const double x0 = t.row(i - 1)[X], x1 = t.row(i)[X];
+  const PlotSeries s = curve(dir / c.file, c.x, c.y, "", "");
+  for (std::size_t i = 1; i < s.x.size(); ++i) {
+    const double x0 = s.x[i - 1], x1 = s.x[i];
     if ((c.at >= x0 && c.at <= x1) || (c.at <= x0 && c.at >= x1))
-      return x1 == x0 ? t.row(i)[Y] : t.row(i - 1)[Y] + (c.at - x0) / (x1 - x0) * (t.row(i)[Y] - t.row(i - 1)[Y]);
+      return x1 == x0 ? s.y[i] : s.y[i - 1] + (c.at - x0) / (x1 - x0) * (s.y[i] - s.y[i - 1]);
   }
   return kNaN;
 }
@@ -303,6 +313,20 @@ std::vector<std::string> validation_sets_present(const ValidationResult& r) {
 }
 
 namespace {
+bool same_check(const ValidationRow& a, const ValidationRow& b) { return a.case_name == b.case_name && a.quantity == b.quantity; }
+}  // namespace
+
+bool opens_check(const ValidationResult& r, std::size_t i) { return i == 0 || !same_check(r.rows[i - 1], r.rows[i]); }
+
+const ValidationRow* check_row(const ValidationResult& r, std::size_t i, const std::string& set) {
+  std::size_t k = i;
+  while (k > 0 && same_check(r.rows[k - 1], r.rows[i])) --k;
+  for (; k < r.rows.size() && same_check(r.rows[k], r.rows[i]); ++k)
+    if (r.rows[k].set == set) return &r.rows[k];
+  return nullptr;
+}
+
+namespace {
 
 std::string preset_of(const std::vector<std::pair<std::string, StudyValue>>& parameters) {
   for (const auto& [key, value] : parameters)
@@ -448,22 +472,6 @@ PlotSeries outline(const std::filesystem::path& file, std::string label, std::st
   return s;
 }
 
-// Columns of a case's curve.csv by name (empty series when missing).
-PlotSeries curve(const std::filesystem::path& file, const std::string& xcol, const std::string& ycol, std::string label, std::string color,
-                 bool dashed = false) {
-  PlotSeries s{std::move(label), {}, {}, std::move(color), dashed};
-  if (!std::filesystem::exists(file)) return s;
-  const CsvTable t = read_csv(file);
-  const auto& cols = t.columns();
-  const auto xi = std::find(cols.begin(), cols.end(), xcol), yi = std::find(cols.begin(), cols.end(), ycol);
-  if (xi == cols.end() || yi == cols.end()) return s;
-  for (std::size_t i = 0; i < t.num_rows(); ++i) {
-    s.x.push_back(t.row(i)[static_cast<std::size_t>(xi - cols.begin())]);
-    s.y.push_back(t.row(i)[static_cast<std::size_t>(yi - cols.begin())]);
-  }
-  return s;
-}
-
 }  // namespace
 
 void write_validation_outputs(const ValidationResult& r, const ValidationOptions& o) {
@@ -520,12 +528,10 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
                   status_column, 2};
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
       const ValidationRow& first = r.rows[i];
-      if (i > 0 && r.rows[i - 1].case_name == first.case_name && r.rows[i - 1].quantity == first.quantity) continue;
+      if (!opens_check(r, i)) continue;
       std::vector<ordered_json> row = {first.case_name, first.quantity, first.unit, first.thesis};
       for (const std::string& set : sets) {
-        const ValidationRow* v = nullptr;
-        for (std::size_t k = i; k < r.rows.size() && r.rows[k].case_name == first.case_name && r.rows[k].quantity == first.quantity; ++k)
-          if (r.rows[k].set == set) v = &r.rows[k];
+        const ValidationRow* v = check_row(r, i, set);
         if (v == nullptr) {
           row.insert(row.end(), {"-", nullptr, nullptr, nullptr, "-"});
           if (set == "erythro") row.push_back("-");
@@ -554,12 +560,11 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
       devs.push_back({set == "thesis" ? "thesis's tables" : "erythro's sets", {}, {}, set == "thesis" ? "#1f77b4" : "#2ca02c"});
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
       const ValidationRow& v = r.rows[i];
-      if (i > 0 && r.rows[i - 1].case_name == v.case_name && r.rows[i - 1].quantity == v.quantity) continue;
+      if (!opens_check(r, i)) continue;
       cats.push_back(v.case_name + ": " + v.quantity);
       for (std::size_t k = 0; k < sets.size(); ++k) {
-        double y = kNaN;
-        for (std::size_t j = i; j < r.rows.size() && r.rows[j].case_name == v.case_name && r.rows[j].quantity == v.quantity; ++j)
-          if (r.rows[j].set == sets[k] && std::isfinite(r.rows[j].erythro)) y = r.rows[j].deviation_in_tolerances();
+        const ValidationRow* w = check_row(r, i, sets[k]);
+        const double y = w && std::isfinite(w->erythro) ? w->deviation_in_tolerances() : kNaN;
         devs[k].y.push_back(std::isfinite(y) ? y : 0.0);
       }
     }

@@ -92,6 +92,10 @@ struct ValidationResult {
 
 // The sets that have rows in r, in the order thesis, erythro.
 std::vector<std::string> validation_sets_present(const ValidationResult& r);
+// A check's rows are consecutive in r.rows (one per set). opens_check: rows[i] is its check's first
+// row; check_row: the row of `set` in the check rows[i] belongs to (nullptr when that set has none).
+bool opens_check(const ValidationResult& r, std::size_t i);
+const ValidationRow* check_row(const ValidationResult& r, std::size_t i, const std::string& set);
 
 // Runs the cases (child processes, `jobs` at once) into options.out/cases/<name> and checks them.
 ValidationResult run_validation(const ValidationOptions& options);
