@@ -168,16 +168,29 @@ std::string render_bar_chart_svg(const PlotSpec& spec, const std::vector<std::st
   std::string svg = open_plot(spec, box);
   svg += y_ticks(spec, box, y0, y1, pyt);
   const double base = spec.log_y ? y0 : 0.0;
-  const std::size_t nc = std::max<std::size_t>(1, categories.size()), ns = std::max<std::size_t>(1, series.size());
+  std::size_t bars = 0;
+  for (const auto& s : series) bars += s.level ? 0 : 1;
+  const std::size_t nc = std::max<std::size_t>(1, categories.size()), ns = std::max<std::size_t>(1, bars);
   const double group = pw / static_cast<double>(nc), bar = 0.8 * group / static_cast<double>(ns);
   for (std::size_t i = 0; i < categories.size(); ++i) {
     const double gx = ml + group * static_cast<double>(i) + 0.1 * group;
+    std::size_t slot = 0;
     for (std::size_t k = 0; k < series.size(); ++k) {
-      if (i >= series[k].y.size() || !usable(series[k].y[i])) continue;
-      const double t = ty(series[k].y[i]);
-      const double top = pyt(std::max(t, base)), bottom = pyt(std::min(t, base));
-      svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"/>\n",
-                         gx + bar * static_cast<double>(k), top, bar, std::max(0.5, bottom - top), series[k].color);
+      const bool drawn = i < series[k].y.size() && usable(series[k].y[i]);
+      if (series[k].level) {
+        if (drawn)
+          svg += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"2\"{}/>\n", gx - 0.05 * group,
+                             pyt(ty(series[k].y[i])), gx + 0.85 * group, pyt(ty(series[k].y[i])), series[k].color,
+                             series[k].dashed ? " stroke-dasharray=\"6,4\"" : "");
+        continue;
+      }
+      if (drawn) {
+        const double t = ty(series[k].y[i]);
+        const double top = pyt(std::max(t, base)), bottom = pyt(std::min(t, base));
+        svg += fmt::format("<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"{}\"/>\n",
+                           gx + bar * static_cast<double>(slot), top, bar, std::max(0.5, bottom - top), series[k].color);
+      }
+      ++slot;
     }
     const double cx = ml + group * (static_cast<double>(i) + 0.5);
     svg += fmt::format("<text x=\"{0:.2f}\" y=\"{1}\" text-anchor=\"end\" transform=\"rotate(-35 {0:.2f} {1})\">{2}</text>\n", cx,
@@ -187,8 +200,12 @@ std::string render_bar_chart_svg(const PlotSpec& spec, const std::vector<std::st
   svg += axis_titles(spec, box, spec.height - 8);
   for (std::size_t k = 0; k < series.size(); ++k) {
     const double ly = mt + 14 + 18 * static_cast<double>(k);
-    svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"20\" height=\"10\" fill=\"{}\"/><text x=\"{}\" y=\"{}\">{}</text>\n", ml + pw + 10,
-                       ly - 5, series[k].color, ml + pw + 36, ly + 4, escape(series[k].label));
+    if (series[k].level)
+      svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\"{4}/>", ml + pw + 10, ly,
+                         ml + pw + 30, series[k].color, series[k].dashed ? " stroke-dasharray=\"6,4\"" : "");
+    else
+      svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"20\" height=\"10\" fill=\"{}\"/>", ml + pw + 10, ly - 5, series[k].color);
+    svg += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", ml + pw + 36, ly + 4, escape(series[k].label));
   }
   svg += "</svg>\n";
   return svg;

@@ -79,6 +79,7 @@ ordered_json figure_json(const ReportFigure& f) {
     sj["dashed"] = s.dashed;
     sj["points"] = s.points;
     sj["line"] = s.line;
+    if (!f.categories.empty() && s.level) sj["level"] = true;
     series.push_back(sj);
   }
   j["series"] = series;

@@ -43,7 +43,8 @@ std::pair<std::string, StudyValue> opt(std::string key, std::vector<std::string>
 constexpr double kIndentE_kPa = 7.57, kIndentE_sd_kPa = 3.25;
 constexpr double kAdheredHeight_um = 2.1, kContactArea_um2 = 54.7;
 // Dao et al. 2003 (thesis Eqs. 6.1, 6.2): linear fits of axial/transverse diameter against force.
-// Table 7.2 (thesis p. 130, from confocal images): mean spicule number (3D) and tip radius.
+// Table 7.2 (thesis p. 130, from three SEM images per stage): mean spicule number (3D) and tip radius
+// (data/targets/barns_2018_spicules.csv).
 struct StageReference {
   const char* stage;
   double count, radius_um;
@@ -246,7 +247,7 @@ const std::vector<ValidationCase>& validation_cases() {
       } else if (c.name.ends_with("-2d")) {
         c.erythro_missing = "erythro's fitted sets are 3D";
       } else {
-        c.erythro_missing = "erythro has no fitted morphology set yet (issue 18)";
+        c.erythro_missing = "no erythro morphology set: no (mu, kappa) at N 1922 reaches Table 7.2's tips (docs/studies/fitted-sets.md §8)";
       }
     }
     // Each case runs a scenario of the registry (its command and its study cases).
@@ -472,6 +473,35 @@ PlotSeries outline(const std::filesystem::path& file, std::string label, std::st
   return s;
 }
 
+// The figure of check rows[i]: one bar per set with its value, the experiment (a level per set: read
+// at a run's own force it differs between sets) and the tolerance band about it.
+ReportFigure check_figure(const ValidationResult& r, std::size_t i, const std::vector<std::string>& sets) {
+  const ValidationRow& first = r.rows[i];
+  const std::string unit = first.unit == "1" ? "" : " (" + first.unit + ")";
+  ReportFigure f;
+  f.spec = {first.case_name + ": " + first.quantity, "parameter set", first.quantity + unit, false, false, 640, 440};
+  PlotSeries value{"value", {}, {}, "#1f77b4"}, exp{"experiment", {}, {}, "#d62728"}, lo{"- tolerance", {}, {}, "#f4a3a3", true},
+      hi{"+ tolerance", {}, {}, "#f4a3a3", true};
+  exp.level = lo.level = hi.level = true;
+  std::string results;
+  for (const std::string& set : sets) {
+    const ValidationRow* v = check_row(r, i, set);
+    const std::string who = set == "thesis" ? "thesis's table" : "erythro's set";
+    f.categories.push_back(fmt::format("{} ({})", who, v && !v->preset.empty() ? v->preset : "none"));
+    const bool have = v && std::isfinite(v->erythro);
+    value.y.push_back(have ? v->erythro : kNaN);
+    exp.y.push_back(v ? v->experiment : kNaN);
+    lo.y.push_back(v ? v->experiment - v->tolerance_abs : kNaN);
+    hi.y.push_back(v ? v->experiment + v->tolerance_abs : kNaN);
+    results += fmt::format("{}{}: {}{}", results.empty() ? "" : "; ", who, v ? v->status : "no row",
+                           v && !v->role.empty() ? " (" + v->role + ")" : "");
+  }
+  f.series = {value, exp, lo, hi};
+  f.caption = fmt::format("{}. Experiment: {}; tolerance {} ({}). A missing bar: no value (see the table).", results, first.experiment_source,
+                          first.tolerance, first.tolerance_basis);
+  return f;
+}
+
 }  // namespace
 
 void write_validation_outputs(const ValidationResult& r, const ValidationOptions& o) {
@@ -622,16 +652,32 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
   }
   {
     std::vector<std::string> cats;
-    PlotSeries ours{"erythro (detected)", {}, {}, "#1f77b4"}, table{"Table 7.2", {}, {}, "#d62728"};
-    for (const ValidationRow& v : r.rows)
-      if (v.quantity == "spicules" && v.set == "thesis") {
-        cats.push_back(v.case_name);
-        ours.y.push_back(v.erythro);
-        table.y.push_back(v.experiment);
+    std::vector<PlotSeries> s;
+    for (const std::string& set : sets)
+      s.push_back({set == "thesis" ? "detected, thesis's table (T7.1-3D)" : "detected, erythro's set", {}, {}, set == "thesis" ? "#1f77b4" : "#2ca02c"});
+    PlotSeries table{"Table 7.2", {}, {}, "#d62728"};
+    for (std::size_t i = 0; i < r.rows.size(); ++i) {
+      if (r.rows[i].quantity != "spicules" || !opens_check(r, i)) continue;
+      cats.push_back(r.rows[i].case_name);
+      for (std::size_t k = 0; k < sets.size(); ++k) {
+        const ValidationRow* w = check_row(r, i, sets[k]);
+        s[k].y.push_back(w ? w->erythro : kNaN);
       }
+      table.y.push_back(r.rows[i].experiment);
+    }
+    s.push_back(table);
     if (!cats.empty())
-      report.figures.push_back(write_figure(dir, {"spicules", {"Spicules per cell, echinocyte stages (3D)", "stage", "spicules"}, {ours, table}, cats,
+      report.figures.push_back(write_figure(dir, {"spicules", {"Spicules per cell, echinocyte stages (3D)", "stage", "spicules"}, s, cats,
                                                   "Compare with the thesis's Fig. 7.4.", {}}));
+  }
+  // A figure per check: each set's value beside the experiment and its tolerance band.
+  for (std::size_t i = 0, n = 0; i < r.rows.size(); ++i) {
+    if (!opens_check(r, i)) continue;
+    ++n;
+    const ValidationRow& first = r.rows[i];
+    ReportFigure f = check_figure(r, i, sets);
+    f.name = fmt::format("check_{:02d}_{}", n, first.case_name);
+    report.figures.push_back(write_figure(dir, std::move(f)));
   }
   ordered_json summary;
   summary["erythro_version"] = ERYTHRO_VERSION;

@@ -66,3 +66,41 @@ TEST(SvgPlot, BarHeightsAreProportionalToValues) {
 
 }  // namespace
 }  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// A level series is a horizontal line across each group at its value (the top of a bar of the same
+// value), not a bar: the bars keep their slots and widths as without it.
+TEST(SvgPlot, BarChartLevelsAreLinesAtTheirValues) {
+  PlotSeries bars{"value", {}, {2.0, 4.0}, "#aa0000"};
+  PlotSeries level{"experiment", {}, {4.0, 2.0}, "#00aa00"};
+  level.level = true;
+  level.dashed = true;
+  const std::string svg = render_bar_chart_svg({"t", "x", "y"}, {"a", "b"}, {bars, level});
+  const std::string plain = render_bar_chart_svg({"t", "x", "y"}, {"a", "b"}, {bars});
+  auto rects = [](const std::string& s, const std::string& fill) {
+    std::vector<std::pair<double, double>> out;  // (y, height)
+    for (size_t p = s.find("fill=\"" + fill + "\""); p != std::string::npos; p = s.find("fill=\"" + fill + "\"", p + 1)) {
+      const size_t r = s.rfind("<rect", p);
+      out.push_back({std::stod(s.substr(s.find("y=\"", r) + 3)), std::stod(s.substr(s.find("height=\"", r) + 8))});
+    }
+    return out;
+  };
+  EXPECT_EQ(rects(svg, "#00aa00").size(), 0u);  // no bar, no swatch for a level
+  EXPECT_EQ(rects(svg, "#aa0000"), rects(plain, "#aa0000"));
+  // Level rows: category a at 4 (the top of b's bar), category b at 2 (the top of a's bar).
+  std::vector<double> rows;
+  for (size_t p = svg.find("stroke=\"#00aa00\""); p != std::string::npos; p = svg.find("stroke=\"#00aa00\"", p + 1)) {
+    const size_t l = svg.rfind("<line", p);
+    rows.push_back(std::stod(svg.substr(svg.find("y1=\"", l) + 4)));
+  }
+  ASSERT_EQ(rows.size(), 3u);  // two levels and the legend's line
+  const auto r = rects(svg, "#aa0000");
+  EXPECT_NEAR(rows[0], r[1].first, 0.01);
+  EXPECT_NEAR(rows[1], r[0].first, 0.01);
+  EXPECT_NE(svg.find("stroke-dasharray"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace erythro

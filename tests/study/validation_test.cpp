@@ -169,6 +169,22 @@ TEST(Validation, BothSetsWithoutAnErythroSetSayWhyAndFail) {
   EXPECT_EQ(out["deciding_set"].get<std::string>(), "erythro");
   EXPECT_EQ(out["per_set"]["thesis"]["checks"].get<int>(), 3);
   EXPECT_EQ(out["rows"][1]["set"].get<std::string>(), "erythro");
+  // A figure per check, both sets in it: the thesis's value as a bar, none for the missing set.
+  for (int k = 1; k <= 3; ++k) {
+    const auto svg_path = o.out / fmt::format("check_{:02d}_rest-2d.svg", k);
+    ASSERT_TRUE(std::filesystem::exists(svg_path)) << svg_path;
+    EXPECT_TRUE(std::filesystem::exists(o.out / fmt::format("check_{:02d}_rest-2d.png", k)));
+    std::ifstream in(svg_path);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    const std::string svg = ss.str();
+    EXPECT_NE(svg.find("thesis's table (T3.2)"), std::string::npos);
+    EXPECT_NE(svg.find("erythro's set (none)"), std::string::npos);
+    std::size_t value_fills = 0;
+    for (std::size_t p = svg.find("fill=\"#1f77b4\""); p != std::string::npos; p = svg.find("fill=\"#1f77b4\"", p + 1)) ++value_fills;
+    EXPECT_EQ(value_fills, 2u);  // the thesis's bar and the legend's swatch
+  }
+  EXPECT_FALSE(std::filesystem::exists(o.out / "check_04_rest-2d.svg"));
 }
 
 // erythro's rest set on the 3D rest: the case runs with E-rest-3D at its fitted N, every row

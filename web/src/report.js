@@ -8,19 +8,20 @@
 //             note_columns?: int (the last columns hold long notes: drawn small)}]
 //   figures: [{name, title, x_label, y_label, log_y, equal_aspect, kind: "line"|"bar", caption,
 //              categories?: [string] (bar), files?: [string] (the static SVG/PNG of the figure),
-//              series: [{label, x: [number], y: [number], color, dashed, points}]}]
+//              series: [{label, x: [number], y: [number], color, dashed, points, line,
+//                        level? (bar: a horizontal level across the categories at y, not bars)}]}]
 //   shapes?: {dim: 2|3, triangles: [i0,j0,k0, i1,...] (3D), frames: [{label, positions: [x,y,z,...]
 //             (3 per particle, um), spheres?: [{center:[x,y,z], radius, color, label}]}],
 //             fields: [{name, unit, values: [[per particle] per frame]}]}
 // When done, window.erythroReport = {ready, figures, view3d, errors} tells a test what rendered.
 import {
-  Chart, ScatterController, BarController, LineElement, PointElement, BarElement, LinearScale,
+  Chart, ScatterController, BarController, LineController, LineElement, PointElement, BarElement, LinearScale,
   LogarithmicScale, CategoryScale, Legend, Title, Tooltip,
 } from 'chart.js';
 import * as THREE from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 
-Chart.register(ScatterController, BarController, LineElement, PointElement, BarElement, LinearScale,
+Chart.register(ScatterController, BarController, LineController, LineElement, PointElement, BarElement, LinearScale,
   LogarithmicScale, CategoryScale, Legend, Title, Tooltip);
 
 const state = { ready: false, figures: 0, view3d: { rendered: false, particles: 0, frames: 0 }, errors: [] };
@@ -117,6 +118,12 @@ function drawFigure(f, canvas) {
     datasets = f.series.map((s) => {
       check(Array.isArray(s.y) && s.y.length === f.categories.length,
         `figure "${f.name}", series "${s.label}": ${s.y ? s.y.length : 'no'} values for ${f.categories.length} categories`);
+      if (s.level) {
+        return {
+          type: 'line', label: s.label, data: s.y, borderColor: s.color, backgroundColor: s.color, borderWidth: 2,
+          borderDash: s.dashed ? [6, 4] : [], pointRadius: 0, stepped: 'middle', spanGaps: false, order: -1,
+        };
+      }
       return { label: s.label, data: s.y, backgroundColor: s.color };
     });
   } else {

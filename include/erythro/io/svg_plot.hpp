@@ -13,6 +13,9 @@ struct PlotSeries {
   bool dashed = false;
   bool points = false;  // a marker at each point (measured data)
   bool line = true;     // join the points (false: markers only)
+  // Bar charts only: drawn as a level, a horizontal line across each category's group at y[i]
+  // (e.g. an experiment's value and its tolerance band), not as a bar.
+  bool level = false;
 };
 
 struct PlotSpec {
@@ -26,6 +29,7 @@ std::string render_line_plot_svg(const PlotSpec& spec, const std::vector<PlotSer
 
 // Grouped bar chart: one group per category, one bar per series (series[k].y[i] is category i's
 // value; x is unused). Non-finite values leave a gap. log_y: bars from the axis' lower end.
+// Series marked `level` are drawn as horizontal lines across each group instead (dashed if set).
 std::string render_bar_chart_svg(const PlotSpec& spec, const std::vector<std::string>& categories,
                                  const std::vector<PlotSeries>& series);
 
