@@ -480,9 +480,9 @@ ReportFigure check_figure(const ValidationResult& r, std::size_t i, const std::v
   const std::string unit = first.unit == "1" ? "" : " (" + first.unit + ")";
   ReportFigure f;
   f.spec = {first.case_name + ": " + first.quantity, "parameter set", first.quantity + unit, false, false, 640, 440};
-  PlotSeries value{"value", {}, {}, "#1f77b4"}, exp{"experiment", {}, {}, "#d62728"}, lo{"- tolerance", {}, {}, "#f4a3a3", true},
+  PlotSeries value{"value", {}, {}, "#1f77b4"}, measured{"experiment", {}, {}, "#d62728"}, lo{"- tolerance", {}, {}, "#f4a3a3", true},
       hi{"+ tolerance", {}, {}, "#f4a3a3", true};
-  exp.level = lo.level = hi.level = true;
+  measured.level = lo.level = hi.level = true;
   std::string results;
   for (const std::string& set : sets) {
     const ValidationRow* v = check_row(r, i, set);
@@ -490,13 +490,13 @@ ReportFigure check_figure(const ValidationResult& r, std::size_t i, const std::v
     f.categories.push_back(fmt::format("{} ({})", who, v && !v->preset.empty() ? v->preset : "none"));
     const bool have = v && std::isfinite(v->erythro);
     value.y.push_back(have ? v->erythro : kNaN);
-    exp.y.push_back(v ? v->experiment : kNaN);
+    measured.y.push_back(v ? v->experiment : kNaN);
     lo.y.push_back(v ? v->experiment - v->tolerance_abs : kNaN);
     hi.y.push_back(v ? v->experiment + v->tolerance_abs : kNaN);
     results += fmt::format("{}{}: {}{}", results.empty() ? "" : "; ", who, v ? v->status : "no row",
                            v && !v->role.empty() ? " (" + v->role + ")" : "");
   }
-  f.series = {value, exp, lo, hi};
+  f.series = {value, measured, lo, hi};
   f.caption = fmt::format("{}. Experiment: {}; tolerance {} ({}). A missing bar: no value (see the table).", results, first.experiment_source,
                           first.tolerance, first.tolerance_basis);
   return f;
@@ -654,7 +654,7 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     std::vector<std::string> cats;
     std::vector<PlotSeries> s;
     for (const std::string& set : sets)
-      s.push_back({set == "thesis" ? "detected, thesis's table (T7.1-3D)" : "detected, erythro's set", {}, {}, set == "thesis" ? "#1f77b4" : "#2ca02c"});
+      s.push_back({set == "thesis" ? "T7.1-3D (thesis)" : "erythro's set", {}, {}, set == "thesis" ? "#1f77b4" : "#2ca02c"});
     PlotSeries table{"Table 7.2", {}, {}, "#d62728"};
     for (std::size_t i = 0; i < r.rows.size(); ++i) {
       if (r.rows[i].quantity != "spicules" || !opens_check(r, i)) continue;
@@ -665,6 +665,8 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
       }
       table.y.push_back(r.rows[i].experiment);
     }
+    // A set with no value at any stage (erythro has no morphology set) gets no series.
+    std::erase_if(s, [](const PlotSeries& p) { return std::none_of(p.y.begin(), p.y.end(), [](double y) { return std::isfinite(y); }); });
     s.push_back(table);
     if (!cats.empty())
       report.figures.push_back(write_figure(dir, {"spicules", {"Spicules per cell, echinocyte stages (3D)", "stage", "spicules"}, s, cats,

@@ -71,7 +71,7 @@ void expect_values(const Preset& p, const Expected& e) {
 // The presets of the field's model families follow the thesis's (issue 21), in document order,
 // then erythro's own fitted sets (issue 18).
 constexpr const char* kFamilyPresets[] = {"F2010", "L2002"};
-constexpr const char* kErythroPresets[] = {"E-rest-3D", "E-stretch-3D", "E-indent-3D"};
+constexpr const char* kErythroPresets[] = {"E-rest-3D", "E-stretch-3D", "E-indent-3D", "E-joint-3D"};
 
 void expect_family_presets(const std::vector<Preset>& presets) {
   for (std::size_t i = 0; i < std::size(kFamilyPresets); ++i) {
