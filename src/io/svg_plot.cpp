@@ -22,6 +22,9 @@ std::string escape(const std::string& s) {
   return out;
 }
 
+// The stroke attribute of a dashed line ("" for a solid one).
+const char* dash(bool dashed) { return dashed ? " stroke-dasharray=\"6,4\"" : ""; }
+
 // "Nice" tick positions covering [lo, hi].
 std::vector<double> ticks(double lo, double hi) {
   const double span = hi - lo;
@@ -126,7 +129,7 @@ std::string render_line_plot_svg(const PlotSpec& spec, const std::vector<PlotSer
     }
     if (s.line)
       svg += fmt::format("<polyline clip-path=\"url(#plot)\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\"{} points=\"{}\"/>\n",
-                         s.color, s.dashed ? " stroke-dasharray=\"6,4\"" : "", pts);
+                         s.color, dash(s.dashed), pts);
     if (s.points)
       for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
         if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || (spec.log_y && s.y[i] <= 0)) continue;
@@ -136,7 +139,7 @@ std::string render_line_plot_svg(const PlotSpec& spec, const std::vector<PlotSer
     const double ly = mt + 14 + 18 * legend++;
     svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\"{4}/>"
                        "<text x=\"{5}\" y=\"{6}\">{7}</text>\n",
-                       ml + pw + 10, ly, ml + pw + 34, s.color, s.dashed ? " stroke-dasharray=\"6,4\"" : "", ml + pw + 40, ly + 4,
+                       ml + pw + 10, ly, ml + pw + 34, s.color, dash(s.dashed), ml + pw + 40, ly + 4,
                        escape(s.label));
   }
   svg += "</svg>\n";
@@ -181,7 +184,7 @@ std::string render_bar_chart_svg(const PlotSpec& spec, const std::vector<std::st
         if (drawn)
           svg += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" stroke-width=\"2\"{}/>\n", gx - 0.05 * group,
                              pyt(ty(series[k].y[i])), gx + 0.85 * group, pyt(ty(series[k].y[i])), series[k].color,
-                             series[k].dashed ? " stroke-dasharray=\"6,4\"" : "");
+                             dash(series[k].dashed));
         continue;
       }
       if (drawn) {
@@ -202,7 +205,7 @@ std::string render_bar_chart_svg(const PlotSpec& spec, const std::vector<std::st
     const double ly = mt + 14 + 18 * static_cast<double>(k);
     if (series[k].level)
       svg += fmt::format("<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"2\"{4}/>", ml + pw + 10, ly,
-                         ml + pw + 30, series[k].color, series[k].dashed ? " stroke-dasharray=\"6,4\"" : "");
+                         ml + pw + 30, series[k].color, dash(series[k].dashed));
     else
       svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"20\" height=\"10\" fill=\"{}\"/>", ml + pw + 10, ly - 5, series[k].color);
     svg += fmt::format("<text x=\"{}\" y=\"{}\">{}</text>\n", ml + pw + 36, ly + 4, escape(series[k].label));

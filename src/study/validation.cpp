@@ -473,6 +473,9 @@ PlotSeries outline(const std::filesystem::path& file, std::string label, std::st
   return s;
 }
 
+// A set's name in the table's column groups and the figures' categories.
+std::string set_label(const std::string& set) { return set == "thesis" ? "thesis's table" : "erythro's set"; }
+
 // The figure of check rows[i]: one bar per set with its value, the experiment (a level per set: read
 // at a run's own force it differs between sets) and the tolerance band about it.
 ReportFigure check_figure(const ValidationResult& r, std::size_t i, const std::vector<std::string>& sets) {
@@ -486,7 +489,7 @@ ReportFigure check_figure(const ValidationResult& r, std::size_t i, const std::v
   std::string results;
   for (const std::string& set : sets) {
     const ValidationRow* v = check_row(r, i, set);
-    const std::string who = set == "thesis" ? "thesis's table" : "erythro's set";
+    const std::string who = set_label(set);
     f.categories.push_back(fmt::format("{} ({})", who, v && !v->preset.empty() ? v->preset : "none"));
     const bool have = v && std::isfinite(v->erythro);
     value.y.push_back(have ? v->erythro : kNaN);
@@ -540,7 +543,7 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     // The experiment per set: read at the run's own force (Dao et al. at the 7 um stretch) it differs.
     std::vector<std::string> cols = {"case", "quantity", "unit", "thesis (text)"};
     for (const std::string& set : sets) {
-      const std::string who = set == "thesis" ? "thesis's table" : "erythro's set";
+      const std::string who = set_label(set);
       cols.insert(cols.end(), {who + ": preset", who + ": value", who + ": experiment", who + ": deviation (%)", who + ": result"});
       if (set == "erythro") cols.push_back("erythro's set: fitted / held back");
     }
