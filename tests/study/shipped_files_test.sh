@@ -79,6 +79,12 @@ for f in "$src"/calibrations/erythro/*.toml; do
   echo "ok $(basename "$f") (erythro's fits)"
   n=$((n + 1))
 done
+# The fitted-sets study's other files (docs/studies/fitted-sets.md §8): the morphology attempt (a
+# calibration) and its grid (a study).
+cp "$src/docs/studies/fitted-sets/attempt-morphology-3d.toml" "$src/docs/studies/fitted-sets/morphology-grid.toml" "$dir/"
+"$erythro" calibrate "$dir/attempt-morphology-3d.toml" --list | grep -q "held back" || { echo "FAIL: attempt-morphology-3d.toml"; exit 1; }
+[ "$("$erythro" sweep "$dir/morphology-grid.toml" --list | grep -c -v '^#')" -eq 36 ] || { echo "FAIL: morphology-grid.toml is not its 36 cases"; exit 1; }
+echo "ok attempt-morphology-3d.toml, morphology-grid.toml"
 for f in "$src"/docs/studies/model-families/*.toml; do   # the model families' universality fits (docs/studies/model-families.md)
   cp "$f" "$dir/"
   out=$("$erythro" calibrate "$dir/$(basename "$f")" --list) || { echo "FAIL: $f refused"; exit 1; }
