@@ -40,12 +40,19 @@ find_package(PkgConfig REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0)
+# libpng (Debian libpng-dev, which librsvg2-dev's cairo pulls in): encodes those PNGs.
+find_package(PNG REQUIRED)
 
 set(ERYTHRO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
     -Wnon-virtual-dtor -Wold-style-cast -Woverloaded-virtual -Wnull-dereference)
 
 add_library(erythro_options INTERFACE)
 target_compile_options(erythro_options INTERFACE ${ERYTHRO_WARNINGS})
+# No errno from the math functions (erythro never reads it after one) and no floating-point traps
+# (erythro enables none): sqrt compiles to one instruction and the batched element loops, whose
+# selects compute both sides, vectorise (src/energy/element_batch.hpp). Neither changes a result.
+# No FMA contraction: a kernel gives the same bits whatever instructions the compiler picks.
+target_compile_options(erythro_options INTERFACE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   target_compile_options(erythro_options INTERFACE -O3)
 endif()
@@ -76,7 +83,7 @@ target_include_directories(erythro_lib PUBLIC ${CMAKE_SOURCE_DIR}/include)
 target_compile_definitions(erythro_lib PUBLIC ERYTHRO_VERSION="${PROJECT_VERSION}")
 target_link_libraries(erythro_lib
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE tomlplusplus::tomlplusplus SQLite::SQLite3 Ceres::ceres PkgConfig::RSVG erythro_options)
+  PRIVATE tomlplusplus::tomlplusplus SQLite::SQLite3 Ceres::ceres PkgConfig::RSVG PNG::PNG erythro_options)
 # GLib's and librsvg's headers are not -Wpedantic clean; system headers.
 target_include_directories(erythro_lib SYSTEM PRIVATE ${RSVG_INCLUDE_DIRS} ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(erythro_lib PRIVATE ${CHOLMOD_LIBRARY})

@@ -27,6 +27,7 @@ packages=(
   libceres-dev           # Ceres Solver: least-squares calibration of the coefficients
   libsuitesparse-dev     # SuiteSparse CHOLMOD (+ METIS): Newton's sparse Cholesky factorisation
   librsvg2-dev           # librsvg + cairo: the PNG copy of every SVG plot
+  libpng-dev             # libpng: encodes those PNGs
 )
 # The Python package (pybind11 module + numpy arrays).
 if ((want_python)); then

@@ -9,6 +9,7 @@
 #include "erythro/core/error.hpp"
 #include "erythro/energy/area_difference_terms.hpp"
 #include "erythro/energy/ring_terms.hpp"
+#include "erythro/energy/surface_passes.hpp"
 #include "erythro/morphology/spicule_regions.hpp"
 #include "erythro/energy/surface_terms.hpp"
 
@@ -104,11 +105,21 @@ EnergyModel build_energy_model(const Membrane& membrane, const ModelParameters& 
   const std::vector<double>& l0 = geometry.link_length;
   const std::vector<double>& a0 = geometry.triangle_area;
   const double lm = mean(l0);
-  model.add(std::make_unique<SurfaceStretch>(topo, per_interaction(std::move(coeff.stretch), fields.stretch_factor, "stretch_factor"), l0));
-  model.add(std::make_unique<SurfaceLocalArea>(topo, per_interaction(std::move(coeff.area), fields.area_factor, "area_factor"), a0));
-  model.add(std::make_unique<SurfaceBending>(topo, per_interaction(std::move(coeff.bend), fields.bend_factor, "bend_factor"),
-                                             angles(membrane, ne, params, fields.alpha0_rad), lm));
-  model.add(std::make_unique<SurfaceVolume>(topo, coeff.volume, coeff.reference_enclosed, lm));
+  auto stretch = std::make_unique<SurfaceStretch>(topo, per_interaction(std::move(coeff.stretch), fields.stretch_factor, "stretch_factor"), l0);
+  auto area = std::make_unique<SurfaceLocalArea>(topo, per_interaction(std::move(coeff.area), fields.area_factor, "area_factor"), a0);
+  auto bending = std::make_unique<SurfaceBending>(topo, per_interaction(std::move(coeff.bend), fields.bend_factor, "bend_factor"),
+                                                  angles(membrane, ne, params, fields.alpha0_rad), lm);
+  auto volume = std::make_unique<SurfaceVolume>(topo, coeff.volume, coeff.reference_enclosed, lm);
+  // One pass over the edges for stretch and bending, one over the triangles for local area and
+  // volume (surface_passes.hpp): the same energies, two loops instead of four.
+  auto edge_pass = std::make_unique<SurfaceEdgePass>(*stretch, *bending);
+  auto triangle_pass = std::make_unique<SurfaceTrianglePass>(*area, *volume);
+  model.add(std::move(stretch));
+  model.add(std::move(area));
+  model.add(std::move(bending));
+  model.add(std::move(volume));
+  model.add_fused(std::move(edge_pass));
+  model.add_fused(std::move(triangle_pass));
   if (const AreaDifferenceSpec& ade = params.morphology.area_difference; ade.active())
     model.add(std::make_unique<SurfaceAreaDifference>(topo, ade.stiffness, ade.reduced_target,
                                                       std::accumulate(a0.begin(), a0.end(), 0.0), lm));

@@ -10,6 +10,7 @@
 #include <unsupported/Eigen/AutoDiff>
 
 #include "erythro/energy/block_hessian.hpp"
+#include "point3.hpp"
 
 namespace erythro::detail {
 
@@ -32,9 +33,15 @@ Eigen::Matrix<Dual<K>, D, 1> seed_point(const double* p, int m) {
 // grads[m]) to h, block (particles[m], particles[n]) for every pair: the element couples only
 // its own particles, and grads differentiated w.r.t. the element coordinates give both (m, n)
 // and (n, m), so the sum over elements stays symmetric to round-off.
-template <int K, int D, std::size_t M>
-void add_element_hessian(const std::array<int, M>& particles,
-                         const std::array<Eigen::Matrix<Dual<K>, D, 1>, M>& grads, BlockHessian& h) {
+// The same seed as a P3 (point3.hpp), for the kernels written on it (D = 3).
+template <int K>
+P3<Dual<K>> seed_p3(const double* p, int m) {
+  return {Dual<K>(p[0], K, 3 * m), Dual<K>(p[1], K, 3 * m + 1), Dual<K>(p[2], K, 3 * m + 2)};
+}
+
+// G: a D-vector of Dual<K> indexed by [] (an Eigen vector or a P3).
+template <int K, int D, std::size_t M, class G>
+void add_element_hessian(const std::array<int, M>& particles, const std::array<G, M>& grads, BlockHessian& h) {
   static_assert(K == D * static_cast<int>(M));
   double b[D * D];
   for (std::size_t m = 0; m < M; ++m)

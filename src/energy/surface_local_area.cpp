@@ -3,7 +3,9 @@
 #include <numeric>
 
 #include "erythro/core/error.hpp"
+#include "element_batch.hpp"
 #include "element_hessian.hpp"
+#include "triangle_area_kernel.hpp"
 #include "erythro/energy/surface_terms.hpp"
 #include "vec3.hpp"
 
@@ -16,46 +18,44 @@ SurfaceLocalArea::SurfaceLocalArea(std::shared_ptr<const SurfaceTopology> topo, 
     throw Error("SurfaceLocalArea: k and A0 need one entry per triangle");
   schedule_ = detail::ElementSchedule::build<3>(topo_->num_triangles(), topo_->num_vertices(),
                                                 [&](int t) { return topo_->triangles()[static_cast<std::size_t>(t)]; });
+  plan_ = detail::BatchPlan::build<3>(topo_->num_triangles(), topo_->num_vertices(),
+                                     [&](int t) { return topo_->triangles()[static_cast<std::size_t>(t)]; });
 }
 
 namespace {
 
-// One triangle's E = k/2 (A - A0)^2 and its gradient (g[m] = dE/dp_m), for any scalar type.
-template <class T>
-[[gnu::always_inline]] inline T triangle_area_energy(const detail::Vec3<T>& p0, const detail::Vec3<T>& p1, const detail::Vec3<T>& p2, double k,
-                       double a0, std::array<detail::Vec3<T>, 3>* g) {
-  using std::sqrt;
-  const detail::Vec3<T> n = (p1 - p0).cross(p2 - p0);
-  const T twice_area = sqrt(n.squaredNorm());
-  const T da = 0.5 * twice_area - a0;
-  if (g) {
-    // dA/dx_i = 1/2 nhat x (edge opposite i, counter-clockwise).
-    const detail::Vec3<T> c = ((0.5 * k) * da / twice_area) * n;
-    (*g)[0] = c.cross(p2 - p1);
-    (*g)[1] = c.cross(p0 - p2);
-    (*g)[2] = c.cross(p1 - p0);
+// The triangle kernel on every element of a batch (coeff k, A0).
+template <bool WithGrad>
+[[gnu::always_inline]] inline void triangle_batch(detail::ElementBatch<3>& b) {
+  using P = detail::P3<double>;
+  std::array<P, 3> g;
+  for (int j = 0; j < b.count; ++j) {
+    const P p0{b.in[0][j], b.in[1][j], b.in[2][j]}, p1{b.in[3][j], b.in[4][j], b.in[5][j]}, p2{b.in[6][j], b.in[7][j], b.in[8][j]};
+    b.energy[0][j] = detail::triangle_area_energy<double>(p0, p1, p2, b.coeff[0][j], b.coeff[1][j], WithGrad ? &g : nullptr);
+    if constexpr (WithGrad) b.put_gradient(j, g, b.coeff[0][j] != 0.0);
   }
-  return (0.5 * k) * da * da;
 }
+ERYTHRO_BATCH_CLONES void triangle_batch_value(detail::ElementBatch<3>& b) { triangle_batch<false>(b); }
+ERYTHRO_BATCH_CLONES void triangle_batch_gradient(detail::ElementBatch<3>& b) { triangle_batch<true>(b); }
 
 }  // namespace
 
 double SurfaceLocalArea::evaluate(std::span<const double> x, std::span<double> grad) const {
-  const auto& tris = topo_->triangles();
   const bool with_grad = !grad.empty();
   return schedule_.sum([&](int begin, int end) {
+    detail::ElementBatch<3> b;
     double e = 0.0;
-    std::array<V3, 3> g;
-    for (std::size_t t = static_cast<std::size_t>(begin); t < static_cast<std::size_t>(end); ++t) {
-      if (k_[t] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
-      const auto [i0, i1, i2] = tris[t];
-      e += triangle_area_energy<double>(detail::load3(x, i0), detail::load3(x, i1), detail::load3(x, i2), k_[t], a0_[t],
-                                        with_grad ? &g : nullptr);
-      if (with_grad) {
-        detail::add3(grad, i0, g[0]);
-        detail::add3(grad, i1, g[1]);
-        detail::add3(grad, i2, g[2]);
+    for (int s = begin; s < end; s += b.kSize) {
+      b.count = std::min(b.kSize, end - s);
+      b.gather(plan_, s / b.kSize, x);
+      for (int j = 0; j < b.count; ++j) {
+        const std::size_t t = static_cast<std::size_t>(s + j);
+        b.coeff[0][j] = k_[t];
+        b.coeff[1][j] = a0_[t];
       }
+      with_grad ? triangle_batch_gradient(b) : triangle_batch_value(b);
+      if (with_grad) b.scatter_gradient(plan_, s / b.kSize, grad);
+      e = b.add_energy(0, e, 0);  // k = 0: switched off
     }
     return e;
   });
@@ -64,13 +64,13 @@ double SurfaceLocalArea::evaluate(std::span<const double> x, std::span<double> g
 bool SurfaceLocalArea::add_hessian(std::span<const double> x, BlockHessian& h) const {
   using D = detail::Dual<9>;
   const auto& tris = topo_->triangles();
-  std::array<detail::Vec3<D>, 3> g;
+  std::array<detail::P3<D>, 3> g;
   for (std::size_t t = 0; t < tris.size(); ++t) {
     if (k_[t] == 0.0) continue;
     const auto [i0, i1, i2] = tris[t];
-    triangle_area_energy<D>(detail::seed_point<9, 3>(&x[3 * static_cast<std::size_t>(i0)], 0),
-                            detail::seed_point<9, 3>(&x[3 * static_cast<std::size_t>(i1)], 1),
-                            detail::seed_point<9, 3>(&x[3 * static_cast<std::size_t>(i2)], 2), k_[t], a0_[t], &g);
+    detail::triangle_area_energy<D>(detail::seed_p3<9>(&x[3 * static_cast<std::size_t>(i0)], 0),
+                            detail::seed_p3<9>(&x[3 * static_cast<std::size_t>(i1)], 1),
+                            detail::seed_p3<9>(&x[3 * static_cast<std::size_t>(i2)], 2), k_[t], a0_[t], &g);
     detail::add_element_hessian<9, 3, 3>({i0, i1, i2}, g, h);
   }
   return true;

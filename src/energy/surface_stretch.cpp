@@ -1,7 +1,9 @@
 #include <algorithm>
+#include <array>
 #include <numeric>
 
 #include "erythro/core/error.hpp"
+#include "spring_kernel.hpp"
 #include "erythro/energy/block_hessian.hpp"
 #include "erythro/energy/surface_terms.hpp"
 #include "vec3.hpp"
@@ -25,16 +27,13 @@ double SurfaceStretch::sum(std::span<const double> x, std::span<double> grad, st
   for (std::size_t i = begin; i < end; ++i) {
     if (k_[i] == 0.0) continue;  // switched off (e.g. frozen: all its particles fixed)
     const auto [a, b] = edges[i];
-    const V3 d = detail::load3(x, b) - detail::load3(x, a);
-    const double l = d.norm();
-    const double dl = l - l0_[i];
-    const double ei = 0.5 * k_[i] * dl * dl;
+    std::array<detail::P3<double>, 2> g;
+    const double ei = detail::spring_energy(detail::load_p3(x, a), detail::load_p3(x, b), k_[i], l0_[i], grad.empty() ? nullptr : &g);
     e += ei;
     on_interaction(i, ei);
     if (!grad.empty()) {
-      const V3 f = (k_[i] * dl / l) * d;
-      detail::add3(grad, b, f);
-      detail::add3(grad, a, -f);
+      for (int c = 0; c < 3; ++c) grad[3 * static_cast<std::size_t>(b) + c] += g[1][c];
+      for (int c = 0; c < 3; ++c) grad[3 * static_cast<std::size_t>(a) + c] += g[0][c];
     }
   }
   return e;

@@ -2,6 +2,7 @@
 
 #include "erythro/energy/block_hessian.hpp"
 #include "erythro/energy/surface_terms.hpp"
+#include "point3.hpp"
 #include "vec3.hpp"
 
 namespace erythro {
@@ -16,21 +17,26 @@ SurfaceVolume::SurfaceVolume(std::shared_ptr<const SurfaceTopology> topo, double
 double SurfaceVolume::enclosed_volume(std::span<const double> x, const SurfaceTopology& topo) {
   double v = 0.0;
   for (const auto& [i0, i1, i2] : topo.triangles())
-    v += detail::load3(x, i0).dot(detail::load3(x, i1).cross(detail::load3(x, i2)));
+    v += detail::load_p3(x, i0).dot(detail::load_p3(x, i1).cross(detail::load_p3(x, i2)));
   return v / 6.0;
+}
+
+double SurfaceVolume::volume(std::span<const double> x) const {
+  const auto& tris = topo_->triangles();
+  return schedule_.sum([&](int begin, int end) {
+    double sum = 0.0;
+    for (std::size_t t = static_cast<std::size_t>(begin); t < static_cast<std::size_t>(end); ++t) {
+      const auto& [i0, i1, i2] = tris[t];
+      sum += detail::load_p3(x, i0).dot(detail::load_p3(x, i1).cross(detail::load_p3(x, i2)));
+    }
+    return sum;
+  }) / 6.0;
 }
 
 double SurfaceVolume::evaluate(std::span<const double> x, std::span<double> grad) const {
   const auto& tris = topo_->triangles();
   // Two passes: the volume (as enclosed_volume, in the schedule's order), then dE/dV dV.
-  const double v = schedule_.sum([&](int begin, int end) {
-    double sum = 0.0;
-    for (std::size_t t = static_cast<std::size_t>(begin); t < static_cast<std::size_t>(end); ++t) {
-      const auto& [i0, i1, i2] = tris[t];
-      sum += detail::load3(x, i0).dot(detail::load3(x, i1).cross(detail::load3(x, i2)));
-    }
-    return sum;
-  }) / 6.0;
+  const double v = volume(x);
   const double rel = (v - v_ref_) / v_ref_;
   if (!grad.empty()) {
     const double c = k_ * rel / v_ref_ / 6.0;  // dE/dV times the 1/6 of dV

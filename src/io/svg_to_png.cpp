@@ -1,11 +1,15 @@
-// SVG -> PNG with librsvg and cairo (see io/svg_to_png.hpp).
+// SVG -> PNG with librsvg and cairo, encoded with libpng (see io/svg_to_png.hpp).
 #include "erythro/io/svg_to_png.hpp"
 
+#include <csetjmp>
 #include <cmath>
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include <cairo.h>
 #include <librsvg/rsvg.h>
+#include <png.h>
 
 #include "erythro/core/error.hpp"
 #include "erythro/io/atomic_file.hpp"
@@ -23,15 +27,58 @@ struct ContextDeleter {
   void operator()(cairo_t* c) const { cairo_destroy(c); }
 };
 
-cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
-  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
-  return CAIRO_STATUS_SUCCESS;
-}
-
 std::string take_message(GError* error, const char* fallback) {
   std::string m = error != nullptr && error->message != nullptr ? error->message : fallback;
   if (error != nullptr) g_error_free(error);
   return m;
+}
+
+// The PNG is encoded with libpng directly (cairo's own writer takes zlib's default level):
+// opaque RGB, the Sub filter on every row, zlib level 1: less than a third of the encoding time
+// for files ~1.1-1.3x the size (measured in docs/performance.md, issue 17).
+constexpr int kPngZlibLevel = 1;
+
+struct PngSink {
+  std::string* out;
+  bool failed = false;
+};
+
+extern "C" void png_sink_write(png_structp png, png_bytep data, png_size_t n) {
+  auto* sink = static_cast<PngSink*>(png_get_io_ptr(png));
+  try {
+    sink->out->append(reinterpret_cast<const char*>(data), n);
+  } catch (...) {
+    sink->failed = true;
+  }
+  if (sink->failed) png_error(png, "cannot grow the PNG buffer");  // outside the handler: longjmp
+}
+
+extern "C" void png_sink_flush(png_structp) {}
+
+// rows[y]: row y of width x 3 bytes (RGB). False on a libpng error. Nothing with a destructor
+// lives between setjmp and a longjmp from libpng.
+bool encode_rgb_png(PngSink* sink, png_bytep* rows, png_uint_32 width, png_uint_32 height) {
+  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  if (png == nullptr) return false;
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr) {
+    png_destroy_write_struct(&png, nullptr);
+    return false;
+  }
+  if (setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return false;
+  }
+  png_set_write_fn(png, sink, png_sink_write, png_sink_flush);
+  png_set_compression_level(png, kPngZlibLevel);
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_SUB);  // one filter: no per-row trial of five
+  png_set_IHDR(png, info, width, height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_write_info(png, info);
+  png_write_image(png, rows);
+  png_write_end(png, nullptr);
+  png_destroy_write_struct(&png, &info);
+  return true;
 }
 
 struct ReadState {
@@ -69,8 +116,27 @@ PngImage svg_to_png(std::string_view svg, double scale) {
   if (!rsvg_handle_render_document(handle.get(), cr.get(), &viewport, &error))
     throw Error("cannot render the SVG to PNG: " + take_message(error, "librsvg gave no reason"));
   cairo_surface_flush(surface.get());
-  if (cairo_surface_write_to_png_stream(surface.get(), append_to_string, &img.bytes) != CAIRO_STATUS_SUCCESS)
-    throw Error("cairo could not encode the PNG");
+  // cairo's ARGB32 (native-endian words, premultiplied alpha) to RGB over the white background.
+  const unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  if (data == nullptr) throw Error("cairo gave no pixels for the PNG");
+  const auto cols = static_cast<std::size_t>(img.width), nrows = static_cast<std::size_t>(img.height);
+  std::vector<unsigned char> rgb(3 * cols * nrows);
+  std::vector<png_bytep> rows(nrows);
+  for (std::size_t y = 0; y < nrows; ++y) {
+    rows[y] = rgb.data() + 3 * cols * y;
+    const auto* px = reinterpret_cast<const std::uint32_t*>(data + static_cast<std::size_t>(stride) * y);
+    for (std::size_t x = 0; x < cols; ++x) {
+      const std::uint32_t v = px[x];
+      const unsigned white = 255u - (v >> 24);  // premultiplied: colour + (1 - alpha) white
+      rows[y][3 * x] = static_cast<unsigned char>(((v >> 16) & 0xffu) + white);
+      rows[y][3 * x + 1] = static_cast<unsigned char>(((v >> 8) & 0xffu) + white);
+      rows[y][3 * x + 2] = static_cast<unsigned char>((v & 0xffu) + white);
+    }
+  }
+  PngSink sink{&img.bytes};
+  if (!encode_rgb_png(&sink, rows.data(), static_cast<png_uint_32>(cols), static_cast<png_uint_32>(nrows)))
+    throw Error("libpng could not encode the PNG");
   return img;
 }
 

@@ -86,7 +86,16 @@ TEST(Rest, NewtonFromTheSphereReachesTheDiscocyteLbfgsFinds) {
   EXPECT_EQ(newton.metrics.branch, "oblate-axisymmetric");
   const double e_l = lbfgs.stages.back().summary.energy, e_n = newton.stages.back().summary.energy;
   EXPECT_NEAR(e_n, e_l, 1e-6 * e_l);
-  EXPECT_NEAR(newton.metrics.diameter_um, lbfgs.metrics.diameter_um, 0.01);
+  // The same shape: its in-plane and axial second moments, and the dimple. (Not the diameter to
+  // 0.01 um: it is the extent of the vertices, and with the disc's in-plane orientation nearly
+  // free against the 482-vertex mesh (edges ~0.58 um) the two runs' rims sit on different
+  // vertices: 8.3677 against 8.3346 um, measured, while the second moments agree to 1e-6.)
+  for (int k = 0; k < 3; ++k)
+    EXPECT_NEAR(newton.metrics.gyration_eigenvalues[k], lbfgs.metrics.gyration_eigenvalues[k],
+                1e-3 * lbfgs.metrics.gyration_eigenvalues[k]) << k;
+  EXPECT_NEAR(newton.metrics.gyration_eigenvalues[0] + newton.metrics.gyration_eigenvalues[1],
+              lbfgs.metrics.gyration_eigenvalues[0] + lbfgs.metrics.gyration_eigenvalues[1], 1e-5);
+  EXPECT_NEAR(newton.metrics.thickness_min_um, lbfgs.metrics.thickness_min_um, 1e-3);
 }
 
 // The coarse-to-fine start: T3.3 at N = 482 through the 122-particle sphere ends on the 482

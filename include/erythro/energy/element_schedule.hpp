@@ -60,6 +60,7 @@ class ElementSchedule {
     }
     s.colour_chunk_.push_back(static_cast<int>(s.chunk_.size()));
     s.partial_.assign(static_cast<std::size_t>(chunks), 0.0);
+    s.partial2_.assign(static_cast<std::size_t>(chunks), std::array<double, 2>{});
     return s;
   }
 
@@ -80,13 +81,22 @@ class ElementSchedule {
   template <class F>
   double sum(F&& f) const {
     if (chunk_.empty()) return f(0, n_);
-    return sum_coloured(f);
+    return sum_coloured(f, partial_)[0];
+  }
+
+  // The same for two sums at once (a fused pass: one energy per term): f returns
+  // std::array<double, 2>, each entry summed as sum() sums its one.
+  template <class F>
+  std::array<double, 2> sum2(F&& f) const {
+    if (chunk_.empty()) return f(0, n_);
+    return sum_coloured(f, partial2_);
   }
 
  private:
   // The coloured, threaded sum, out of line: the serial path above then holds no OpenMP region.
-  template <class F>
-  [[gnu::noinline]] double sum_coloured(F& f) const {
+  // partial: one entry per chunk (double or std::array<double, K>).
+  template <class F, class R>
+  [[gnu::noinline]] std::array<double, sizeof(R) / sizeof(double)> sum_coloured(F& f, std::vector<R>& partial) const {
     [[maybe_unused]] const int threads = num_threads();
     const int ncol = colours();
 #if defined(ERYTHRO_HAVE_OPENMP)
@@ -98,11 +108,18 @@ class ElementSchedule {
 #endif
       for (int j = colour_chunk_[static_cast<std::size_t>(k)]; j < colour_chunk_[static_cast<std::size_t>(k) + 1]; ++j) {
         const int c = chunk_[static_cast<std::size_t>(j)];
-        partial_[static_cast<std::size_t>(c)] = f(c * kBlock, std::min(n_, (c + 1) * kBlock));
+        partial[static_cast<std::size_t>(c)] = f(c * kBlock, std::min(n_, (c + 1) * kBlock));
       }
     }
-    double e = 0.0;
-    for (double p : partial_) e += p;
+    constexpr std::size_t kSums = sizeof(R) / sizeof(double);
+    std::array<double, kSums> e{};
+    for (const R& p : partial) {
+      if constexpr (kSums == 1) {
+        e[0] += p;
+      } else {
+        for (std::size_t q = 0; q < kSums; ++q) e[q] += p[q];
+      }
+    }
     return e;
   }
 
@@ -111,6 +128,7 @@ class ElementSchedule {
   std::vector<int> chunk_;         // chunks by colour, then index
   std::vector<int> colour_chunk_;  // each colour's first entry in chunk_, then chunk_.size()
   mutable std::vector<double> partial_;  // the chunks' sums, by chunk (scratch)
+  mutable std::vector<std::array<double, 2>> partial2_;  // the same for sum2
 };
 
 }  // namespace erythro::detail

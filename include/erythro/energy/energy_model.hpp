@@ -8,6 +8,7 @@
 
 #include "erythro/energy/block_hessian.hpp"
 #include "erythro/energy/energy_term.hpp"
+#include "erythro/energy/fused_terms.hpp"
 
 namespace erythro {
 
@@ -17,7 +18,18 @@ class EnergyModel {
  public:
   EnergyModel(int dim, int num_particles) : dim_(dim), num_particles_(num_particles) {}
 
-  void add(std::unique_ptr<EnergyTerm> term) { terms_.push_back(std::move(term)); }
+  void add(std::unique_ptr<EnergyTerm> term) {
+    terms_.push_back(std::move(term));
+    fused_of_.push_back(-1);
+    term_energy_.push_back(0.0);
+  }
+
+  // A pass that evaluates some of the model's terms together (fused_terms.hpp): from now on
+  // evaluate() calls it instead of those terms' own evaluate(). Its terms must be terms of this
+  // model, each in no other pass (erythro::Error otherwise). Energies are unchanged bit for bit;
+  // gradients to round-off.
+  void add_fused(std::unique_ptr<FusedTerms> pass);
+  std::size_t num_fused() const { return fused_.size(); }
 
   int dim() const { return dim_; }
   int num_particles() const { return num_particles_; }
@@ -73,6 +85,10 @@ class EnergyModel {
   int dim_;
   int num_particles_;
   std::vector<std::unique_ptr<EnergyTerm>> terms_;
+  std::vector<std::unique_ptr<FusedTerms>> fused_;
+  std::vector<std::vector<std::size_t>> fused_terms_;  // each pass's terms, as indices into terms_
+  std::vector<int> fused_of_;                          // per term: its pass, or -1
+  mutable std::vector<double> term_energy_;            // per term: evaluate()'s scratch
   std::vector<unsigned char> fixed_;
   std::vector<std::vector<int>> graph_;
   struct Rotation {

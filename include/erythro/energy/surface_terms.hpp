@@ -5,6 +5,7 @@
 #include <span>
 #include <vector>
 
+#include "erythro/energy/batch_plan.hpp"
 #include "erythro/energy/element_schedule.hpp"
 #include "erythro/energy/energy_term.hpp"
 #include "erythro/mesh/surface_topology.hpp"
@@ -21,6 +22,11 @@ class SurfaceStretch final : public EnergyTerm {
   bool add_hessian(std::span<const double> x, BlockHessian& h) const override;
   bool energy_per_particle(std::span<const double> x, std::span<double> e) const override;
   double characteristic_force() const override;
+
+  // For a fused pass (surface_passes.hpp): the topology and, per edge, k (pN/um) and l0 (um).
+  const std::shared_ptr<const SurfaceTopology>& topology() const { return topo_; }
+  std::span<const double> stiffness() const { return k_; }
+  std::span<const double> rest_length() const { return l0_; }
 
  private:
   // The loop of evaluate() over interactions [begin, end), calling on_interaction(i, energy_i)
@@ -48,10 +54,17 @@ class SurfaceLocalArea final : public EnergyTerm {
   // Total area (um^2) of the triangles of topo at positions x (size 3N, um).
   static double surface_area(std::span<const double> x, const SurfaceTopology& topo);
 
+  // For a fused pass (surface_passes.hpp): the topology and, per triangle, k (pN/um^3) and A0
+  // (um^2).
+  const std::shared_ptr<const SurfaceTopology>& topology() const { return topo_; }
+  std::span<const double> stiffness() const { return k_; }
+  std::span<const double> reference_area() const { return a0_; }
+
  private:
   std::shared_ptr<const SurfaceTopology> topo_;
   std::vector<double> k_, a0_;
   detail::ElementSchedule schedule_;  // the triangles' (evaluate)
+  detail::BatchPlan plan_;           // the triangles' batches (evaluate)
 };
 
 // E_B = sum_edges k_e/2 tan^2((alpha_e - alpha0_e)/2) (Eq. 3.12). alpha_e is the internal
@@ -72,6 +85,12 @@ class SurfaceBending final : public EnergyTerm {
   // Internal angle (radians) across hinge h of positions x.
   static double internal_angle(std::span<const double> x, const Hinge& h);
 
+  // For a fused pass (surface_passes.hpp): the topology and, per edge, k (pN um) and
+  // T0 = tan((pi - alpha0)/2).
+  const std::shared_ptr<const SurfaceTopology>& topology() const { return topo_; }
+  std::span<const double> stiffness() const { return k_; }
+  std::span<const double> tan_half_supplement() const { return cot_half_alpha0_; }
+
  private:
   // The loop of evaluate() over interactions [begin, end), calling on_interaction(i, energy_i)
   // for each.
@@ -84,6 +103,7 @@ class SurfaceBending final : public EnergyTerm {
   std::vector<double> cot_half_alpha0_;  // tan((pi - alpha0)/2), precomputed
   double l0_mean_;
   detail::ElementSchedule schedule_;  // the hinges' (evaluate)
+  detail::BatchPlan plan_;           // the hinges' batches (evaluate)
 };
 
 // E_V = k_V/2 ((V - V_ref)/V_ref)^2 (Eqs. 3.13-3.14), V the enclosed volume by the divergence
@@ -101,6 +121,13 @@ class SurfaceVolume final : public EnergyTerm {
   double rank_one_hessian(std::span<const double> x, std::span<double> v) const override;  // v = dV/dx, c = k_V / V_ref^2
 
   static double enclosed_volume(std::span<const double> x, const SurfaceTopology& topo);
+
+  // The enclosed volume (um^3) as evaluate() sums it (the schedule's order), and, for a fused
+  // pass (surface_passes.hpp), the topology, k_V (pN um) and V_ref (um^3).
+  double volume(std::span<const double> x) const;
+  const std::shared_ptr<const SurfaceTopology>& topology() const { return topo_; }
+  double stiffness() const { return k_; }
+  double reference_volume() const { return v_ref_; }
 
  private:
   std::shared_ptr<const SurfaceTopology> topo_;
