@@ -1,6 +1,8 @@
 // Benchmarks: energy + gradient evaluation at the thesis's mesh sizes, and sphere -> discocyte
 // convergence with each minimiser. Report ratios (e.g. damped / fire), not absolute promises.
+#include <array>
 #include <cmath>
+#include <memory>
 
 #include <benchmark/benchmark.h>
 
@@ -8,6 +10,7 @@
 
 #include "erythro/config/presets.hpp"
 #include "erythro/energy/build_energy_model.hpp"
+#include "erythro/energy/surface_passes.hpp"
 #include "erythro/mesh/generators.hpp"
 #include "erythro/scenario/rest.hpp"
 
@@ -90,6 +93,31 @@ void BM_EnergyTerm(benchmark::State& state) {
   time_term(state, m, model, static_cast<std::size_t>(state.range(0)));
 }
 BENCHMARK(BM_EnergyTerm)->DenseRange(0, 3)->Unit(benchmark::kMicrosecond);
+
+// The two fused passes of a 3D model (surface_passes.hpp) at N = 1922 (serial loops): 0 = the
+// edge pass (stretch + bending), 1 = the triangle pass (local area + volume). Compare with the
+// terms' own loops (BM_EnergyTerm: 0 + 2 and 1 + 3).
+void BM_FusedPass(benchmark::State& state) {
+  const Membrane m = squashed(1922);
+  const EnergyModel model = build_energy_model(m, find_preset("T4.1-3D").params);
+  const std::size_t a = state.range(0) == 0 ? 0 : 1, b = state.range(0) == 0 ? 2 : 3;
+  Eigen::VectorXd g(m.positions.size());
+  std::unique_ptr<FusedTerms> pass;
+  if (state.range(0) == 0)
+    pass = std::make_unique<SurfaceEdgePass>(dynamic_cast<const SurfaceStretch&>(model.term(a)),
+                                             dynamic_cast<const SurfaceBending&>(model.term(b)));
+  else
+    pass = std::make_unique<SurfaceTrianglePass>(dynamic_cast<const SurfaceLocalArea&>(model.term(a)),
+                                                 dynamic_cast<const SurfaceVolume&>(model.term(b)));
+  std::array<double, 2> e{};
+  for (auto _ : state) {
+    g.setZero();
+    pass->evaluate({m.positions.data(), static_cast<std::size_t>(m.positions.size())}, {g.data(), static_cast<std::size_t>(g.size())}, e);
+    benchmark::DoNotOptimize(e);
+  }
+  state.SetLabel(state.range(0) == 0 ? "stretch+bending" : "local_area+volume");
+}
+BENCHMARK(BM_FusedPass)->DenseRange(0, 1)->Unit(benchmark::kMicrosecond);
 
 // The morphology terms beside the others of their model: 3D with the area-difference term
 // (term 4 = E_ADE; 0..3 as above), 2D App. C's ring (N = 80) with the leaflet term (term 3 = E_d;

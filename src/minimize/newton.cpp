@@ -69,6 +69,10 @@ std::shared_ptr<NewtonCache> make_newton_cache() { return std::make_shared<Newto
 namespace detail {
 namespace {
 
+// Free unknowns from which the Cholesky factor is supernodal (below: simplicial); between the
+// 1446 of N = 482 and the 5766 of N = 1922, where the two were measured (docs/performance.md).
+constexpr int kSupernodalMinUnknowns = 4000;
+
 // Greedy colouring: particles within two links of each other in the interaction graph get
 // different colours, so one perturbation per colour recovers every Hessian column of it.
 std::vector<std::vector<int>> distance2_colouring(const std::vector<std::vector<int>>& graph,
@@ -174,10 +178,12 @@ class NewtonSolver {
     auto& llt = cache_->llt;
     if (!cache_->analysed) {
       llt.cholmod().print = 0;  // a failed (indefinite) try is expected; CHOLMOD need not say so
-      // Measured (docs/performance.md): the simplicial LL^T with CHOLMOD's nested dissection
-      // (METIS-based) beat AMD and the supernodal factorisation (whose OpenMP/BLAS threads cost
-      // more than they saved on these matrices) at N = 482 and 1922.
-      llt.setMode(Eigen::CholmodSimplicialLLt);
+      // Measured (docs/performance.md): CHOLMOD's nested dissection (METIS-based) beat AMD; the
+      // simplicial LL^T beats the supernodal one on small matrices (N = 482: stretch 0.89 against
+      // 1.09 s) and loses on large ones (factorisation 51 against 81 ms at N = 1922; stretch 5.4
+      // against 6.3 s; rest from the sphere at 7682 2.35 against 3.90 s), once the energy loop
+      // had become cheaper than the factorisations (issue 17).
+      llt.setMode(m_ >= kSupernodalMinUnknowns ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
       llt.cholmod().nmethods = 1;
       llt.cholmod().method[0].ordering = CHOLMOD_NESDIS;
       llt.analyzePattern(a_);
