@@ -23,7 +23,7 @@ double SurfaceVolume::enclosed_volume(std::span<const double> x, const SurfaceTo
 
 double SurfaceVolume::volume(std::span<const double> x) const {
   const auto& tris = topo_->triangles();
-  return schedule_.sum([&](int begin, int end) {
+  return schedule_.sum_read_only([&](int begin, int end) {
     double sum = 0.0;
     for (std::size_t t = static_cast<std::size_t>(begin); t < static_cast<std::size_t>(end); ++t) {
       const auto& [i0, i1, i2] = tris[t];

@@ -84,6 +84,15 @@ class ElementSchedule {
     return sum_coloured(f, partial_)[0];
   }
 
+  // The same for an f that only reads (adds into no per-particle array): the chunks need no
+  // colours, so every chunk runs in one parallel loop (one barrier instead of one per colour);
+  // the result is the same sum as sum()'s, bit for bit.
+  template <class F>
+  double sum_read_only(F&& f) const {
+    if (chunk_.empty()) return f(0, n_);
+    return sum_read_only_parallel(f);
+  }
+
   // The same for two sums at once (a fused pass: one energy per term): f returns
   // std::array<double, 2>, each entry summed as sum() sums its one.
   template <class F>
@@ -120,6 +129,19 @@ class ElementSchedule {
         for (std::size_t q = 0; q < kSums; ++q) e[q] += p[q];
       }
     }
+    return e;
+  }
+
+  template <class F>
+  [[gnu::noinline]] double sum_read_only_parallel(F& f) const {
+    [[maybe_unused]] const int threads = num_threads();
+    const int chunks = static_cast<int>(partial_.size());
+#if defined(ERYTHRO_HAVE_OPENMP)
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+#endif
+    for (int c = 0; c < chunks; ++c) partial_[static_cast<std::size_t>(c)] = f(c * kBlock, std::min(n_, (c + 1) * kBlock));
+    double e = 0.0;
+    for (double p : partial_) e += p;
     return e;
   }
 
