@@ -166,5 +166,31 @@ TEST(ElementSchedule, ParallelTermsAgreeWithTheSerialSumsAndFiniteDifferences) {
   }
 }
 
+// A sum that only reads (the enclosed volume) in one parallel loop over the chunks: the same bits
+// as the coloured sum and for any thread count.
+TEST(ElementSchedule, ReadOnlySumIsTheColouredSumBitForBit) {
+  const Membrane m = rough_sphere();
+  const auto& topo = *m.surface;
+  const auto s = detail::ElementSchedule::build<3>(topo.num_triangles(), topo.num_vertices(),
+                                                   [&](int t) { return topo.triangles()[static_cast<std::size_t>(t)]; });
+  ASSERT_TRUE(s.parallel());
+  auto f = [&](int begin, int end) {
+    double v = 0;
+    for (int t = begin; t < end; ++t) {
+      const auto& [a, b, c] = topo.triangles()[static_cast<std::size_t>(t)];
+      v += m.positions.segment<3>(3 * a).dot(m.positions.segment<3>(3 * b).cross(m.positions.segment<3>(3 * c)));
+    }
+    return v;
+  };
+  const int before = num_threads();
+  set_num_threads(1);
+  const double coloured = s.sum(f);
+  for (int threads : {1, 2, 3}) {
+    set_num_threads(threads);
+    EXPECT_EQ(s.sum_read_only(f), coloured) << threads;
+  }
+  set_num_threads(before);
+}
+
 }  // namespace
 }  // namespace erythro
