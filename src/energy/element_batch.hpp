@@ -56,6 +56,22 @@ struct ElementBatch {
     }
   }
 
+  // Runs the elements [begin, end) (begin a multiple of kSize) batch by batch: gathers batch k's
+  // points, fills column j of coeff with coefficients(i) (element i's C coefficients, a
+  // std::array<double, C>), then calls step(k): the kernel, the scatter, the energies' sums.
+  template <class Coefficients, class Step>
+  void run(const BatchPlan& plan, std::span<const double> x, int begin, int end, Coefficients&& coefficients, Step&& step) {
+    for (int s = begin; s < end; s += kSize) {
+      count = std::min(kSize, end - s);
+      gather(plan, s / kSize, x);
+      for (int j = 0; j < count; ++j) {
+        const std::array<double, C> c = coefficients(static_cast<std::size_t>(s + j));
+        for (int q = 0; q < C; ++q) coeff[q][j] = c[static_cast<std::size_t>(q)];
+      }
+      step(s / kSize);
+    }
+  }
+
   // Stores element j's gradient g[m] (point m's dE/dp, pN) into out; zero where !on (a
   // switched-off element: its kernel's output is discarded, whatever it is).
   template <class G>

@@ -102,18 +102,11 @@ double SurfaceBending::evaluate(std::span<const double> x, std::span<double> gra
   return schedule_.sum([&](int begin, int end) {
     detail::ElementBatch<4> b;
     double e = 0.0;
-    for (int s = begin; s < end; s += b.kSize) {
-      b.count = std::min(b.kSize, end - s);
-      b.gather(plan_, s / b.kSize, x);
-      for (int j = 0; j < b.count; ++j) {
-        const std::size_t i = static_cast<std::size_t>(s + j);
-        b.coeff[0][j] = k_[i];
-        b.coeff[1][j] = cot_half_alpha0_[i];
-      }
+    b.run(plan_, x, begin, end, [&](std::size_t i) { return std::array<double, 2>{k_[i], cot_half_alpha0_[i]}; }, [&](int k) {
       with_grad ? hinge_batch_gradient(b) : hinge_batch_value(b);
-      if (with_grad) b.scatter_gradient(plan_, s / b.kSize, grad);
+      if (with_grad) b.scatter_gradient(plan_, k, grad);
       e = b.add_energy(0, e, 0);  // k = 0: switched off
-    }
+    });
     return e;
   });
 }

@@ -62,21 +62,12 @@ void SurfaceEdgePass::evaluate(std::span<const double> x, std::span<double> grad
   const std::array<double, 2> e = schedule_.sum2([&](int begin, int end) {
     EdgeBatch b;
     std::array<double, 2> sums{0.0, 0.0};
-    for (int s = begin; s < end; s += b.kSize) {
-      b.count = std::min(b.kSize, end - s);
-      b.gather(plan_, s / b.kSize, x);
-      for (int j = 0; j < b.count; ++j) {
-        const std::size_t i = static_cast<std::size_t>(s + j);
-        b.coeff[0][j] = kb[i];
-        b.coeff[1][j] = t0[i];
-        b.coeff[2][j] = ks[i];
-        b.coeff[3][j] = l0[i];
-      }
+    b.run(plan_, x, begin, end, [&](std::size_t i) { return std::array<double, 4>{kb[i], t0[i], ks[i], l0[i]}; }, [&](int k) {
       with_grad ? edge_batch_gradient(b) : edge_batch_value(b);
-      if (with_grad) b.scatter_gradient(plan_, s / b.kSize, grad);
+      if (with_grad) b.scatter_gradient(plan_, k, grad);
       sums[0] = b.add_energy(0, sums[0], 2);
       sums[1] = b.add_energy(1, sums[1], 0);
-    }
+    });
     return sums;
   });
   energies[0] = e[0];

@@ -45,18 +45,11 @@ double SurfaceLocalArea::evaluate(std::span<const double> x, std::span<double> g
   return schedule_.sum([&](int begin, int end) {
     detail::ElementBatch<3> b;
     double e = 0.0;
-    for (int s = begin; s < end; s += b.kSize) {
-      b.count = std::min(b.kSize, end - s);
-      b.gather(plan_, s / b.kSize, x);
-      for (int j = 0; j < b.count; ++j) {
-        const std::size_t t = static_cast<std::size_t>(s + j);
-        b.coeff[0][j] = k_[t];
-        b.coeff[1][j] = a0_[t];
-      }
+    b.run(plan_, x, begin, end, [&](std::size_t t) { return std::array<double, 2>{k_[t], a0_[t]}; }, [&](int k) {
       with_grad ? triangle_batch_gradient(b) : triangle_batch_value(b);
-      if (with_grad) b.scatter_gradient(plan_, s / b.kSize, grad);
+      if (with_grad) b.scatter_gradient(plan_, k, grad);
       e = b.add_energy(0, e, 0);  // k = 0: switched off
-    }
+    });
     return e;
   });
 }
