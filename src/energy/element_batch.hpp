@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "erythro/energy/batch_plan.hpp"
+#include "erythro/energy/element_schedule.hpp"
 
 // On x86-64 with g++, a batch kernel marked ERYTHRO_BATCH_CLONES is compiled twice, for the
 // baseline ISA (SSE2: two doubles a vector) and for AVX2 (four), and the loader picks the one the
@@ -27,6 +28,10 @@
 #endif
 
 namespace erythro::detail {
+
+// A schedule's chunks start at multiples of kBlock, so every batch a chunk runs is a whole batch of
+// the plan (batch k = elements [k kBatchSize, (k + 1) kBatchSize)).
+static_assert(ElementSchedule::kBlock % kBatchSize == 0);
 
 // P points per element (2: an edge, 3: a triangle, 4: a hinge), C coefficients per element, E
 // energies per element (one per term a fused pass evaluates).
