@@ -9,35 +9,37 @@
 namespace erythro {
 
 void EnergyModel::add_fused(std::unique_ptr<FusedTerms> pass) {
-  if (pass->terms().size() > 8) throw Error("EnergyModel::add_fused: a pass of more than 8 terms");
   std::vector<std::size_t> index;
   for (const EnergyTerm* t : pass->terms()) {
     const auto it = std::find_if(terms_.begin(), terms_.end(), [&](const auto& u) { return u.get() == t; });
     if (it == terms_.end()) throw Error("EnergyModel::add_fused: a pass over a term that is not in this model");
     const auto i = static_cast<std::size_t>(it - terms_.begin());
-    if (fused_of_[i] >= 0 || std::find(index.begin(), index.end(), i) != index.end())
+    if (fused_slot_[i] >= 0 || std::find(index.begin(), index.end(), i) != index.end())
       throw Error("EnergyModel::add_fused: term '" + std::string(t->name()) + "' is already in a pass");
     index.push_back(i);
   }
-  for (std::size_t i : index) fused_of_[i] = static_cast<int>(fused_.size());
-  fused_terms_.push_back(std::move(index));
+  for (std::size_t i : index) {
+    fused_slot_[i] = static_cast<int>(pass_energy_.size());
+    pass_energy_.push_back(0.0);
+  }
   fused_.push_back(std::move(pass));
 }
 
 double EnergyModel::evaluate(std::span<const double> x, std::span<double> grad,
                              std::span<double> per_term) const {
   if (!grad.empty()) std::fill(grad.begin(), grad.end(), 0.0);
-  // The fused passes first (their energies into term_energy_), then the other terms; the total
+  // The fused passes first (their energies into pass_energy_), then the other terms; the total
   // in term order, as if every term had been evaluated on its own.
-  for (std::size_t p = 0; p < fused_.size(); ++p) {
-    const auto& index = fused_terms_[p];
-    std::array<double, 8> e{};
-    fused_[p]->evaluate(x, grad, std::span<double>(e.data(), index.size()));
-    for (std::size_t q = 0; q < index.size(); ++q) term_energy_[index[q]] = e[q];
+  std::size_t offset = 0;
+  for (const auto& pass : fused_) {
+    const std::size_t n = pass->terms().size();
+    pass->evaluate(x, grad, std::span<double>(pass_energy_).subspan(offset, n));
+    offset += n;
   }
   double total = 0.0;
   for (std::size_t i = 0; i < terms_.size(); ++i) {
-    const double e = fused_of_[i] >= 0 ? term_energy_[i] : terms_[i]->evaluate(x, grad);
+    const int slot = fused_slot_[i];
+    const double e = slot >= 0 ? pass_energy_[static_cast<std::size_t>(slot)] : terms_[i]->evaluate(x, grad);
     if (!per_term.empty()) per_term[i] = e;
     total += e;
   }

@@ -2,7 +2,6 @@
 #include <cmath>
 
 #include "erythro/core/error.hpp"
-#include "element_batch.hpp"
 #include "element_hessian.hpp"
 #include "hinge_kernel.hpp"
 #include "erythro/energy/surface_terms.hpp"
@@ -18,13 +17,10 @@ SurfaceBending::SurfaceBending(std::shared_ptr<const SurfaceTopology> topo, std:
     throw Error("SurfaceBending: k and alpha0 need one entry per edge");
   cot_half_alpha0_.reserve(alpha0_.size());
   for (double a0 : alpha0_) cot_half_alpha0_.push_back(std::tan(0.5 * (M_PI - a0)));
-  // A hinge's particles in its kernel's gradient order (the schedule's colouring does not depend on it).
-  auto hinge_particles = [&](int i) {
+  schedule_ = detail::ElementSchedule::build<4>(topo_->num_edges(), topo_->num_vertices(), [&](int i) {
     const Hinge& h = topo_->hinges()[static_cast<std::size_t>(i)];
-    return std::array<int, 4>{h.a, h.b, h.v0, h.v1};
-  };
-  schedule_ = detail::ElementSchedule::build<4>(topo_->num_edges(), topo_->num_vertices(), hinge_particles);
-  plan_ = detail::BatchPlan::build<4>(topo_->num_edges(), topo_->num_vertices(), hinge_particles);
+    return std::array<int, 4>{h.v0, h.v1, h.a, h.b};
+  });
 }
 
 // With e = v1 - v0, n0 = e x (a - v0) (outward normal of t0 = (v0, v1, a)) and
@@ -78,36 +74,11 @@ bool SurfaceBending::add_hessian(std::span<const double> x, BlockHessian& hess) 
   return true;
 }
 
-namespace {
-
-// The hinge kernel on every element of a batch (points a, b, v0, v1; coeff k, T0).
-template <bool WithGrad>
-[[gnu::always_inline]] inline void hinge_batch(detail::ElementBatch<4>& b) {
-  using P = detail::P3<double>;
-  std::array<P, 4> g;
-  for (int j = 0; j < b.count; ++j) {
-    const P pa{b.in[0][j], b.in[1][j], b.in[2][j]}, pb{b.in[3][j], b.in[4][j], b.in[5][j]};
-    const P p0{b.in[6][j], b.in[7][j], b.in[8][j]}, p1{b.in[9][j], b.in[10][j], b.in[11][j]};
-    b.energy[0][j] = detail::hinge_energy<double>(p0, p1, pa, pb, b.coeff[0][j], b.coeff[1][j], WithGrad ? &g : nullptr);
-    if constexpr (WithGrad) b.put_gradient(j, g, b.coeff[0][j] != 0.0);
-  }
-}
-ERYTHRO_BATCH_CLONES void hinge_batch_value(detail::ElementBatch<4>& b) { hinge_batch<false>(b); }
-ERYTHRO_BATCH_CLONES void hinge_batch_gradient(detail::ElementBatch<4>& b) { hinge_batch<true>(b); }
-
-}  // namespace
-
+// Every 3D model evaluates this term in the fused edge pass (surface_passes.hpp), batched; its
+// own loop here serves models and tests that use the term alone, and is the plain element loop.
 double SurfaceBending::evaluate(std::span<const double> x, std::span<double> grad) const {
-  const bool with_grad = !grad.empty();
   return schedule_.sum([&](int begin, int end) {
-    detail::ElementBatch<4> b;
-    double e = 0.0;
-    b.run(plan_, x, begin, end, [&](std::size_t i) { return std::array<double, 2>{k_[i], cot_half_alpha0_[i]}; }, [&](int k) {
-      with_grad ? hinge_batch_gradient(b) : hinge_batch_value(b);
-      if (with_grad) b.scatter_gradient(plan_, k, grad);
-      e = b.add_energy(0, e, 0);  // k = 0: switched off
-    });
-    return e;
+    return sum(x, grad, static_cast<std::size_t>(begin), static_cast<std::size_t>(end), [](auto, double) {});
   });
 }
 

@@ -20,8 +20,7 @@ class EnergyModel {
 
   void add(std::unique_ptr<EnergyTerm> term) {
     terms_.push_back(std::move(term));
-    fused_of_.push_back(-1);
-    term_energy_.push_back(0.0);
+    fused_slot_.push_back(-1);
   }
 
   // A pass that evaluates some of the model's terms together (fused_terms.hpp): from now on
@@ -86,9 +85,8 @@ class EnergyModel {
   int num_particles_;
   std::vector<std::unique_ptr<EnergyTerm>> terms_;
   std::vector<std::unique_ptr<FusedTerms>> fused_;
-  std::vector<std::vector<std::size_t>> fused_terms_;  // each pass's terms, as indices into terms_
-  std::vector<int> fused_of_;                          // per term: its pass, or -1
-  mutable std::vector<double> term_energy_;            // per term: evaluate()'s scratch
+  std::vector<int> fused_slot_;              // per term: its entry in pass_energy_, or -1 (in no pass)
+  mutable std::vector<double> pass_energy_;  // the passes' energies, pass by pass (evaluate()'s scratch)
   std::vector<unsigned char> fixed_;
   std::vector<std::vector<int>> graph_;
   struct Rotation {

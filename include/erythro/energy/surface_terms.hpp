@@ -103,7 +103,6 @@ class SurfaceBending final : public EnergyTerm {
   std::vector<double> cot_half_alpha0_;  // tan((pi - alpha0)/2), precomputed
   double l0_mean_;
   detail::ElementSchedule schedule_;  // the hinges' (evaluate)
-  detail::BatchPlan plan_;           // the hinges' batches (evaluate)
 };
 
 // E_V = k_V/2 ((V - V_ref)/V_ref)^2 (Eqs. 3.13-3.14), V the enclosed volume by the divergence
