@@ -15,9 +15,10 @@
 // Cholesky (symbolic analysis once per pattern, kept with the numeric factor across minimisations of
 // the same structure through NewtonCache) and V C V^T taken in by the Woodbury identity:
 // M^-1 g = P^-1 g - W S_c^-1 W^T g, W = P^-1 V, S_c = C^-1 + V^T W (k = 1: Sherman-Morrison). The
-// shift sigma >= 0 is the least of 0, 1e-8, 1e-7, ... times the largest diagonal entry for which
-// the Cholesky factorisation succeeds (a modified Cholesky that needs no inertia: the
-// factorisation's failure is the test), searched from a tenth of the last shift that worked. With
+// shift sigma >= 0 is the first of a tenth of the last shift that worked, then 100 times more per
+// failure (from 0: 1e-6), times the largest diagonal entry, for which the Cholesky factorisation
+// succeeds (a modified Cholesky that needs no inertia: the factorisation's failure is the test;
+// as a preconditioner, a shift larger than needed costs CG iterations, not correctness). With
 // sigma = 0, M = H and CG takes one step: Newton's step exactly.
 //
 // H is assembled, and M factorised, at the start and again when a step's CG needed
@@ -39,6 +40,7 @@
 #pragma GCC diagnostic pop
 
 #include "erythro/core/error.hpp"
+#include "erythro/core/parallel.hpp"
 #include "erythro/energy/block_hessian.hpp"
 #include "monitor.hpp"
 
@@ -72,6 +74,18 @@ namespace {
 // Free unknowns from which the Cholesky factor is supernodal (below: simplicial); between the
 // 1446 of N = 482 and the 5766 of N = 1922, where the two were measured (docs/performance.md).
 constexpr int kSupernodalMinUnknowns = 4000;
+
+// The shift search (relative to the largest diagonal entry): from a tenth of the last shift that
+// worked (0 below 1e-8), then x 100 per failure (from 0: 1e-6), at most 7 tries. A failed try costs nearly a whole factorisation
+// (CHOLMOD fails late in the nested-dissection order), a shift larger than needed only a few CG
+// iterations more: measured (docs/performance.md, issue 17's fourth part) against 1e-8 x 10 (the
+// earlier search): stretch at N = 1922 46 -> 32 factorisations (22 -> 10 failed), Newton rest from
+// the sphere at 1922 33 -> 22 and at 7682 42 -> 27; 1e-8 x 100, 1e-7 x 100, 1e-8 x 30 and
+// 1e-8 x 1000 were between.
+constexpr double kShiftFloor = 1e-8;
+constexpr double kShiftFirst = 1e-6;
+constexpr double kShiftClimb = 100;
+constexpr int kShiftAttempts = 7;
 
 // Greedy colouring: particles within two links of each other in the interaction graph get
 // different colours, so one perturbation per colour recovers every Hessian column of it.
@@ -185,6 +199,7 @@ class NewtonSolver {
       // had become cheaper than the factorisations (issue 17).
       llt.setMode(m_ >= kSupernodalMinUnknowns ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
       llt.cholmod().nmethods = 1;
+      llt.cholmod().quick_return_if_not_posdef = 1;  // a failed shift: stop at the failed column
       llt.cholmod().method[0].ordering = CHOLMOD_NESDIS;
       llt.analyzePattern(a_);
       cache_->analysed = true;
@@ -197,11 +212,14 @@ class NewtonSolver {
     std::vector<double> c_all = c_;
     c_all.insert(c_all.end(), c_pre_.begin(), c_pre_.end());
     double shift = cache_->relative_shift > 0 ? 0.1 * cache_->relative_shift * diag_max : 0.0;
-    if (shift < 1e-8 * diag_max) shift = 0.0;
+    if (shift < kShiftFloor * diag_max) shift = 0.0;
     cache_->valid = false;
-    for (int attempt = 0; attempt < 14; ++attempt) {
+    for (int attempt = 0; attempt < kShiftAttempts; ++attempt) {
       llt.setShift(shift);
-      llt.factorize(a_);
+      {
+        const SerialOpenMpRegions serial;  // CHOLMOD's own 4-thread regions (core/parallel.hpp)
+        llt.factorize(a_);
+      }
       ++cache_->factorisations;
       if (llt.info() == Eigen::Success) {
         cache_->lowrank = false;
@@ -228,7 +246,7 @@ class NewtonSolver {
         cache_->relative_shift = shift / diag_max;
         return true;
       }
-      shift = shift > 0 ? shift * 10 : 1e-8 * diag_max;
+      shift = shift > 0 ? shift * kShiftClimb : kShiftFirst * diag_max;
     }
     return false;
   }

@@ -89,6 +89,16 @@ TEST(ElementSchedule, ColoursPartitionTheChunksAndNoTwoChunksOfAColourShareAPart
     }
   }
   for (int s : seen) EXPECT_EQ(s, 1);
+  // Colours of like sizes, so that the threads share each colour evenly: a greedy colouring alone
+  // gave this mesh's hinges 10 10 10 6 3 4 2 chunks (a last colour of 2 chunks: one per thread of
+  // two, none for a third).
+  int smallest = chunks, largest = 0;
+  for (int c = 0; c < hinges.colours(); ++c) {
+    const int size = static_cast<int>(hinges.colour_chunks(c).size());
+    smallest = std::min(smallest, size);
+    largest = std::max(largest, size);
+  }
+  EXPECT_LE(largest - smallest, 2) << "colour sizes " << smallest << " to " << largest;
   // Below the threshold: the natural order, serial, no colours.
   const Membrane small = make_sphere_with_count(482, 3.3);
   const auto edges = detail::ElementSchedule::build<2>(small.surface->num_edges(), small.surface->num_vertices(),

@@ -5,10 +5,10 @@
 // the particles it touches, builds one ElementSchedule from the elements' particle lists. Small
 // meshes (fewer than kMinParallelElements elements) keep the natural order, serial: the same
 // loop, the same sums as without a schedule. Larger ones are cut into chunks of kBlock
-// consecutive elements, and the chunks coloured greedily in order so that no two chunks of a
-// colour share a particle: the threads share a colour's chunks (each chunk in element order), a
-// colour ends before the next begins, so every particle's gradient receives its contributions in
-// one fixed order, and the energy is the sum of the chunk sums in chunk order. The result depends
+// consecutive elements, and the chunks coloured in order (greedily, then again for colours of
+// like sizes) so that no two chunks of a colour share a particle: the threads share a colour's
+// chunks (each chunk in element order), a colour ends before the next begins, so every
+// particle's gradient receives its contributions in one fixed order, and the energy is the sum of the chunk sums in chunk order. The result depends
 // on the mesh, never on the number of threads. Sizes measured in docs/performance.md (issue 17).
 #include <algorithm>
 #include <array>
@@ -52,6 +52,36 @@ class ElementSchedule {
           if (p >= 0) used[static_cast<std::size_t>(p)] |= std::uint64_t{1} << k;
       colour[static_cast<std::size_t>(c)] = k;
       colours = std::max(colours, k + 1);
+    }
+    // Greedy colouring gives its first colours many chunks and its last ones few (7682 vertices,
+    // triangles: 8 5 5 4 4 2 1 1), and a colour of one chunk runs on one thread. So the chunks are
+    // coloured again, in order, each taking among the colours its earlier neighbours leave free
+    // the one with the fewest chunks so far (the same number of colours where it can; 8 5 5 4 4 2
+    // 1 1 -> 4 4 4 4 4 4 3 3); a colouring, so the same guarantees, fixed by the mesh alone.
+    {
+      std::fill(used.begin(), used.end(), 0);
+      std::vector<int> size(64, 0);
+      int recoloured = colours;
+      for (int c = 0; c < chunks; ++c) {
+        const int lo = c * kBlock, hi = std::min(num_elements, lo + kBlock);
+        std::uint64_t taken = 0;
+        for (int i = lo; i < hi; ++i)
+          for (int p : vertices_of(i))
+            if (p >= 0) taken |= used[static_cast<std::size_t>(p)];
+        int k = -1;
+        for (int q = 0; q < recoloured; ++q)
+          if (!(taken >> q & 1u) && (k < 0 || size[static_cast<std::size_t>(q)] < size[static_cast<std::size_t>(k)])) k = q;
+        if (k < 0) {
+          if (recoloured == 64) return ElementSchedule{num_elements};
+          k = recoloured++;
+        }
+        for (int i = lo; i < hi; ++i)
+          for (int p : vertices_of(i))
+            if (p >= 0) used[static_cast<std::size_t>(p)] |= std::uint64_t{1} << k;
+        colour[static_cast<std::size_t>(c)] = k;
+        ++size[static_cast<std::size_t>(k)];
+      }
+      colours = recoloured;
     }
     for (int k = 0; k < colours; ++k) {
       s.colour_chunk_.push_back(static_cast<int>(s.chunk_.size()));
@@ -102,24 +132,27 @@ class ElementSchedule {
   }
 
  private:
-  // The coloured, threaded sum, out of line: the serial path above then holds no OpenMP region.
+  // The coloured, threaded sum, out of line: the serial path above then holds no team.
   // partial: one entry per chunk (double or std::array<double, K>).
   template <class F, class R>
   [[gnu::noinline]] std::array<double, sizeof(R) / sizeof(double)> sum_coloured(F& f, std::vector<R>& partial) const {
-    [[maybe_unused]] const int threads = num_threads();
+    const int threads = num_threads();
     const int ncol = colours();
-#if defined(ERYTHRO_HAVE_OPENMP)
-#pragma omp parallel num_threads(threads) if (threads > 1)
-#endif
-    for (int k = 0; k < ncol; ++k) {
-#if defined(ERYTHRO_HAVE_OPENMP)
-#pragma omp for schedule(static)
-#endif
-      for (int j = colour_chunk_[static_cast<std::size_t>(k)]; j < colour_chunk_[static_cast<std::size_t>(k) + 1]; ++j) {
-        const int c = chunk_[static_cast<std::size_t>(j)];
-        partial[static_cast<std::size_t>(c)] = f(c * kBlock, std::min(n_, (c + 1) * kBlock));
+    // One team per sum; between colours its threads meet at a spinning barrier.
+    SpinBarrier barrier;
+    auto body = [&](int me, int team) {
+      for (int k = 0; k < ncol; ++k) {
+        // The colour's chunks in contiguous shares; the order in which the threads take them
+        // changes no result: they share no particle.
+        const int lo = colour_chunk_[static_cast<std::size_t>(k)], count = colour_chunk_[static_cast<std::size_t>(k) + 1] - lo;
+        for (int j = lo + me * count / team; j < lo + (me + 1) * count / team; ++j) {
+          const int c = chunk_[static_cast<std::size_t>(j)];
+          partial[static_cast<std::size_t>(c)] = f(c * kBlock, std::min(n_, (c + 1) * kBlock));
+        }
+        if (k + 1 < ncol) barrier.arrive_and_wait(team);
       }
-    }
+    };
+    run_team(threads, body);
     constexpr std::size_t kSums = sizeof(R) / sizeof(double);
     std::array<double, kSums> e{};
     for (const R& p : partial) {
@@ -134,12 +167,13 @@ class ElementSchedule {
 
   template <class F>
   [[gnu::noinline]] double sum_read_only_parallel(F& f) const {
-    [[maybe_unused]] const int threads = num_threads();
+    const int threads = num_threads();
     const int chunks = static_cast<int>(partial_.size());
-#if defined(ERYTHRO_HAVE_OPENMP)
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-#endif
-    for (int c = 0; c < chunks; ++c) partial_[static_cast<std::size_t>(c)] = f(c * kBlock, std::min(n_, (c + 1) * kBlock));
+    auto body = [&](int me, int team) {
+      for (int c = me * chunks / team; c < (me + 1) * chunks / team; ++c)
+        partial_[static_cast<std::size_t>(c)] = f(c * kBlock, std::min(n_, (c + 1) * kBlock));
+    };
+    run_team(threads, body);
     double e = 0.0;
     for (double p : partial_) e += p;
     return e;
