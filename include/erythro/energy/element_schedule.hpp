@@ -8,8 +8,9 @@
 // consecutive elements, and the chunks coloured in order (greedily, then again for colours of
 // like sizes) so that no two chunks of a colour share a particle: the threads share a colour's
 // chunks (each chunk in element order), a colour ends before the next begins, so every
-// particle's gradient receives its contributions in one fixed order, and the energy is the sum of the chunk sums in chunk order. The result depends
-// on the mesh, never on the number of threads. Sizes measured in docs/performance.md (issue 17).
+// particle's gradient receives its contributions in one fixed order, and the energy is the sum
+// of the chunk sums in chunk order. The result depends on the mesh, never on the number of
+// threads. Sizes measured in docs/performance.md (issue 17).
 #include <algorithm>
 #include <array>
 #include <cstdint>
@@ -33,35 +34,18 @@ class ElementSchedule {
     ElementSchedule s;
     s.n_ = num_elements;
     if (num_elements < kMinParallelElements) return s;
-    // Chunks of kBlock consecutive elements, coloured greedily in order: a chunk takes the lowest
-    // colour that no earlier chunk sharing one of its particles has.
+    // Chunks of kBlock consecutive elements, coloured in order. A chunk may not take a colour of an
+    // earlier chunk that shares one of its particles; among the colours below `balance` that are
+    // left it takes the one with the fewest chunks so far, and if none is left, the lowest free
+    // colour (which then counts as below `balance`). With balance 0 that is greedy colouring.
+    // Returns the colours used, 0 past 64.
     const int chunks = (num_elements + kBlock - 1) / kBlock;
     std::vector<std::uint64_t> used(static_cast<std::size_t>(num_particles), 0);
     std::vector<int> colour(static_cast<std::size_t>(chunks));
-    int colours = 0;
-    for (int c = 0; c < chunks; ++c) {
-      const int lo = c * kBlock, hi = std::min(num_elements, lo + kBlock);
-      std::uint64_t taken = 0;
-      for (int i = lo; i < hi; ++i)
-        for (int p : vertices_of(i))
-          if (p >= 0) taken |= used[static_cast<std::size_t>(p)];
-      if (~taken == 0) return ElementSchedule{num_elements};  // over 64 colours: stay serial
-      const int k = __builtin_ctzll(~taken);
-      for (int i = lo; i < hi; ++i)
-        for (int p : vertices_of(i))
-          if (p >= 0) used[static_cast<std::size_t>(p)] |= std::uint64_t{1} << k;
-      colour[static_cast<std::size_t>(c)] = k;
-      colours = std::max(colours, k + 1);
-    }
-    // Greedy colouring gives its first colours many chunks and its last ones few (7682 vertices,
-    // triangles: 8 5 5 4 4 2 1 1), and a colour of one chunk runs on one thread. So the chunks are
-    // coloured again, in order, each taking among the colours its earlier neighbours leave free
-    // the one with the fewest chunks so far (the same number of colours where it can; 8 5 5 4 4 2
-    // 1 1 -> 4 4 4 4 4 4 3 3); a colouring, so the same guarantees, fixed by the mesh alone.
-    {
+    auto colour_in_order = [&](int balance) {
       std::fill(used.begin(), used.end(), 0);
-      std::vector<int> size(64, 0);
-      int recoloured = colours;
+      std::array<int, 64> size{};
+      int colours = 0;
       for (int c = 0; c < chunks; ++c) {
         const int lo = c * kBlock, hi = std::min(num_elements, lo + kBlock);
         std::uint64_t taken = 0;
@@ -69,20 +53,29 @@ class ElementSchedule {
           for (int p : vertices_of(i))
             if (p >= 0) taken |= used[static_cast<std::size_t>(p)];
         int k = -1;
-        for (int q = 0; q < recoloured; ++q)
+        for (int q = 0; q < balance; ++q)
           if (!(taken >> q & 1u) && (k < 0 || size[static_cast<std::size_t>(q)] < size[static_cast<std::size_t>(k)])) k = q;
         if (k < 0) {
-          if (recoloured == 64) return ElementSchedule{num_elements};
-          k = recoloured++;
+          if (~taken == 0) return 0;
+          k = __builtin_ctzll(~taken);
+          if (balance > 0) balance = std::max(balance, k + 1);
         }
         for (int i = lo; i < hi; ++i)
           for (int p : vertices_of(i))
             if (p >= 0) used[static_cast<std::size_t>(p)] |= std::uint64_t{1} << k;
         colour[static_cast<std::size_t>(c)] = k;
         ++size[static_cast<std::size_t>(k)];
+        colours = std::max(colours, k + 1);
       }
-      colours = recoloured;
-    }
+      return colours;
+    };
+    // Greedy colouring gives its first colours many chunks and its last ones few (7682 vertices,
+    // hinges: 10 10 10 6 3 4 2; triangles 8 5 5 4 4 2 1 1), and a colour of one chunk runs on one
+    // thread. So the chunks are coloured again with as many colours, balanced (hinges 6 6 6 5 6 6 5
+    // 5; triangles 4 4 4 3 3 4 3 4 1): a colouring, so the same guarantees, fixed by the mesh.
+    int colours = colour_in_order(0);
+    if (colours > 0) colours = colour_in_order(colours);
+    if (colours == 0) return ElementSchedule{num_elements};  // over 64 colours: stay serial
     for (int k = 0; k < colours; ++k) {
       s.colour_chunk_.push_back(static_cast<int>(s.chunk_.size()));
       for (int c = 0; c < chunks; ++c)
