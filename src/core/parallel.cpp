@@ -59,19 +59,25 @@ std::chrono::microseconds spin_for() {
   return g_oversubscribed.load(std::memory_order_relaxed) ? std::chrono::microseconds(0) : kSpinFor;
 }
 
-// Spins (pause, then yield after spin_for()) until done() is true: for waits on threads that are
-// running (a team's last members, the master's pending count).
-template <class Done>
-void spin_until(Done&& done) {
+// Spins (pause) until done() is true; after spin_for(), calls block() between the checks instead.
+template <class Done, class Block>
+void wait_until(Done&& done, Block&& block) {
   const auto limit = spin_for();
   const auto start = std::chrono::steady_clock::now();
   for (unsigned k = 1; !done(); ++k) {
     cpu_pause();
     if ((k & 63u) == 0 && std::chrono::steady_clock::now() - start > limit) {
-      while (!done()) std::this_thread::yield();
+      while (!done()) block();
       return;
     }
   }
+}
+
+// For waits on threads that are running (a team's last members, the master's pending count):
+// spin, then yield.
+template <class Done>
+void spin_until(Done&& done) {
+  wait_until(done, [] { std::this_thread::yield(); });
 }
 
 thread_local bool t_in_team = false;  // a worker, or the caller inside its own team's body
@@ -128,15 +134,9 @@ class TeamPool {
   void work(int rank, unsigned seen) noexcept {
     t_in_team = true;
     for (;;) {
-      // The next team: spin for spin_for(), then sleep until run() notifies.
-      const auto limit = spin_for();
-      const auto start = std::chrono::steady_clock::now();
-      for (unsigned k = 1; epoch_.load(std::memory_order_acquire) == seen; ++k) {
-        cpu_pause();
-        if ((k & 63u) == 0 && std::chrono::steady_clock::now() - start > limit) {
-          while (epoch_.load(std::memory_order_acquire) == seen) epoch_.wait(seen, std::memory_order_acquire);
-        }
-      }
+      // The next team: spin, then sleep until run() notifies.
+      wait_until([&] { return epoch_.load(std::memory_order_acquire) != seen; },
+                 [&] { epoch_.wait(seen, std::memory_order_acquire); });
       seen = epoch_.load(std::memory_order_acquire);
       if (stop_.load(std::memory_order_acquire)) return;
       if (rank < team_) fn_(context_, rank, team_);

@@ -137,8 +137,8 @@ class ElementSchedule {
       for (int k = 0; k < ncol; ++k) {
         // The colour's chunks in contiguous shares; the order in which the threads take them
         // changes no result: they share no particle.
-        const int lo = colour_chunk_[static_cast<std::size_t>(k)], count = colour_chunk_[static_cast<std::size_t>(k) + 1] - lo;
-        for (int j = lo + me * count / team; j < lo + (me + 1) * count / team; ++j) {
+        const int lo = colour_chunk_[static_cast<std::size_t>(k)], hi = colour_chunk_[static_cast<std::size_t>(k) + 1];
+        for (int j = share_begin(lo, hi, me, team); j < share_begin(lo, hi, me + 1, team); ++j) {
           const int c = chunk_[static_cast<std::size_t>(j)];
           partial[static_cast<std::size_t>(c)] = f(c * kBlock, std::min(n_, (c + 1) * kBlock));
         }
@@ -163,7 +163,7 @@ class ElementSchedule {
     const int threads = num_threads();
     const int chunks = static_cast<int>(partial_.size());
     auto body = [&](int me, int team) {
-      for (int c = me * chunks / team; c < (me + 1) * chunks / team; ++c)
+      for (int c = share_begin(0, chunks, me, team); c < share_begin(0, chunks, me + 1, team); ++c)
         partial_[static_cast<std::size_t>(c)] = f(c * kBlock, std::min(n_, (c + 1) * kBlock));
     };
     run_team(threads, body);
@@ -171,6 +171,9 @@ class ElementSchedule {
     for (double p : partial_) e += p;
     return e;
   }
+
+  // Where thread `me` of `team` starts its contiguous share of [lo, hi) (OpenMP's static schedule).
+  static int share_begin(int lo, int hi, int me, int team) { return lo + me * (hi - lo) / team; }
 
   explicit ElementSchedule(int n) : n_(n) {}
   int n_ = 0;
