@@ -192,10 +192,12 @@ if(ERYTHRO_BUILD_TESTS)
   file(GLOB_RECURSE ERYTHRO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tests/*.cpp)
   add_executable(erythro_tests ${ERYTHRO_TEST_SOURCES})
   target_include_directories(erythro_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests ${CMAKE_SOURCE_DIR}/apps)
+  # tests/minimize/supernodal_solve_test.cpp factorises with CHOLMOD itself.
+  target_include_directories(erythro_tests SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
   target_compile_definitions(erythro_tests PRIVATE
     ERYTHRO_DATA_DIR="${CMAKE_SOURCE_DIR}/data"
     ERYTHRO_CLI_PATH="$<TARGET_FILE:erythro>")
-  target_link_libraries(erythro_tests PRIVATE erythro_cli erythro_lib GTest::gtest GTest::gtest_main SQLite::SQLite3 erythro_options)
+  target_link_libraries(erythro_tests PRIVATE erythro_cli erythro_lib GTest::gtest GTest::gtest_main SQLite::SQLite3 ${CHOLMOD_LIBRARY} erythro_options)
   add_dependencies(erythro_tests erythro)
   include(GoogleTest)
   gtest_discover_tests(erythro_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
@@ -247,5 +249,7 @@ erythro_test_dependency(benchmark ERYTHRO_BUILD_BENCHMARKS "Google Benchmark (li
 if(ERYTHRO_BUILD_BENCHMARKS)
   file(GLOB ERYTHRO_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/bench/*.cpp)
   add_executable(erythro_bench ${ERYTHRO_BENCH_SOURCES})
-  target_link_libraries(erythro_bench PRIVATE erythro_lib benchmark::benchmark benchmark::benchmark_main erythro_options)
+  # BM_PreconditionerSolve (bench/energy_bench.cpp) factorises with CHOLMOD itself.
+  target_include_directories(erythro_bench SYSTEM PRIVATE ${CHOLMOD_INCLUDE_DIR})
+  target_link_libraries(erythro_bench PRIVATE erythro_lib benchmark::benchmark benchmark::benchmark_main ${CHOLMOD_LIBRARY} erythro_options)
 endif()

@@ -1,14 +1,25 @@
 // Benchmarks: energy + gradient evaluation at the thesis's mesh sizes, and sphere -> discocyte
 // convergence with each minimiser. Report ratios (e.g. damped / fire), not absolute promises.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
 
 #include <benchmark/benchmark.h>
 
+// g++ 12 sees a null outerIndexPtr() in Eigen's CHOLMOD view (as in newton.cpp): a false warning.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <Eigen/CholmodSupport>
+#include <Eigen/SparseCore>
+#pragma GCC diagnostic pop
+
+#include "../src/minimize/supernodal_solve.hpp"
+
 #include "erythro/core/parallel.hpp"
 
 #include "erythro/config/presets.hpp"
+#include "erythro/energy/block_hessian.hpp"
 #include "erythro/energy/build_energy_model.hpp"
 #include "erythro/energy/surface_passes.hpp"
 #include "erythro/mesh/generators.hpp"
@@ -74,6 +85,68 @@ void BM_HessianAssembly(benchmark::State& state) {
   per_particle_counters(state, n);
 }
 BENCHMARK(BM_HessianAssembly)->Arg(482)->Arg(1922)->Arg(7682)->Unit(benchmark::kMicrosecond);
+
+// One solve with Newton's preconditioner factor (the supernodal LL^T of the sparse Hessian plus a
+// shift, as newton.cpp factorises it) at the same states: method 0 cholmod_solve (double, BLAS
+// dtrsv + dgemv per supernode), 1 SupernodalSolve (the factor as float, four columns at a time,
+// SSE2/AVX2 clones; what Newton's CG uses since issue 17's fifth part). Compare with
+// BM_EnergyGradient: the truncated CG takes one solve and one gradient per iteration.
+void BM_PreconditionerSolve(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const bool own = state.range(1) == 1;
+  const Membrane m = squashed(n);
+  const EnergyModel model = squashed_model(m);
+  BlockHessian h(3, model.interaction_graph());
+  model.assemble_hessian({m.positions.data(), static_cast<std::size_t>(m.positions.size())}, h);
+  std::vector<Eigen::Triplet<double>> t;
+  double diag_max = 0;
+  for (int i = 0; i < h.num_particles(); ++i)
+    for (int b = h.row_start()[static_cast<std::size_t>(i)]; b < h.row_start()[static_cast<std::size_t>(i) + 1]; ++b) {
+      const int j = h.cols()[static_cast<std::size_t>(b)];
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) {
+          const double v = h.values()[static_cast<std::size_t>(9 * b + 3 * r + c)];
+          if (3 * i + r >= 3 * j + c) t.emplace_back(3 * i + r, 3 * j + c, v);
+          if (3 * i + r == 3 * j + c) diag_max = std::max(diag_max, std::abs(v));
+        }
+    }
+  Eigen::SparseMatrix<double> a(3 * n, 3 * n);
+  a.setFromTriplets(t.begin(), t.end());
+  struct Factor : Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> {
+    const cholmod_factor* factor() const { return m_cholmodFactor; }
+  } f;
+  f.setMode(Eigen::CholmodSupernodalLLt);
+  f.cholmod().nmethods = 1;
+  f.cholmod().method[0].ordering = CHOLMOD_NESDIS;
+  f.cholmod().print = 0;
+  f.analyzePattern(a);
+  // The squashed (not resting) state's Hessian is indefinite: the first shift of 1e-3 x 10^k of
+  // the largest diagonal entry that factorises (the solve's cost does not depend on the values).
+  for (double shift = 1e-3 * diag_max; shift < 1e3 * diag_max; shift *= 10) {
+    f.setShift(shift);
+    f.factorize(a);
+    if (f.info() == Eigen::Success) break;
+  }
+  detail::SupernodalSolve own_solve;
+  if (f.info() != Eigen::Success || !own_solve.bind(*f.factor())) {
+    state.SkipWithError("the shifted Hessian did not factorise");
+    return;
+  }
+  const Eigen::VectorXd b = Eigen::VectorXd::Ones(3 * n);
+  Eigen::VectorXd x(3 * n);
+  for (auto _ : state) {
+    if (own) own_solve.solve(b, x);
+    else x = f.solve(b);
+    benchmark::DoNotOptimize(x.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["factor_entries"] = static_cast<double>(f.factor()->xsize);
+  per_particle_counters(state, n);
+}
+BENCHMARK(BM_PreconditionerSolve)
+    ->ArgsProduct({{482, 1922, 7682}, {0, 1}})
+    ->ArgNames({"n", "own"})
+    ->Unit(benchmark::kMicrosecond);
 
 // Times term `index` of model at the membrane's positions (energy + gradient).
 void time_term(benchmark::State& state, const Membrane& m, const EnergyModel& model, std::size_t index) {

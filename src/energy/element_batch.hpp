@@ -17,15 +17,10 @@
 
 #include "erythro/energy/batch_plan.hpp"
 #include "erythro/energy/element_schedule.hpp"
+#include "../core/isa_clones.hpp"
 
-// On x86-64 with g++, a batch kernel marked ERYTHRO_BATCH_CLONES is compiled twice, for the
-// baseline ISA (SSE2: two doubles a vector) and for AVX2 (four), and the loader picks the one the
-// CPU runs (an ifunc). Without FMA contraction (CMakeLists.txt) both give the same bits.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define ERYTHRO_BATCH_CLONES [[gnu::target_clones("avx2", "default")]]
-#else
-#define ERYTHRO_BATCH_CLONES
-#endif
+// A batch kernel marked ERYTHRO_BATCH_CLONES is compiled for SSE2 and for AVX2 (core/isa_clones.hpp).
+#define ERYTHRO_BATCH_CLONES ERYTHRO_ISA_CLONES
 
 namespace erythro::detail {
 

@@ -14,12 +14,14 @@
 // The preconditioner is M = (S + sigma I) + V C V^T, (S + sigma I) factorised by CHOLMOD's
 // Cholesky (symbolic analysis once per pattern, kept with the numeric factor across minimisations of
 // the same structure through NewtonCache) and V C V^T taken in by the Woodbury identity:
-// M^-1 g = P^-1 g - W S_c^-1 W^T g, W = P^-1 V, S_c = C^-1 + V^T W (k = 1: Sherman-Morrison). The
+// M^-1 g = P^-1 g - W S_c^-1 W^T g, W = P^-1 V, S_c = C^-1 + V^T W (k = 1: Sherman-Morrison); a
+// supernodal P is applied with its factor's values rounded to float (supernodal_solve.hpp: a
+// preconditioner needs no more, and its solves are most of a loading run's time). The
 // shift sigma >= 0 is the first of a tenth of the last shift that worked, then 100 times more per
 // failure (from 0: 1e-6), times the largest diagonal entry, for which the Cholesky factorisation
 // succeeds (a modified Cholesky that needs no inertia: the factorisation's failure is the test;
 // as a preconditioner, a shift larger than needed costs CG iterations, not correctness). With
-// sigma = 0, M = H and CG takes one step: Newton's step exactly.
+// sigma = 0, M = H and CG takes one step, Newton's step exactly (a few with the float copy).
 //
 // H is assembled, and M factorised, at the start and again when a step's CG needed
 // newton_refactor_cg iterations (the factor no longer describes H). At the iterate where H was
@@ -43,6 +45,7 @@
 #include "erythro/core/parallel.hpp"
 #include "erythro/energy/block_hessian.hpp"
 #include "monitor.hpp"
+#include "supernodal_solve.hpp"
 
 namespace erythro {
 
@@ -54,7 +57,23 @@ struct NewtonCache {
   int unknowns = 0;
   std::vector<unsigned char> fixed;
   std::vector<int> pattern_outer, pattern_inner;  // the lower triangle's pattern analysed
-  Eigen::CholmodDecomposition<SpMat, Eigen::Lower> llt;
+  // Eigen's CHOLMOD wrapper, with the factor it holds readable (for SupernodalSolve).
+  struct Cholmod : Eigen::CholmodDecomposition<SpMat, Eigen::Lower> {
+    const cholmod_factor* factor() const { return m_cholmodFactor; }
+  };
+  Cholmod llt;
+  // The triangular solves with a supernodal factor, bound after each factorisation that succeeded
+  // (unbound: a simplicial factor, or one beyond float's range, solved by cholmod_solve).
+  detail::SupernodalSolve supernodal;
+  // z = P^-1 r with the last factorisation.
+  void solve(const Eigen::VectorXd& r, Eigen::VectorXd& z) {
+    if (supernodal.bound()) {
+      z.resize(r.size());
+      supernodal.solve(r, z);
+    } else {
+      z = llt.solve(r);
+    }
+  }
   // Diagonal shift of the last factorisation that succeeded (relative to the largest diagonal
   // entry; 0 = none was needed): where the next search starts.
   double relative_shift = 0;
@@ -71,9 +90,15 @@ std::shared_ptr<NewtonCache> make_newton_cache() { return std::make_shared<Newto
 namespace detail {
 namespace {
 
-// Free unknowns from which the Cholesky factor is supernodal (below: simplicial); between the
-// 1446 of N = 482 and the 5766 of N = 1922, where the two were measured (docs/performance.md).
-constexpr int kSupernodalMinUnknowns = 4000;
+// The factor is supernodal when its analysis counts at least this many flops per entry of L
+// (CHOLMOD's own rule for its automatic choice, Common->supernodal_switch, default 40; applied
+// here to the LL^T factor the shift search needs, which CHOLMOD's automatic mode would make an
+// LDL^T below the switch). The ring's banded Hessians count 9.5 (2D, N = 50-800), the sphere's
+// 88 (N = 122) to 280 (N = 1922). Measured (docs/performance.md, issue 17's fifth part) with
+// SupernodalSolve's solves: 3D supernodal from N = 122 (stretch at N = 482 0.89 -> 0.71 s, Newton
+// rest at 482 0.19 -> 0.17 s); 2D simplicial (rest T4.1-2D at N = 400: 0.19 s simplicial, 0.22 s
+// supernodal).
+constexpr double kSupernodalSwitch = 40;
 
 // The shift search (relative to the largest diagonal entry): from a tenth of the last shift that
 // worked (0 below 1e-8), then x 100 per failure (from 0: 1e-6), at most 7 tries. A failed try costs nearly a whole factorisation
@@ -192,16 +217,16 @@ class NewtonSolver {
     auto& llt = cache_->llt;
     if (!cache_->analysed) {
       llt.cholmod().print = 0;  // a failed (indefinite) try is expected; CHOLMOD need not say so
-      // Measured (docs/performance.md): CHOLMOD's nested dissection (METIS-based) beat AMD; the
-      // simplicial LL^T beats the supernodal one on small matrices (N = 482: stretch 0.89 against
-      // 1.09 s) and loses on large ones (factorisation 51 against 81 ms at N = 1922; stretch 5.4
-      // against 6.3 s; rest from the sphere at 7682 2.35 against 3.90 s), once the energy loop
-      // had become cheaper than the factorisations (issue 17).
-      llt.setMode(m_ >= kSupernodalMinUnknowns ? Eigen::CholmodSupernodalLLt : Eigen::CholmodSimplicialLLt);
+      // Measured (docs/performance.md): CHOLMOD's nested dissection (METIS-based) beat AMD.
       llt.cholmod().nmethods = 1;
       llt.cholmod().quick_return_if_not_posdef = 1;  // a failed shift: stop at the failed column
       llt.cholmod().method[0].ordering = CHOLMOD_NESDIS;
+      llt.setMode(Eigen::CholmodSupernodalLLt);
       llt.analyzePattern(a_);
+      if (llt.cholmod().fl < kSupernodalSwitch * llt.cholmod().lnz) {
+        llt.setMode(Eigen::CholmodSimplicialLLt);
+        llt.analyzePattern(a_);
+      }
       cache_->analysed = true;
       cache_->pattern_outer = outer_;
       cache_->pattern_inner = inner_;
@@ -216,16 +241,24 @@ class NewtonSolver {
     cache_->valid = false;
     for (int attempt = 0; attempt < kShiftAttempts; ++attempt) {
       llt.setShift(shift);
+      cache_->supernodal.unbind();
       {
         const SerialOpenMpRegions serial;  // CHOLMOD's own 4-thread regions (core/parallel.hpp)
         llt.factorize(a_);
       }
       ++cache_->factorisations;
       if (llt.info() == Eigen::Success) {
+        if (llt.factor()->is_super) cache_->supernodal.bind(*llt.factor());
         cache_->lowrank = false;
         const auto k = static_cast<long>(c_all.size());
         if (k > 0) {
-          Eigen::MatrixXd w = llt.solve(v_all);
+          // W = P^-1 V with the same solve as every product of the preconditioner.
+          Eigen::MatrixXd w(m_, k);
+          Eigen::VectorXd col;
+          for (long j = 0; j < k; ++j) {
+            cache_->solve(v_all.col(j), col);
+            w.col(j) = col;
+          }
           Eigen::MatrixXd cap = v_all.transpose() * w;
           for (long i = 0; i < k; ++i) cap(i, i) += 1.0 / c_all[static_cast<std::size_t>(i)];
           cap = 0.5 * (cap + cap.transpose()).eval();
@@ -288,7 +321,8 @@ class NewtonSolver {
 
   // z = M^-1 r on the free unknowns (r a reduced vector).
   Eigen::VectorXd apply(const Eigen::VectorXd& r) const {
-    Eigen::VectorXd z = cache_->llt.solve(r);
+    Eigen::VectorXd z;
+    cache_->solve(r, z);
     if (!cache_->lowrank) return z;
     if (cache_->lowrank_w.cols() == 1) {
       const auto w = cache_->lowrank_w.col(0);

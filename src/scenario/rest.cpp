@@ -46,6 +46,8 @@ bool is_isotropic(const Membrane& m) {
 
 }  // namespace
 
+MinimizerKind default_rest_minimizer(int dim) { return dim == 2 ? MinimizerKind::Newton : MinimizerKind::Lbfgs; }
+
 int effective_coarse_start_min_n(const RestOptions& options) {
   if (options.coarse_start_min_n) return *options.coarse_start_min_n;
   // Measured (docs/performance.md): echinocyte III at N = 7682 from the sphere directly rests at

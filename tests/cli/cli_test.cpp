@@ -610,4 +610,24 @@ TEST(Cli, MeasureReportsTheReducedAreaDifferenceAndSpicules) {
   expect_refused("measure --shape " + mesh.string() + " --tip-separation 0", "separation");
 }
 
+// The rest's minimiser when none is asked for: Newton in 2D, L-BFGS in 3D (default_rest_minimizer);
+// the flag, then the case file's [run] minimizer, choose otherwise.
+TEST(Cli, RestMinimiserDefaultsByDimensionAndTheFlagOrCaseFileChoose) {
+  auto minimiser_of = [](const std::string& args) {
+    const auto out = temp("rest_minimiser");
+    std::filesystem::remove_all(out);
+    const RunResult r = run_cli(args + " --quiet --out " + out.string());
+    EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
+    std::ifstream in(out / "summary.json");
+    return nlohmann::json::parse(in)["minimizer"].get<std::string>();
+  };
+  EXPECT_EQ(minimiser_of("rest --preset T3.2"), "newton");
+  EXPECT_EQ(minimiser_of("rest --preset T3.2 --minimizer lbfgs"), "lbfgs");
+  EXPECT_EQ(minimiser_of("rest --preset T3.3 --n 122"), "lbfgs");
+  const auto case_file = temp("rest_minimiser.toml");
+  std::ofstream(case_file) << "[case]\nscenario = \"rest\"\npreset = \"T3.2\"\n[run]\nminimizer = \"fire\"\n";
+  EXPECT_EQ(minimiser_of("rest --case " + case_file.string()), "fire");
+  EXPECT_EQ(minimiser_of("rest --case " + case_file.string() + " --minimizer lbfgs"), "lbfgs");
+}
+
 }  // namespace

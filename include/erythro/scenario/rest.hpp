@@ -61,7 +61,7 @@ struct RestOptions {
   // Not perturbed; refinement and continuation apply as usual.
   std::optional<Membrane> start_shape;
   std::string start_shape_source;   // where it came from, for the record (e.g. the file)
-  MinimizerKind minimizer = MinimizerKind::Lbfgs;
+  MinimizerKind minimizer = MinimizerKind::Lbfgs;  // the command line's default: default_rest_minimizer(dim)
   MinimizerOptions minimizer_options;
   // Symmetry breaking: the initial circle/sphere gets seeded radial noise of this amplitude (um),
   // so that the minimiser does not stop on the uniformly shrunk circle/sphere (a saddle).
@@ -143,6 +143,15 @@ struct RestResult {
   int saddle_escapes = 0;
   std::optional<RestStartRecord> start; // set by run_rest_branches
 };
+
+// The rest minimiser used when none is asked for (the CLI's --minimizer, a case file's
+// run.minimizer): 2D Newton, 3D L-BFGS, chosen by measurement (docs/performance.md, issue 17's
+// fifth part). On the ring Newton converged from the circle sooner than L-BFGS for every 2D
+// preset at N = 50-800 (the whole command 1.07x at T3.2 N = 50 to 10.6x at T4.1-2D N = 400; the
+// minimisation alone 1.35-21x), to lower energies (L-BFGS stops on the flat valley of the rest at
+// the force tolerance; at T4.1-2D N = 800 it did not converge); on the sphere L-BFGS with the
+// coarse-to-fine start is faster (T3.3 N = 1922: 0.20 s against 0.30 s).
+MinimizerKind default_rest_minimizer(int dim);
 
 // The smallest coarse level of the coarse-to-fine start run_rest uses for these options (0 =
 // none): options.coarse_start_min_n, or when it is unset the automatic choice documented there.
