@@ -11,9 +11,10 @@
 #include "../core/isa_clones.hpp"
 
 // The vector helpers below are inlined into each clone (always_inline), so no vector value
-// crosses a call: g++'s note that such a call's ABI differs without AVX (-Wpsabi, which it gives
-// at the end of the file, so it is silenced for the whole file) does not apply.
-#if defined(__GNUC__) && !defined(__clang__)
+// crosses a call: the compilers' note that such a call's ABI differs without AVX (-Wpsabi; g++
+// gives it at the end of the file, so it is silenced for the whole file; clang at each use) does
+// not apply.
+#if defined(__GNUC__)
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
