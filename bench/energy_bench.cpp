@@ -7,13 +7,7 @@
 
 #include <benchmark/benchmark.h>
 
-// g++ 12 sees a null outerIndexPtr() in Eigen's CHOLMOD view (as in newton.cpp): a false warning.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#include <Eigen/CholmodSupport>
-#include <Eigen/SparseCore>
-#pragma GCC diagnostic pop
-
+#include "../src/minimize/cholmod_llt.hpp"
 #include "../src/minimize/supernodal_solve.hpp"
 
 #include "erythro/core/parallel.hpp"
@@ -112,9 +106,7 @@ void BM_PreconditionerSolve(benchmark::State& state) {
     }
   Eigen::SparseMatrix<double> a(3 * n, 3 * n);
   a.setFromTriplets(t.begin(), t.end());
-  struct Factor : Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower> {
-    const cholmod_factor* factor() const { return m_cholmodFactor; }
-  } f;
+  detail::CholmodLlt f;
   f.setMode(Eigen::CholmodSupernodalLLt);
   f.cholmod().nmethods = 1;
   f.cholmod().method[0].ordering = CHOLMOD_NESDIS;

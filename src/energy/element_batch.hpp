@@ -19,8 +19,7 @@
 #include "erythro/energy/element_schedule.hpp"
 #include "../core/isa_clones.hpp"
 
-// A batch kernel marked ERYTHRO_BATCH_CLONES is compiled for SSE2 and for AVX2 (core/isa_clones.hpp).
-#define ERYTHRO_BATCH_CLONES ERYTHRO_ISA_CLONES
+// Batch kernels are marked ERYTHRO_ISA_CLONES: compiled for SSE2 and for AVX2 (core/isa_clones.hpp).
 
 namespace erythro::detail {
 

@@ -50,8 +50,8 @@ template <bool WithGrad>
     }
   }
 }
-ERYTHRO_BATCH_CLONES void edge_batch_value(EdgeBatch& b) { edge_batch<false>(b); }
-ERYTHRO_BATCH_CLONES void edge_batch_gradient(EdgeBatch& b) { edge_batch<true>(b); }
+ERYTHRO_ISA_CLONES void edge_batch_value(EdgeBatch& b) { edge_batch<false>(b); }
+ERYTHRO_ISA_CLONES void edge_batch_gradient(EdgeBatch& b) { edge_batch<true>(b); }
 
 }  // namespace
 

@@ -35,8 +35,8 @@ template <bool WithGrad>
     if constexpr (WithGrad) b.put_gradient(j, g, b.coeff[0][j] != 0.0);
   }
 }
-ERYTHRO_BATCH_CLONES void triangle_batch_value(detail::ElementBatch<3>& b) { triangle_batch<false>(b); }
-ERYTHRO_BATCH_CLONES void triangle_batch_gradient(detail::ElementBatch<3>& b) { triangle_batch<true>(b); }
+ERYTHRO_ISA_CLONES void triangle_batch_value(detail::ElementBatch<3>& b) { triangle_batch<false>(b); }
+ERYTHRO_ISA_CLONES void triangle_batch_gradient(detail::ElementBatch<3>& b) { triangle_batch<true>(b); }
 
 }  // namespace
 

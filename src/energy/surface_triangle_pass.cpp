@@ -38,8 +38,8 @@ template <bool WithGrad>
     }
   }
 }
-ERYTHRO_BATCH_CLONES void triangle_batch_value(TriangleBatch& b) { triangle_batch<false>(b, 0.0); }
-ERYTHRO_BATCH_CLONES void triangle_batch_gradient(TriangleBatch& b, double cv) { triangle_batch<true>(b, cv); }
+ERYTHRO_ISA_CLONES void triangle_batch_value(TriangleBatch& b) { triangle_batch<false>(b, 0.0); }
+ERYTHRO_ISA_CLONES void triangle_batch_gradient(TriangleBatch& b, double cv) { triangle_batch<true>(b, cv); }
 
 }  // namespace
 

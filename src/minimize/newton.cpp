@@ -32,18 +32,12 @@
 #include <cmath>
 #include <vector>
 
-// g++ 12 sees a null outerIndexPtr() in Eigen's CHOLMOD view of a compressed matrix (it never
-// is one: the matrices here are compressed and non-empty); a false -Wnull-dereference.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
-#include <Eigen/SparseCore>
-#pragma GCC diagnostic pop
 
 #include "erythro/core/error.hpp"
 #include "erythro/core/parallel.hpp"
 #include "erythro/energy/block_hessian.hpp"
+#include "cholmod_llt.hpp"
 #include "monitor.hpp"
 #include "supernodal_solve.hpp"
 
@@ -57,11 +51,7 @@ struct NewtonCache {
   int unknowns = 0;
   std::vector<unsigned char> fixed;
   std::vector<int> pattern_outer, pattern_inner;  // the lower triangle's pattern analysed
-  // Eigen's CHOLMOD wrapper, with the factor it holds readable (for SupernodalSolve).
-  struct Cholmod : Eigen::CholmodDecomposition<SpMat, Eigen::Lower> {
-    const cholmod_factor* factor() const { return m_cholmodFactor; }
-  };
-  Cholmod llt;
+  detail::CholmodLlt llt;
   // The triangular solves with a supernodal factor, bound after each factorisation that succeeded
   // (unbound: a simplicial factor, or one beyond float's range, solved by cholmod_solve).
   detail::SupernodalSolve supernodal;

@@ -1,6 +1,7 @@
 // Tests of the preconditioner's own triangular solves (src/minimize/supernodal_solve.hpp)
 // against CHOLMOD's solve with the same factor and a dense reference.
 #include "../src/minimize/supernodal_solve.hpp"
+#include "../src/minimize/cholmod_llt.hpp"
 
 #include <cmath>
 #include <limits>
@@ -9,13 +10,7 @@
 
 #include <gtest/gtest.h>
 
-// g++ 12 sees a null outerIndexPtr() in Eigen's CHOLMOD view (as in newton.cpp): a false warning.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
-#include <Eigen/SparseCore>
-#pragma GCC diagnostic pop
 
 #include "erythro/core/error.hpp"
 
@@ -24,9 +19,6 @@ namespace {
 
 using SpMat = Eigen::SparseMatrix<double>;
 
-struct Factor : Eigen::CholmodDecomposition<SpMat, Eigen::Lower> {
-  const cholmod_factor* factor() const { return m_cholmodFactor; }
-};
 
 // A symmetric positive definite matrix with the structure of Newton's Hessians: 3x3 blocks on
 // the edges of a triangulated n x n grid (closed in one direction, like a sphere's band), random
@@ -59,7 +51,7 @@ SpMat grid_matrix(int n, double dominance, unsigned seed) {
   return SpMat(a.triangularView<Eigen::Lower>());
 }
 
-void factorise(Factor& f, const SpMat& lower) {
+void factorise(CholmodLlt& f, const SpMat& lower) {
   f.setMode(Eigen::CholmodSupernodalLLt);
   f.cholmod().nmethods = 1;
   f.cholmod().method[0].ordering = CHOLMOD_NESDIS;
@@ -71,7 +63,7 @@ void factorise(Factor& f, const SpMat& lower) {
 TEST(SupernodalSolve, AgreesWithTheDoubleSolveToTheFloatRoundingOfTheFactorTimesTheConditionNumber) {
   for (const double dominance : {1.05, 2.0}) {
     const SpMat lower = grid_matrix(14, dominance, 7);  // 588 unknowns, supernodes of many sizes
-    Factor f;
+    CholmodLlt f;
     factorise(f, lower);
     ASSERT_GT(f.factor()->nsuper, 20u);
     SupernodalSolve s;
@@ -101,7 +93,7 @@ TEST(SupernodalSolve, AgreesWithTheDoubleSolveToTheFloatRoundingOfTheFactorTimes
 
 TEST(SupernodalSolve, IsOneSymmetricLinearOperatorForAConjugateGradient) {
   const SpMat lower = grid_matrix(12, 1.2, 11);
-  Factor f;
+  CholmodLlt f;
   factorise(f, lower);
   SupernodalSolve s;
   ASSERT_TRUE(s.bind(*f.factor()));
@@ -129,12 +121,12 @@ TEST(SupernodalSolve, IsOneSymmetricLinearOperatorForAConjugateGradient) {
 TEST(SupernodalSolve, DeclinesAFactorBeyondFloatsRangeAndAnyOtherKindOfFactor) {
   SpMat lower = grid_matrix(10, 1.5, 2);
   lower *= 1e80;  // L ~ 1e40: beyond float
-  Factor f;
+  CholmodLlt f;
   factorise(f, lower);
   SupernodalSolve s;
   EXPECT_FALSE(s.bind(*f.factor()));
   EXPECT_FALSE(s.bound());
-  Factor simplicial;
+  CholmodLlt simplicial;
   simplicial.setMode(Eigen::CholmodSimplicialLLt);
   simplicial.compute(grid_matrix(10, 1.5, 2));
   ASSERT_EQ(simplicial.info(), Eigen::Success);
