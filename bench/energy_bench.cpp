@@ -5,9 +5,13 @@
 #include <cmath>
 #include <memory>
 
+#include <random>
+
+#include <LBFGSpp/BFGSMat.h>
 #include <benchmark/benchmark.h>
 
 #include "../src/minimize/cholmod_llt.hpp"
+#include "../src/minimize/lbfgs_passes.hpp"
 #include "../src/minimize/supernodal_solve.hpp"
 
 #include "erythro/core/parallel.hpp"
@@ -137,6 +141,59 @@ void BM_PreconditionerSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_PreconditionerSolve)
     ->ArgsProduct({{482, 1922, 7682}, {0, 1}})
+    ->ArgNames({"n", "own"})
+    ->Unit(benchmark::kMicrosecond);
+
+// One L-BFGS direction, -H g by the two-loop recursion over a full history (m = 10 pairs of 3N
+// entries) followed by g . drt, as each L-BFGS iteration computes it: method 0 LBFGS++'s
+// BFGSMat::apply_Hv and Eigen's dot (what erythro used before issue 17's sixth part), 1
+// erythro's LbfgsHistory (fused passes, SSE2/AVX2 clones; beyond 8192 entries, blocks shared
+// among the threads: OMP_NUM_THREADS or the machine's cores). Both give the same bits up to 8192
+// entries. Compare with BM_EnergyGradient: an iteration takes one direction and (mostly) one
+// evaluation.
+void BM_LbfgsDirection(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const bool own = state.range(1) == 1;
+  const Eigen::Index len = 3 * static_cast<Eigen::Index>(n);
+  constexpr int kPairs = 10;
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> u(0.0, 1.0);
+  auto random = [&] {
+    Eigen::VectorXd v(len);
+    for (Eigen::Index i = 0; i < len; ++i) v[i] = u(rng);
+    return v;
+  };
+  const Eigen::VectorXd g = random();
+  LBFGSpp::BFGSMat<double> lbfgspp;
+  lbfgspp.reset(static_cast<int>(len), kPairs);
+  detail::LbfgsPasses passes(len);
+  detail::LbfgsHistory history(len, kPairs);
+  Eigen::VectorXd x0 = random(), g0 = random();
+  for (int k = 0; k < kPairs; ++k) {
+    // Pairs with s . y > 0 (y = s + noise), as a line search satisfying Wolfe's conditions gives.
+    const Eigen::VectorXd s = 1e-2 * random(), y = s + 1e-3 * random();
+    const Eigen::VectorXd x1 = x0 + s, g1 = g0 + y;
+    lbfgspp.add_correction(x1 - x0, g1 - g0);
+    history.add(passes, x1.data(), x0.data(), g1.data(), g0.data());
+    x0 = x1;
+    g0 = g1;
+  }
+  Eigen::VectorXd drt(len);
+  for (auto _ : state) {
+    double dg;
+    if (own) {
+      dg = history.direction(passes, drt.data(), g.data());
+    } else {
+      lbfgspp.apply_Hv(g, -1.0, drt);
+      dg = g.dot(drt);
+    }
+    benchmark::DoNotOptimize(dg);
+    benchmark::ClobberMemory();
+  }
+  per_particle_counters(state, n);
+}
+BENCHMARK(BM_LbfgsDirection)
+    ->ArgsProduct({{1922, 7682, 30722}, {0, 1}})
     ->ArgNames({"n", "own"})
     ->Unit(benchmark::kMicrosecond);
 
