@@ -147,7 +147,7 @@ BENCHMARK(BM_PreconditionerSolve)
 // One L-BFGS direction, -H g by the two-loop recursion over a full history (m = 10 pairs of 3N
 // entries) followed by g . drt, as each L-BFGS iteration computes it: method 0 LBFGS++'s
 // BFGSMat::apply_Hv and Eigen's dot (what erythro used before issue 17's sixth part), 1
-// erythro's LbfgsHistory (fused passes, SSE2/AVX2 clones; beyond 8192 entries, blocks shared
+// erythro's LbfgsHistory (fused passes, SSE2/AVX2 clones; beyond 8192 entries, blocks of 2048 shared
 // among the threads: OMP_NUM_THREADS or the machine's cores). Both give the same bits up to 8192
 // entries. Compare with BM_EnergyGradient: an iteration takes one direction and (mostly) one
 // evaluation.

@@ -66,7 +66,7 @@ MinimizerSummary run_lbfgs(const EnergyModel& model, Eigen::VectorXd& x, const M
     return e;
   };
   // LBFGS++'s solver and its strong-Wolfe backtracking line search (LBFGSSolver::minimize,
-  // LineSearchBacktracking; Debian's liblbfgspp-dev 0.2), step for step, on erythro's fused vector
+  // LineSearchBacktracking; Debian 12's liblbfgspp-dev 0.1.0), step for step, on erythro's fused vector
   // passes (lbfgs_passes.hpp): the same iterates, bit for bit, up to 2730 particles (one block of
   // the passes' sums); blocked, threaded sums beyond. Its own tests stay off (gradient norm only
   // when exactly zero), as before. Line-search failures restart from the best point.

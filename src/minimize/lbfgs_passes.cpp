@@ -16,7 +16,7 @@
 namespace erythro::detail {
 
 LbfgsPasses::LbfgsPasses(std::ptrdiff_t n)
-    : n_(n), blocks_(static_cast<int>((n + kBlock - 1) / kBlock)), partial_(static_cast<std::size_t>(std::max(blocks_, 1))) {}
+    : n_(n), block_(n <= kSingleBlock ? std::max<std::ptrdiff_t>(n, 1) : kBlock), blocks_(static_cast<int>((n + block_ - 1) / block_)), partial_(static_cast<std::size_t>(std::max(blocks_, 1))) {}
 
 namespace {
 
@@ -212,8 +212,8 @@ std::array<double, 3> LbfgsPasses::run(Kind kind, const Args& args) {
   if (blocks_ <= 1) return fn(args, 0, n_);
   const int team = std::min(num_threads(), blocks_);
   auto one = [&](int b) {
-    const std::ptrdiff_t lo = static_cast<std::ptrdiff_t>(b) * kBlock;
-    partial_[static_cast<std::size_t>(b)] = fn(args, lo, std::min(n_, lo + kBlock));
+    const std::ptrdiff_t lo = static_cast<std::ptrdiff_t>(b) * block_;
+    partial_[static_cast<std::size_t>(b)] = fn(args, lo, std::min(n_, lo + block_));
   };
   if (team <= 1) {
     for (int b = 0; b < blocks_; ++b) one(b);

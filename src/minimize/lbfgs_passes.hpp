@@ -3,10 +3,11 @@
 // the correction pair, the line search's trial point and directional derivative, each one fused
 // pass over the vectors (size n, flat positions or gradients: um or pN).
 //
-// Every dot product is summed over blocks of kBlock consecutive entries, the blocks' sums added in
-// block order; inside a block in Eigen 3.4's order for a vectorised sum on SSE2 (two packets of
-// two doubles, packet sums, then the tail), so a vector of at most kBlock entries (N <= 2730
-// particles in 3D) gives exactly the bits of Eigen's dot(), which LBFGS++'s solver used before
+// A vector of at most kSingleBlock entries (N <= 2730 particles in 3D) is one block, longer ones
+// are cut into blocks of kBlock consecutive entries. Every dot product is summed block by block,
+// the blocks' sums added in block order; inside a block in Eigen 3.4's order for a vectorised sum
+// on SSE2 (two packets of two doubles, packet sums, then the tail), so a vector of one block gives
+// exactly the bits of Eigen's dot(), which LBFGS++'s solver used before
 // (tests/minimize/lbfgs_passes_test.cpp). Longer vectors share their blocks among the run's
 // threads (core/parallel.hpp): the result depends on n, never on the number of threads. The
 // passes are compiled for SSE2 and AVX2 (core/isa_clones.hpp), the same bits either way.
@@ -21,7 +22,10 @@ namespace erythro::detail {
 
 class LbfgsPasses {
  public:
-  static constexpr std::ptrdiff_t kBlock = 8192;
+  static constexpr std::ptrdiff_t kSingleBlock = 8192;
+  // Blocks of longer vectors: 12 at N = 7682, 46 at 30722. (Blocks of 8192, 3 at 7682, share
+  // badly between 2 threads: the T3.3 rest at 7682 took 0.920 against 0.857 s; docs/performance.md.)
+  static constexpr std::ptrdiff_t kBlock = 2048;
 
   explicit LbfgsPasses(std::ptrdiff_t n);
   std::ptrdiff_t size() const { return n_; }
@@ -63,6 +67,7 @@ class LbfgsPasses {
   std::array<double, 3> run(Kind kind, const Args& args);
 
   std::ptrdiff_t n_ = 0;
+  std::ptrdiff_t block_ = kBlock;  // entries per block
   int blocks_ = 0;
   std::vector<std::array<double, 3>> partial_;  // per block (scratch)
 };

@@ -34,7 +34,8 @@ Eigen::VectorXd random_vector(Eigen::Index n, unsigned seed) {
   return v;
 }
 
-// Eigen's dot over blocks of kBlock entries, the block sums added in order (the passes' definition).
+// Eigen's dot over blocks of kBlock entries, the block sums added in order (the passes' definition
+// for vectors longer than kSingleBlock).
 double blocked_eigen_dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   const Eigen::Index n = a.size(), k = LbfgsPasses::kBlock;
   double r = a.head(std::min(n, k)).dot(b.head(std::min(n, k)));
@@ -45,7 +46,7 @@ double blocked_eigen_dot(const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   return r;
 }
 
-// Up to kBlock entries every pass gives the bits of the Eigen expressions LBFGS++'s solver
+// Up to kSingleBlock entries every pass gives the bits of the Eigen expressions LBFGS++'s solver
 // evaluates (BFGSMat::apply_Hv, add_correction, the line search), at every length (all the
 // remainders of Eigen's packet loop) and at the 3D meshes' lengths.
 TEST(LbfgsPasses, GiveEigensBitsUpToOneBlock) {
@@ -102,7 +103,7 @@ TEST(LbfgsPasses, GiveEigensBitsUpToOneBlock) {
 // Beyond one block: Eigen's sums block by block, added in block order, for any number of threads.
 TEST(LbfgsPasses, SumBlockByBlockTheSameForAnyThreadCount) {
   const int before = num_threads();
-  for (Eigen::Index n : {8193, 23046, 92166}) {
+  for (Eigen::Index n : {8193, 10241, 23046, 92166}) {
     const Eigen::VectorXd u = random_vector(n, 5), w = random_vector(n, 6), r0 = random_vector(n, 7);
     const double a = -1.3;
     Eigen::VectorXd ref = r0;
@@ -197,7 +198,7 @@ TEST(Lbfgs, TakesLbfgsppsStepsBitForBit) {
 // Beyond one block the threads share the passes: the same iterates for 1 and 2 threads.
 TEST(Lbfgs, SameIteratesForAnyThreadCountBeyondOneBlock) {
   const Membrane m = make_sphere_with_count(7682, 3.3);
-  ASSERT_GT(3 * m.num_particles(), LbfgsPasses::kBlock);
+  ASSERT_GT(3 * m.num_particles(), LbfgsPasses::kSingleBlock);
   const EnergyModel model = build_energy_model(m, discocyte_params(7682));
   const int before = num_threads();
   Eigen::VectorXd first;
