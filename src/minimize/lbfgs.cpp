@@ -3,12 +3,12 @@
 // switched off and erythro's max-particle-force test is applied at every evaluation instead (a
 // point accepted there is a real evaluated point). Line-search failures restart the solver from
 // the best point with a fresh history.
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <stdexcept>
 #include <string>
 #include <utility>
-#include <vector>
 
 #include "lbfgs_passes.hpp"
 #include "monitor.hpp"
@@ -66,10 +66,10 @@ MinimizerSummary run_lbfgs(const EnergyModel& model, Eigen::VectorXd& x, const M
     return e;
   };
   // LBFGS++'s solver and its strong-Wolfe backtracking line search (LBFGSSolver::minimize,
-  // LineSearchBacktracking; Debian 12's liblbfgspp-dev 0.1.0), step for step, on erythro's fused vector
-  // passes (lbfgs_passes.hpp): the same iterates, bit for bit, up to 2730 particles (one block of
-  // the passes' sums); blocked, threaded sums beyond. Its own tests stay off (gradient norm only
-  // when exactly zero), as before. Line-search failures restart from the best point.
+  // LineSearchBacktracking; Debian 12's liblbfgspp-dev 0.1.0), step for step, on erythro's fused
+  // vector passes (lbfgs_passes.hpp): the same iterates, bit for bit, up to 2730 particles (one
+  // block of the passes' sums); blocked, threaded sums beyond. Its own tests stay off (gradient
+  // norm only when exactly zero), as before. Line-search failures restart from the best point.
   const Eigen::Index n = x.size();
   constexpr double kFtol = 1e-4, kWolfe = 0.9, kMinStep = 1e-20, kMaxStep = 1e20, kDec = 0.5, kInc = 2.1;
   constexpr int kMaxLinesearch = 40;

@@ -16,7 +16,10 @@
 namespace erythro::detail {
 
 LbfgsPasses::LbfgsPasses(std::ptrdiff_t n)
-    : n_(n), block_(n <= kSingleBlock ? std::max<std::ptrdiff_t>(n, 1) : kBlock), blocks_(static_cast<int>((n + block_ - 1) / block_)), partial_(static_cast<std::size_t>(std::max(blocks_, 1))) {}
+    : n_(n),
+      block_(n <= kSingleBlock ? std::max<std::ptrdiff_t>(n, 1) : kBlock),
+      blocks_(static_cast<int>((n + block_ - 1) / block_)),
+      partial_(static_cast<std::size_t>(std::max(blocks_, 1))) {}
 
 namespace {
 
@@ -162,33 +165,19 @@ ERYTHRO_INLINE std::array<double, 3> block(const Args& g, std::ptrdiff_t lo, std
 
 using BlockFn = std::array<double, 3> (*)(const Args&, std::ptrdiff_t, std::ptrdiff_t);
 
-ERYTHRO_ISA_CLONES std::array<double, 3> block_scale_dot(const Args& g, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  return block<Kind::ScaleDot>(g, lo, hi);
-}
-ERYTHRO_ISA_CLONES std::array<double, 3> block_sub_dot(const Args& g, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  return block<Kind::SubDot>(g, lo, hi);
-}
-ERYTHRO_ISA_CLONES std::array<double, 3> block_sub_div_dot(const Args& g, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  return block<Kind::SubDivDot>(g, lo, hi);
-}
-ERYTHRO_ISA_CLONES std::array<double, 3> block_add_dot(const Args& g, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  return block<Kind::AddDot>(g, lo, hi);
-}
-ERYTHRO_ISA_CLONES std::array<double, 3> block_correction(const Args& g, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  return block<Kind::Correction>(g, lo, hi);
-}
-ERYTHRO_ISA_CLONES std::array<double, 3> block_negate(const Args& g, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  return block<Kind::Negate>(g, lo, hi);
-}
-ERYTHRO_ISA_CLONES std::array<double, 3> block_dot(const Args& g, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  return block<Kind::Dot>(g, lo, hi);
-}
-ERYTHRO_ISA_CLONES std::array<double, 3> block_step(const Args& g, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  return block<Kind::Step>(g, lo, hi);
-}
-ERYTHRO_ISA_CLONES std::array<double, 3> block_copy(const Args& g, std::ptrdiff_t lo, std::ptrdiff_t hi) {
-  return block<Kind::Copy>(g, lo, hi);
-}
+// One clone set per kind (target_clones takes functions, not templates).
+#define ERYTHRO_PASS_BLOCK(name, kind) \
+  ERYTHRO_ISA_CLONES std::array<double, 3> name(const Args& g, std::ptrdiff_t lo, std::ptrdiff_t hi) { return block<kind>(g, lo, hi); }
+ERYTHRO_PASS_BLOCK(block_scale_dot, Kind::ScaleDot)
+ERYTHRO_PASS_BLOCK(block_sub_dot, Kind::SubDot)
+ERYTHRO_PASS_BLOCK(block_sub_div_dot, Kind::SubDivDot)
+ERYTHRO_PASS_BLOCK(block_add_dot, Kind::AddDot)
+ERYTHRO_PASS_BLOCK(block_correction, Kind::Correction)
+ERYTHRO_PASS_BLOCK(block_negate, Kind::Negate)
+ERYTHRO_PASS_BLOCK(block_dot, Kind::Dot)
+ERYTHRO_PASS_BLOCK(block_step, Kind::Step)
+ERYTHRO_PASS_BLOCK(block_copy, Kind::Copy)
+#undef ERYTHRO_PASS_BLOCK
 
 BlockFn block_fn(Kind k) {
   switch (k) {
