@@ -28,14 +28,15 @@ MinimizerSummary run_lbfgs(const EnergyModel& model, Eigen::VectorXd& x, const M
   double best_energy = 0;
   long iteration = 0;
   bool first = true;
-  LbfgsPasses passes(x.size());
+  const Eigen::Index n = x.size();
+  const auto nn = static_cast<std::size_t>(n);
+  LbfgsPasses passes(n);
   // The objective: evaluates, applies the force test, tracks the best point. Stops by exception.
-  const std::size_t nn = static_cast<std::size_t>(x.size());
   auto objective = [&](const double* xp, double* gp) -> double {
     const std::span<const double> xv(xp, nn);
     const std::span<double> grad(gp, nn);
     const double e = mon.evaluate(xv, grad);
-    if (!std::isfinite(e) || !Eigen::Map<const Eigen::VectorXd>(gp, x.size()).allFinite()) {
+    if (!std::isfinite(e) || !Eigen::Map<const Eigen::VectorXd>(gp, n).allFinite()) {
       // A trial point of the line search left the region where the energy is defined (e.g. a
       // hinge folded flat): report a huge energy so the line search backtracks. The iterates
       // themselves only ever decrease the energy.
@@ -70,7 +71,6 @@ MinimizerSummary run_lbfgs(const EnergyModel& model, Eigen::VectorXd& x, const M
   // vector passes (lbfgs_passes.hpp): the same iterates, bit for bit, up to 2730 particles (one
   // block of the passes' sums); blocked, threaded sums beyond. Its own tests stay off (gradient
   // norm only when exactly zero), as before. Line-search failures restart from the best point.
-  const Eigen::Index n = x.size();
   constexpr double kFtol = 1e-4, kWolfe = 0.9, kMinStep = 1e-20, kMaxStep = 1e20, kDec = 0.5, kInc = 2.1;
   constexpr int kMaxLinesearch = 40;
   LbfgsHistory history(n, o.lbfgs_memory);

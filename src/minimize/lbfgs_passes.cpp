@@ -1,17 +1,10 @@
 #include "lbfgs_passes.hpp"
 
 #include <algorithm>
-#include <cstring>
 #include <type_traits>
 
 #include "erythro/core/parallel.hpp"
-#include "../core/isa_clones.hpp"
-
-// The vector helpers below are inlined into each clone (always_inline), so no vector value crosses
-// a call: the compilers' note that such a call's ABI differs without AVX (-Wpsabi) does not apply.
-#if defined(__GNUC__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
+#include "../core/lanes4.hpp"
 
 namespace erythro::detail {
 
@@ -23,21 +16,10 @@ LbfgsPasses::LbfgsPasses(std::ptrdiff_t n)
 
 namespace {
 
-#define ERYTHRO_INLINE [[gnu::always_inline]] inline
-
 using Kind = LbfgsPasses::Kind;
 using Args = LbfgsPasses::Args;
 
-// Four lanes of doubles (GCC/Clang vector extensions: one AVX2 register, or two SSE2 ones).
-// Lane-wise IEEE operations: the same bits either way.
-using D4 = double __attribute__((vector_size(32)));
-ERYTHRO_INLINE D4 load(const double* p) {
-  D4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-ERYTHRO_INLINE void store(double* p, D4 v) { std::memcpy(p, &v, sizeof v); }
-ERYTHRO_INLINE D4 splat(double a) { return D4{a, a, a, a}; }
+// Entry i as T: four lanes from i (D4) or the one value (double).
 template <class T>
 ERYTHRO_INLINE T ld(const double* q) {
   if constexpr (std::is_same_v<T, D4>) return load(q);
@@ -199,20 +181,15 @@ BlockFn block_fn(Kind k) {
 std::array<double, 3> LbfgsPasses::run(Kind kind, const Args& args) {
   const BlockFn fn = block_fn(kind);
   if (blocks_ <= 1) return fn(args, 0, n_);
-  const int team = std::min(num_threads(), blocks_);
-  auto one = [&](int b) {
-    const std::ptrdiff_t lo = static_cast<std::ptrdiff_t>(b) * block_;
-    partial_[static_cast<std::size_t>(b)] = fn(args, lo, std::min(n_, lo + block_));
+  // Contiguous shares of the blocks (a team of one: all of them); each block's sum is the same
+  // whoever computes it.
+  auto body = [&](int me, int size) {
+    for (int b = me * blocks_ / size; b < (me + 1) * blocks_ / size; ++b) {
+      const std::ptrdiff_t lo = static_cast<std::ptrdiff_t>(b) * block_;
+      partial_[static_cast<std::size_t>(b)] = fn(args, lo, std::min(n_, lo + block_));
+    }
   };
-  if (team <= 1) {
-    for (int b = 0; b < blocks_; ++b) one(b);
-  } else {
-    // Contiguous shares of the blocks; each block's sum is the same whoever computes it.
-    auto body = [&](int me, int size) {
-      for (int b = me * blocks_ / size; b < (me + 1) * blocks_ / size; ++b) one(b);
-    };
-    run_team(team, body);
-  }
+  run_team(std::min(num_threads(), blocks_), body);
   std::array<double, 3> r = partial_[0];
   for (int b = 1; b < blocks_; ++b)
     for (std::size_t d = 0; d < 3; ++d) r[d] += partial_[static_cast<std::size_t>(b)][d];

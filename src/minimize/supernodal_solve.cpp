@@ -8,15 +8,7 @@
 #include <cholmod.h>
 
 #include "erythro/core/error.hpp"
-#include "../core/isa_clones.hpp"
-
-// The vector helpers below are inlined into each clone (always_inline), so no vector value
-// crosses a call: the compilers' note that such a call's ABI differs without AVX (-Wpsabi; g++
-// gives it at the end of the file, so it is silenced for the whole file; clang at each use) does
-// not apply.
-#if defined(__GNUC__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
+#include "../core/lanes4.hpp"
 
 namespace erythro::detail {
 
@@ -54,29 +46,18 @@ bool SupernodalSolve::bind(const cholmod_factor_struct& f) {
 
 namespace {
 
-#define ERYTHRO_INLINE [[gnu::always_inline]] inline
-
-// Four lanes of doubles (GCC/Clang vector extensions: one AVX2 register, or two SSE2 ones), and
-// a load of four floats widened to them. Lane-wise IEEE operations: the same bits either way.
-using D4 = double __attribute__((vector_size(32)));
+// A load of four floats widened to four lanes of doubles (core/lanes4.hpp).
 using F4 = float __attribute__((vector_size(16)));
-ERYTHRO_INLINE D4 load(const double* p) {
-  D4 v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
 ERYTHRO_INLINE D4 widen(const float* p) {
   F4 v;
   std::memcpy(&v, p, sizeof v);
   return __builtin_convertvector(v, D4);
 }
-ERYTHRO_INLINE void store(double* p, D4 v) { std::memcpy(p, &v, sizeof v); }
 
 // w[i] -= (s0 c0[i] + s1 c1[i]) + (s2 c2[i] + s3 c3[i]) for i in [0, n): four columns of a
 // supernode at once (a missing column: scale 0).
 ERYTHRO_INLINE void sub4(const float* const* c, const double* s, int n, double* __restrict w) {
-  const D4 s0 = {s[0], s[0], s[0], s[0]}, s1 = {s[1], s[1], s[1], s[1]}, s2 = {s[2], s[2], s[2], s[2]},
-           s3 = {s[3], s[3], s[3], s[3]};
+  const D4 s0 = splat(s[0]), s1 = splat(s[1]), s2 = splat(s[2]), s3 = splat(s[3]);
   int i = 0;
   for (; i + 4 <= n; i += 4)
     store(w + i, load(w + i) - ((s0 * widen(c[0] + i) + s1 * widen(c[1] + i)) + (s2 * widen(c[2] + i) + s3 * widen(c[3] + i))));
@@ -177,7 +158,5 @@ void SupernodalSolve::solve(const Eigen::Ref<const Eigen::VectorXd>& b, Eigen::R
   backward(f, y_.data(), t_.data());
   for (int k = 0; k < n_; ++k) x[perm_[k]] = y_[k];
 }
-
-#undef ERYTHRO_INLINE
 
 }  // namespace erythro::detail
