@@ -20,22 +20,25 @@
 # The evaluation's results are identical for any thread count (tested by
 # ElementSchedule.EveryTermGivesBitIdenticalEnergyAndGradientForAnyThreadCount); this only times.
 # Prints a markdown table; every run's time goes to OUTDIR/times.tsv (OUTDIR: default a fresh
-# mktemp -d). Environment: NS, PAIRS, MIN_TIME, OUTDIR (above).
+# mktemp -d; an earlier times.tsv there is replaced).
+# Environment: NS, PAIRS, MIN_TIME, OUTDIR (above).
 set -euo pipefail
-cd "$(dirname "$0")/.."
-bench="${1:-build/release/erythro_bench}"
+root="$(cd "$(dirname "$0")/.." && pwd)"
+bench="${1:-$root/build/release/erythro_bench}"
 rounds="${2:-3}"
 ns="${NS:-7682 30722}"
 pairs="${PAIRS:-10}"
 min_time="${MIN_TIME:-0.2}"
-out="${OUTDIR:-$(mktemp -d "${TMPDIR:-/tmp}/thread_speedup.XXXXXX")}"
-mkdir -p "$out"
 [[ -x "$bench" ]] || { echo "thread_speedup.sh: no benchmark binary at $bench (build the release preset first)" >&2; exit 2; }
 [[ "$rounds" =~ ^[1-9][0-9]*$ ]] || { echo "thread_speedup.sh: ROUNDS = $rounds: a whole number >= 1" >&2; exit 2; }
 [[ "$pairs" =~ ^[1-9][0-9]*$ ]] || { echo "thread_speedup.sh: PAIRS = $pairs: a whole number >= 1" >&2; exit 2; }
+[[ "$min_time" =~ ^[0-9]*\.?[0-9]+$ ]] || { echo "thread_speedup.sh: MIN_TIME = $min_time: seconds, a positive number" >&2; exit 2; }
 for n in $ns; do
   [[ "$n" =~ ^(482|1922|7682|30722)$ ]] || { echo "thread_speedup.sh: NS entry $n: one of 482 1922 7682 30722 (BM_EnergyGradient's sizes)" >&2; exit 2; }
 done
+out="${OUTDIR:-$(mktemp -d "${TMPDIR:-/tmp}/thread_speedup.XXXXXX")}"
+mkdir -p "$out"
+: > "$out/times.tsv"  # this run's times only
 
 # The time (us) of one run of the benchmark named by the regex $1, from Google Benchmark's JSON.
 one() {
