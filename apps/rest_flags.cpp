@@ -50,8 +50,8 @@ void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
                   "how the preset's coefficients meet the run's N: moduli (default: its physical moduli at its table's N, "
                   "the same at any N), literal (per interaction at any N), thesis_transfer (local ones times N/N_table)");
   sub->add_option("--minimizer", f.minimizer,
-                  scope + "lbfgs (the 3D default), fire, damped (the thesis's damped dynamics) or newton (trust-region Newton on exact "
-                           "Hessians; the 2D default)");
+                  scope + "lbfgs (the 3D default), fire, damped (the thesis's damped dynamics), newton (trust-region Newton on exact "
+                           "Hessians; the 2D default) or lbfgs-newton (L-BFGS to 1e-4, then Newton; the default of 3D spicule stages)");
   sub->add_option("--force-tolerance", f.force_tolerance, scope + "max particle force / force scale (default 1e-6)");
   sub->add_option("--max-iterations", f.max_iterations, scope + "iteration limit per stage");
   sub->add_option("--stage", f.stage,
@@ -146,7 +146,7 @@ RestSetup rest_setup_from(const RestFlags& a) {
   o.refine = a.refine.value_or(cf.run.refine.value_or(0));
   o.minimizer = !a.minimizer.empty()    ? parse_minimizer(a.minimizer, "--minimizer")
                 : cf.run.minimizer      ? parse_minimizer(*cf.run.minimizer, "run.minimizer")
-                                        : default_rest_minimizer(o.params.dim);
+                                        : default_rest_minimizer(o.params);
   if (auto t = a.force_tolerance ? a.force_tolerance : cf.run.force_tolerance) {
     // Looser tolerances stop before the resting shape has formed: T3.2 at 1e-2 "converged" on a
     // round ring of D = 4.5 um (its rest: 8.2 um), at 1 after 5 iterations on the start circle.

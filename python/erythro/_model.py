@@ -77,7 +77,7 @@ def minimize(model: _erythro.Model, x=None, *, minimizer: str = "lbfgs", force_t
 
     Returns ``(x, summary)``: the minimised positions and a dict with termination, message,
     converged, iterations, evaluations, energy_J, max_force_pN, force_tolerance_pN, wall_s and
-    term_energy_J. `minimizer`: lbfgs, fire, damped or newton. The callback receives a dict
+    term_energy_J. `minimizer`: lbfgs, fire, damped, newton or lbfgs-newton. The callback receives a dict
     (iteration, evaluations, energy [pN*um], max_force_pN, force_tolerance_pN, x) every
     `callback_every` iterations; returning False stops the run (termination "cancelled"), and an
     exception it raises stops the run and is raised here. Ctrl-C raises KeyboardInterrupt."""

@@ -78,7 +78,7 @@ def test_bad_positions_are_refused():
 def test_minimize_converges_from_a_perturbed_sphere_with_each_minimizer():
     m = erythro.Model("T3.3", n=122)
     x0 = m.mesh.positions * (1 + 0.01 * np.random.default_rng(1).uniform(-1, 1, size=(122, 1)))
-    for kind in ("lbfgs", "newton", "fire"):
+    for kind in ("lbfgs", "newton", "fire", "lbfgs-newton"):
         x, s = erythro.minimize(m, x0, minimizer=kind, max_iterations=400000)
         assert s["converged"], (kind, s["message"])
         assert s["minimizer"] == kind

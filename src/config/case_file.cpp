@@ -28,7 +28,7 @@ namespace {
 using config_detail::ModelKeyStatus;
 using config_detail::TomlNode;
 
-constexpr std::string_view kMinimizers[] = {"fire", "lbfgs", "damped", "newton"};
+constexpr std::string_view kMinimizers[] = {"fire", "lbfgs", "damped", "newton", "lbfgs-newton"};
 constexpr std::string_view kRunKeys[] = {"refine", "minimizer",      "force_tolerance", "max_iterations", "seed",
                                          "perturbation", "snapshot_every", "start",           "coarse_start"};
 

@@ -18,6 +18,7 @@ std::string to_string(MinimizerKind kind) {
     case MinimizerKind::Lbfgs: return "lbfgs";
     case MinimizerKind::Damped: return "damped";
     case MinimizerKind::Newton: return "newton";
+    case MinimizerKind::LbfgsNewton: return "lbfgs-newton";
   }
   return "?";
 }
@@ -27,8 +28,10 @@ MinimizerKind parse_minimizer(const std::string& text, const std::string& field)
   if (text == "lbfgs") return MinimizerKind::Lbfgs;
   if (text == "damped") return MinimizerKind::Damped;
   if (text == "newton") return MinimizerKind::Newton;
+  if (text == "lbfgs-newton") return MinimizerKind::LbfgsNewton;
   throw InputError(field, "\"" + text + "\"",
-                   "one of fire (FIRE 2.0), lbfgs (L-BFGS), damped (thesis damped dynamics), newton (trust-region Newton on exact Hessians)");
+                   "one of fire (FIRE 2.0), lbfgs (L-BFGS), damped (thesis damped dynamics), newton (trust-region Newton on exact Hessians), "
+                   "lbfgs-newton (L-BFGS, then Newton near the minimum)");
 }
 
 std::string to_string(Termination t) {
@@ -78,6 +81,8 @@ void MinimizerOptions::validate() const {
   positive(newton_fd_step_um, "newton_fd_step_um", "> 0 (um)");
   if (newton_stagnation_window < 1)
     throw InputError("newton_stagnation_window", std::to_string(newton_stagnation_window), ">= 1");
+  if (!(newton_switch_tolerance > 0 && newton_switch_tolerance <= 1))
+    throw InputError("newton_switch_tolerance", fmt::format("{}", newton_switch_tolerance), "in (0, 1] (relative, like force_tolerance)");
   non_negative(newton_max_displacement_um, "newton_max_displacement_um", ">= 0 (um; 0 = no cap)");
   if (newton_refactor_cg < 1) throw InputError("newton_refactor_cg", std::to_string(newton_refactor_cg), ">= 1");
   if (newton_rebuild_every < 0) throw InputError("newton_rebuild_every", std::to_string(newton_rebuild_every), ">= 0");
@@ -103,6 +108,7 @@ MinimizerSummary minimize(MinimizerKind kind, const EnergyModel& model, Eigen::V
     case MinimizerKind::Lbfgs: return detail::run_lbfgs(model, x, options);
     case MinimizerKind::Damped: return detail::run_damped(model, x, options);
     case MinimizerKind::Newton: return detail::run_newton(model, x, options);
+    case MinimizerKind::LbfgsNewton: return detail::run_lbfgs_newton(model, x, options);
   }
   throw Error("minimize: unknown minimiser");
 }

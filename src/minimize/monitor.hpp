@@ -140,5 +140,6 @@ MinimizerSummary run_fire(const EnergyModel& model, Eigen::VectorXd& x, const Mi
 MinimizerSummary run_lbfgs(const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& o);
 MinimizerSummary run_damped(const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& o);
 MinimizerSummary run_newton(const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& o);
+MinimizerSummary run_lbfgs_newton(const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& o);
 
 }  // namespace erythro::detail

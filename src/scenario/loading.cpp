@@ -21,12 +21,6 @@ MinimizerOptions loading_minimizer_defaults(int /*dim*/) {
 
 namespace {
 
-// The relative force tolerance of the L-BFGS approach before `kind` finishes (start_with_lbfgs):
-// measured on the adhesion of T4.1-3D at N = 1922, L-BFGS to the run's 1e-8 then Newton took 4062
-// iterations and 0.88 s, to 1e-4 then Newton 507 and 0.18 s (1e-5: 0.24 s, 1e-6: 0.35 s), the
-// same energy to 1e-15 and forces to 1e-8 (docs/performance.md).
-constexpr double kApproachTolerance = 1e-4;
-
 // FIRE finishing a stalled Newton run gets at most this many iterations (a few minutes at N = 1922).
 constexpr long kFallbackIterations = 200'000;
 
@@ -50,7 +44,7 @@ MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, 
   MinimizerSummary s;
   if (start_with_lbfgs && kind != MinimizerKind::Lbfgs && kind != MinimizerKind::Damped) {
     MinimizerOptions approach = options;
-    approach.force_tolerance = std::max(options.force_tolerance, kApproachTolerance);
+    approach.force_tolerance = std::max(options.force_tolerance, options.newton_switch_tolerance);
     const MinimizerSummary first = minimize(MinimizerKind::Lbfgs, model, x, approach);
     const bool done = first.converged() && approach.force_tolerance <= options.force_tolerance;
     if (done || first.termination == Termination::Diverged || first.termination == Termination::Cancelled) return first;

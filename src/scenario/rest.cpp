@@ -46,7 +46,10 @@ bool is_isotropic(const Membrane& m) {
 
 }  // namespace
 
-MinimizerKind default_rest_minimizer(int dim) { return dim == 2 ? MinimizerKind::Newton : MinimizerKind::Lbfgs; }
+MinimizerKind default_rest_minimizer(const ModelParameters& params) {
+  if (params.dim == 2) return MinimizerKind::Newton;
+  return params.morphology.spicules.active() ? MinimizerKind::LbfgsNewton : MinimizerKind::Lbfgs;
+}
 
 int effective_coarse_start_min_n(const RestOptions& options) {
   if (options.coarse_start_min_n) return *options.coarse_start_min_n;

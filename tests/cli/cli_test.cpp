@@ -610,8 +610,9 @@ TEST(Cli, MeasureReportsTheReducedAreaDifferenceAndSpicules) {
   expect_refused("measure --shape " + mesh.string() + " --tip-separation 0", "separation");
 }
 
-// The rest's minimiser when none is asked for: Newton in 2D, L-BFGS in 3D (default_rest_minimizer);
-// the flag, then the case file's [run] minimizer, choose otherwise.
+// The rest's minimiser when none is asked for: Newton in 2D, L-BFGS in 3D, lbfgs-newton for 3D
+// spicule regions (default_rest_minimizer); the flag, then the case file's [run] minimizer, choose
+// otherwise.
 TEST(Cli, RestMinimiserDefaultsByDimensionAndTheFlagOrCaseFileChoose) {
   auto minimiser_of = [](const std::string& args) {
     const auto out = temp("rest_minimiser");
@@ -624,6 +625,8 @@ TEST(Cli, RestMinimiserDefaultsByDimensionAndTheFlagOrCaseFileChoose) {
   EXPECT_EQ(minimiser_of("rest --preset T3.2"), "newton");
   EXPECT_EQ(minimiser_of("rest --preset T3.2 --minimizer lbfgs"), "lbfgs");
   EXPECT_EQ(minimiser_of("rest --preset T3.3 --n 122"), "lbfgs");
+  EXPECT_EQ(minimiser_of("shape --preset T7.1-3D --stage stomatocyte-III --n 482"), "lbfgs-newton");
+  EXPECT_EQ(minimiser_of("shape --preset T7.1-3D --stage stomatocyte-III --n 482 --minimizer lbfgs"), "lbfgs");
   const auto case_file = temp("rest_minimiser.toml");
   std::ofstream(case_file) << "[case]\nscenario = \"rest\"\npreset = \"T3.2\"\n[run]\nminimizer = \"fire\"\n";
   EXPECT_EQ(minimiser_of("rest --case " + case_file.string()), "fire");

@@ -1,7 +1,10 @@
 #include "erythro/minimize/minimizer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -57,8 +60,13 @@ TEST_P(AllMinimizers, RelaxJitteredSphereToReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Kinds, AllMinimizers,
-                         ::testing::Values(MinimizerKind::Fire, MinimizerKind::Lbfgs, MinimizerKind::Damped, MinimizerKind::Newton),
-                         [](const auto& param_info) { return to_string(param_info.param); });
+                         ::testing::Values(MinimizerKind::Fire, MinimizerKind::Lbfgs, MinimizerKind::Damped, MinimizerKind::Newton,
+                                           MinimizerKind::LbfgsNewton),
+                         [](const auto& param_info) {
+                           std::string name = to_string(param_info.param);
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 // An energy term that becomes NaN once any particle leaves a ball: the minimiser must report
 // divergence, not converge or throw.
@@ -165,9 +173,14 @@ TEST(MinimizerOptions, RefusesBadValues) {
   expect_field([](MinimizerOptions& o) { o.newton_refactor_cg = 0; }, "newton_refactor_cg");
   expect_field([](MinimizerOptions& o) { o.newton_max_displacement_um = -0.1; }, "newton_max_displacement_um");
   expect_field([](MinimizerOptions& o) { o.newton_max_displacement_um = std::nan(""); }, "newton_max_displacement_um");
+  expect_field([](MinimizerOptions& o) { o.newton_switch_tolerance = 0; }, "newton_switch_tolerance");
+  expect_field([](MinimizerOptions& o) { o.newton_switch_tolerance = 2; }, "newton_switch_tolerance");
+  expect_field([](MinimizerOptions& o) { o.newton_switch_tolerance = std::nan(""); }, "newton_switch_tolerance");
   EXPECT_NO_THROW(MinimizerOptions{}.validate());
   EXPECT_THROW(parse_minimizer("simplex"), InputError);
   EXPECT_EQ(parse_minimizer("lbfgs"), MinimizerKind::Lbfgs);
+  for (MinimizerKind k : {MinimizerKind::Fire, MinimizerKind::Lbfgs, MinimizerKind::Damped, MinimizerKind::Newton, MinimizerKind::LbfgsNewton})
+    EXPECT_EQ(parse_minimizer(to_string(k)), k) << to_string(k);
 }
 
 TEST(Minimizer, MaxCurvatureOfAQuadraticSpring) {
@@ -258,6 +271,110 @@ TEST(Newton, TwoGlobalPenaltiesReachTheSameMinimum) {
   ASSERT_TRUE(sn.converged()) << sn.message;
   ASSERT_TRUE(sl.converged()) << sl.message;
   EXPECT_NEAR(sn.energy, sl.energy, 1e-6 * std::abs(sl.energy));
+}
+
+}  // namespace
+}  // namespace erythro
+
+namespace erythro {
+namespace {
+
+// A deflating sphere (R_V 0.7) from a jittered start, to a tight tolerance.
+struct Deflation {
+  Membrane m = make_sphere_with_count(122, 3.0);
+  EnergyModel model = build_energy_model(m, sphere_params(0.7));
+  Eigen::VectorXd x = m.positions;
+  Deflation() {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-0.05, 0.05);
+    for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += u(rng);
+  }
+};
+
+// lbfgs-newton: L-BFGS to the switch tolerance, then Newton. Both phases are named in the message,
+// their iterations and evaluations summed, Newton's factorisations counted; the progress reports
+// number on across the phases; the minimum is the one L-BFGS alone reaches.
+TEST(LbfgsNewton, HandsOverToNewtonNearTheMinimum) {
+  Deflation d;
+  MinimizerOptions o;
+  o.force_tolerance = 1e-9;
+  o.callback_every = 1;
+  std::vector<long> seen;
+  o.callback = [&](const MinimizerProgress& p) {
+    seen.push_back(p.iteration);
+    return true;
+  };
+  Eigen::VectorXd a = d.x, b = d.x;
+  const MinimizerSummary s = minimize(MinimizerKind::LbfgsNewton, d.model, a, o);
+  ASSERT_TRUE(s.converged()) << s.message;
+  EXPECT_EQ(s.kind, MinimizerKind::LbfgsNewton);
+  EXPECT_LT(s.max_force, s.force_tolerance_abs);
+  EXPECT_NE(s.message.find("lbfgs "), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find(", newton "), std::string::npos) << s.message;
+  EXPECT_GE(s.factorisations, 1);
+  EXPECT_GE(s.evaluations, s.iterations);
+  ASSERT_FALSE(seen.empty());
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+  EXPECT_LE(seen.back(), s.iterations);
+  // The minimum Newton alone reaches (L-BFGS alone stops short of 1e-9: round-off in its line search).
+  o.callback = nullptr;
+  const MinimizerSummary n = minimize(MinimizerKind::Newton, d.model, b, o);
+  ASSERT_TRUE(n.converged()) << n.message;
+  EXPECT_NEAR(s.energy, n.energy, 1e-9 * std::abs(n.energy));
+  // The same shape (up to a rigid motion, which no term sees): every edge the same length.
+  for (const auto& [i, j] : d.m.surface->edges())
+    ASSERT_NEAR((a.segment<3>(3 * i) - a.segment<3>(3 * j)).norm(), (b.segment<3>(3 * i) - b.segment<3>(3 * j)).norm(), 1e-7);
+  // L-BFGS's state at the switch tolerance is not converged at the run's: Newton had work to do.
+  Eigen::VectorXd c = d.x;
+  MinimizerOptions loose = o;
+  loose.force_tolerance = o.newton_switch_tolerance;
+  const MinimizerSummary first = minimize(MinimizerKind::Lbfgs, d.model, c, loose);
+  EXPECT_GT(first.max_force, s.force_tolerance_abs);
+  EXPECT_GT(s.iterations, first.iterations);
+}
+
+// A run's tolerance at or above the switch tolerance: L-BFGS alone, no Newton phase.
+TEST(LbfgsNewton, IsLbfgsAloneWhenTheToleranceIsLooserThanTheSwitch) {
+  Deflation d;
+  MinimizerOptions o;
+  o.force_tolerance = 1e-3;
+  o.newton_switch_tolerance = 1e-4;
+  Eigen::VectorXd a = d.x, b = d.x;
+  const MinimizerSummary s = minimize(MinimizerKind::LbfgsNewton, d.model, a, o);
+  const MinimizerSummary l = minimize(MinimizerKind::Lbfgs, d.model, b, o);
+  ASSERT_TRUE(s.converged()) << s.message;
+  EXPECT_EQ(s.message.find("newton"), std::string::npos) << s.message;
+  EXPECT_EQ(s.factorisations, 0);
+  EXPECT_EQ(s.iterations, l.iterations);
+  EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0);
+}
+
+// A Newton phase that stops short (here made to stagnate: handed over far from the minimum, steps
+// capped at 1e-7 um, a window of one step) is finished by L-BFGS, to the run's tolerance.
+TEST(LbfgsNewton, LbfgsFinishesANewtonPhaseThatStopsShort) {
+  Deflation d;
+  MinimizerOptions o;
+  o.force_tolerance = 1e-8;
+  o.newton_switch_tolerance = 1;
+  o.newton_max_displacement_um = 1e-7;
+  o.newton_stagnation_window = 1;
+  const MinimizerSummary s = minimize(MinimizerKind::LbfgsNewton, d.model, d.x, o);
+  ASSERT_TRUE(s.converged()) << s.message;
+  const std::size_t newton = s.message.find(", newton "), after = s.message.find(", lbfgs ");
+  ASSERT_NE(newton, std::string::npos) << s.message;
+  ASSERT_NE(after, std::string::npos) << s.message;
+  EXPECT_LT(newton, after) << s.message;
+}
+
+// The limits hold over the phases together.
+TEST(LbfgsNewton, IterationLimitCoversBothPhases) {
+  Deflation d;
+  MinimizerOptions o;
+  o.force_tolerance = 1e-9;
+  o.max_iterations = 25;
+  const MinimizerSummary s = minimize(MinimizerKind::LbfgsNewton, d.model, d.x, o);
+  EXPECT_EQ(s.termination, Termination::MaxIterations) << s.message;
+  EXPECT_LE(s.iterations, 25);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "erythro/config/presets.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/io/mesh_io.hpp"
+#include "erythro/scenario/rest.hpp"
 
 namespace erythro {
 namespace {
@@ -22,6 +23,28 @@ ShapeOptions stage_2d(const std::string& stage) {
   s.stage = stage;
   o.rest.params = apply_morphology(find_preset("T7.1-2D").params, s);
   return o;
+}
+
+ModelParameters stage_params(const std::string& preset, const std::string& stage, int n = 0) {
+  MorphologySettings s;
+  s.stage = stage;
+  ModelParameters p = apply_morphology(find_preset(preset).params, s);
+  if (n > 0) p.n = n;
+  return p;
+}
+
+// The minimiser a rest or shape run gets when none is asked for (default_rest_minimizer): 2D
+// Newton; 3D L-BFGS, but lbfgs-newton for spicule regions (measured, docs/performance.md, issue
+// 17's eighth part).
+TEST(Shape, DefaultMinimiserIsLbfgsNewtonForSpiculeRegionsIn3D) {
+  EXPECT_EQ(default_rest_minimizer(find_preset("T3.3").params), MinimizerKind::Lbfgs);
+  EXPECT_EQ(default_rest_minimizer(find_preset("T3.2").params), MinimizerKind::Newton);
+  EXPECT_EQ(default_rest_minimizer(stage_params("T7.1-3D", "discocyte")), MinimizerKind::Lbfgs);
+  for (const char* stage : {"echinocyte-I", "echinocyte-II", "echinocyte-III", "stomatocyte-I"}) {
+    EXPECT_EQ(default_rest_minimizer(stage_params("T7.1-3D", stage)), MinimizerKind::LbfgsNewton) << stage;
+    EXPECT_EQ(default_rest_minimizer(stage_params("T7.1-3D", stage, 7682)), MinimizerKind::LbfgsNewton) << stage;
+    EXPECT_EQ(default_rest_minimizer(stage_params("T7.1-2D", stage)), MinimizerKind::Newton) << stage;
+  }
 }
 
 // The discocyte's rim is not a spicule; Echinocyte III's regions each carry one (thesis Fig. 7.4,

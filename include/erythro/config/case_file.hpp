@@ -40,7 +40,7 @@ struct ModelOverrides {
 // Run settings a case file may give (all optional; defaults live with the scenario).
 struct RunSettings {
   std::optional<int> refine;                 // number of adaptive refinements (>= 0)
-  std::optional<std::string> minimizer;      // "fire", "lbfgs", "damped" or "newton" (unset: default_rest_minimizer)
+  std::optional<std::string> minimizer;      // "fire", "lbfgs", "damped", "newton" or "lbfgs-newton" (unset: default_rest_minimizer)
   std::optional<double> force_tolerance;     // relative to the force scale, > 0
   std::optional<long> max_iterations;        // > 0
   std::optional<std::uint64_t> seed;         // perturbation seed

@@ -11,9 +11,11 @@
 
 namespace erythro {
 
-enum class MinimizerKind { Fire, Lbfgs, Damped, Newton };
+// LbfgsNewton: L-BFGS down to newton_switch_tolerance, then Newton to the run's tolerance (and
+// L-BFGS again if Newton stops short; src/minimize/lbfgs_newton.cpp).
+enum class MinimizerKind { Fire, Lbfgs, Damped, Newton, LbfgsNewton };
 std::string to_string(MinimizerKind kind);
-// "fire", "lbfgs", "damped", "newton"; throws InputError(field, text, allowed).
+// "fire", "lbfgs", "damped", "newton", "lbfgs-newton"; throws InputError(field, text, allowed).
 MinimizerKind parse_minimizer(const std::string& text, const std::string& field = "minimizer");
 
 enum class Termination {
@@ -102,6 +104,14 @@ struct MinimizerOptions {
   // stagnation_window, which counts the much cheaper first-order iterations).
   long newton_stagnation_window = 1000;
   std::shared_ptr<NewtonCache> newton_cache;  // null: a fresh factorisation per call
+  // Relative force tolerance (in (0, 1], like force_tolerance) at which lbfgs-newton, and the
+  // loading steps' L-BFGS approach (minimize_loading), hand over from L-BFGS to Newton. Measured
+  // at 1e-4 (docs/performance.md): the adhesion of T4.1-3D at N = 1922, L-BFGS to 1e-8 then Newton
+  // 4062 iterations and 0.88 s, to 1e-4 then Newton 507 and 0.18 s (1e-5 0.24 s, 1e-6 0.35 s), the
+  // same energy to 1e-15; the echinocyte stages at N = 1922, three seeds, 1e-4 against 3e-5 and
+  // 1e-5: the fastest in 7 of 9, the same spicules as L-BFGS alone in all (1e-3 put one on another
+  // branch).
+  double newton_switch_tolerance = 1e-4;
 
   long callback_every = 200;
   MinimizerCallback callback;

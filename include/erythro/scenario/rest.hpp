@@ -61,7 +61,7 @@ struct RestOptions {
   // Not perturbed; refinement and continuation apply as usual.
   std::optional<Membrane> start_shape;
   std::string start_shape_source;   // where it came from, for the record (e.g. the file)
-  MinimizerKind minimizer = MinimizerKind::Lbfgs;  // the command line's default: default_rest_minimizer(dim)
+  MinimizerKind minimizer = MinimizerKind::Lbfgs;  // the command line's default: default_rest_minimizer(params)
   MinimizerOptions minimizer_options;
   // Symmetry breaking: the initial circle/sphere gets seeded radial noise of this amplitude (um),
   // so that the minimiser does not stop on the uniformly shrunk circle/sphere (a saddle).
@@ -150,8 +150,17 @@ struct RestResult {
 // preset at N = 50-800 (the whole command 1.07x at T3.2 N = 50 to 10.6x at T4.1-2D N = 400; the
 // minimisation alone 1.35-21x), to lower energies (L-BFGS stops on the flat valley of the rest at
 // the force tolerance; at T4.1-2D N = 800 it did not converge); on the sphere L-BFGS with the
-// coarse-to-fine start is faster (T3.3 N = 1922: 0.20 s against 0.30 s).
-MinimizerKind default_rest_minimizer(int dim);
+// coarse-to-fine start is faster (T3.3 N = 1922: 0.20 s against 0.30 s). A 3D cell with spicule
+// regions (the stomatocyte and echinocyte stages) gets lbfgs-newton (issue 17's eighth part,
+// docs/performance.md): L-BFGS from the sphere spends most of its iterations creeping along the
+// spicules' soft modes (echinocyte II at N = 1922: the last 7 000 of 11 850 iterations lowered the
+// energy by 5e-5 of it) and stops where the max force first dips below the tolerance; Newton from
+// L-BFGS's state at 1e-4 finishes in 17-71 steps. At N = 1922, three echinocyte stages and three
+// seeds: 1.08-3.29x sooner (median 1.90x), the same spicule counts, energies no higher, less
+// scatter between seeds; at N = 7682 echinocyte I 51.5 -> 20.7 s, II 52.1 -> 13.8 s, III 19-24 ->
+// 23-60 s (its hand-over came at a passing dip of the max force: 126 Newton steps); at 30722 from
+// the discocyte echinocyte III 262 -> 91 s, the same 54 spicules.
+MinimizerKind default_rest_minimizer(const ModelParameters& params);
 
 // The smallest coarse level of the coarse-to-fine start run_rest uses for these options (0 =
 // none): options.coarse_start_min_n, or when it is unset the automatic choice documented there.
