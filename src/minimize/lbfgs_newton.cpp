@@ -6,6 +6,7 @@
 // worse than L-BFGS's own.
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -34,6 +35,10 @@ bool final_phase(const MinimizerSummary& s) {
 
 MinimizerSummary run_lbfgs_newton(const EnergyModel& model, Eigen::VectorXd& x, const MinimizerOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  // The run's tolerance in pN, as the phases' monitors compute theirs: what the summary and the
+  // progress reports state, whichever phase is running.
+  const double tolerance_pN = o.force_tolerance * (o.force_scale_pN > 0 ? o.force_scale_pN : model.force_scale());
   long iterations = 0, evaluations = 0, factorisations = 0;
   std::string path;
   // Each phase sees the budgets left and reports its progress numbered on from the phases before.
@@ -43,14 +48,21 @@ MinimizerSummary run_lbfgs_newton(const EnergyModel& model, Eigen::VectorXd& x, 
       MinimizerProgress q = p;
       q.iteration += iterations;
       q.evaluations += evaluations;
+      q.force_tolerance = tolerance_pN;
       return o.callback(q);
     };
+  // A limit the phases before have used up: no further phase starts.
+  auto exhausted = [&]() -> std::optional<Termination> {
+    if (iterations >= o.max_iterations) return Termination::MaxIterations;
+    if (evaluations >= o.max_evaluations) return Termination::MaxEvaluations;
+    if (o.max_wall_s > 0 && elapsed() >= o.max_wall_s) return Termination::TimeLimit;
+    return std::nullopt;
+  };
   auto run = [&](MinimizerKind kind, double tolerance) {
     phase.force_tolerance = tolerance;
-    phase.max_iterations = std::max(1L, o.max_iterations - iterations);
-    phase.max_evaluations = std::max(1L, o.max_evaluations - evaluations);
-    if (o.max_wall_s > 0)
-      phase.max_wall_s = std::max(1e-3, o.max_wall_s - std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    phase.max_iterations = o.max_iterations - iterations;
+    phase.max_evaluations = o.max_evaluations - evaluations;
+    if (o.max_wall_s > 0) phase.max_wall_s = std::max(1e-9, o.max_wall_s - elapsed());  // > 0: 0 would mean no limit
     MinimizerSummary s = kind == MinimizerKind::Lbfgs ? run_lbfgs(model, x, phase) : run_newton(model, x, phase);
     iterations += s.iterations;
     evaluations += s.evaluations;
@@ -60,18 +72,28 @@ MinimizerSummary run_lbfgs_newton(const EnergyModel& model, Eigen::VectorXd& x, 
                         handover ? fmt::format(" to {:g}", tolerance) : std::string());
     return s;
   };
+  // The phase after `s`, or `s` itself with the limit that stops the path before it.
+  auto next = [&](MinimizerSummary s, MinimizerKind kind) {
+    if (const auto limit = exhausted()) {
+      s.termination = *limit;
+      s.message = to_string(*limit);
+      return s;
+    }
+    return run(kind, o.force_tolerance);
+  };
   const double handover = std::max(o.force_tolerance, o.newton_switch_tolerance);
   MinimizerSummary s = run(MinimizerKind::Lbfgs, handover);
   const bool approached = s.converged() && handover > o.force_tolerance;
   if (approached || !final_phase(s)) {
-    s = run(MinimizerKind::Newton, o.force_tolerance);
-    if (!final_phase(s)) s = run(MinimizerKind::Lbfgs, o.force_tolerance);
+    s = next(std::move(s), MinimizerKind::Newton);
+    if (!final_phase(s)) s = next(std::move(s), MinimizerKind::Lbfgs);
   }
   s.kind = MinimizerKind::LbfgsNewton;
   s.iterations = iterations;
   s.evaluations = evaluations;
   s.factorisations = factorisations;
-  s.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  s.force_tolerance_abs = tolerance_pN;
+  s.wall_s = elapsed();
   s.message = path + ": " + s.message;
   return s;
 }

@@ -42,7 +42,8 @@ bool final_state(const MinimizerSummary& s) {
 MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x,
                                   const MinimizerOptions& options, bool start_with_lbfgs) {
   MinimizerSummary s;
-  if (start_with_lbfgs && kind != MinimizerKind::Lbfgs && kind != MinimizerKind::Damped) {
+  // lbfgs-newton makes the same approach itself.
+  if (start_with_lbfgs && kind != MinimizerKind::Lbfgs && kind != MinimizerKind::Damped && kind != MinimizerKind::LbfgsNewton) {
     MinimizerOptions approach = options;
     approach.force_tolerance = std::max(options.force_tolerance, options.newton_switch_tolerance);
     const MinimizerSummary first = minimize(MinimizerKind::Lbfgs, model, x, approach);
@@ -55,7 +56,7 @@ MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, 
   // Newton's preconditioner can fail to capture an indefinite, strongly non-quadratic state (seen
   // where the biconcave cell slips from under the probe, and with a contact 12 000 N/m stiff on the
   // 2D ring at N = 1600): FIRE, which needs neither a Hessian nor a line search, finishes then.
-  if (kind == MinimizerKind::Newton && !final_state(s)) {
+  if ((kind == MinimizerKind::Newton || kind == MinimizerKind::LbfgsNewton) && !final_state(s)) {
     MinimizerOptions fire = options;
     fire.max_iterations = std::min(options.max_iterations, kFallbackIterations);
     s = chain(s, minimize(MinimizerKind::Fire, model, x, fire));

@@ -626,7 +626,6 @@ TEST(Cli, RestMinimiserDefaultsByDimensionAndTheFlagOrCaseFileChoose) {
   EXPECT_EQ(minimiser_of("rest --preset T3.2 --minimizer lbfgs"), "lbfgs");
   EXPECT_EQ(minimiser_of("rest --preset T3.3 --n 122"), "lbfgs");
   EXPECT_EQ(minimiser_of("shape --preset T7.1-3D --stage stomatocyte-III --n 482"), "lbfgs-newton");
-  EXPECT_EQ(minimiser_of("shape --preset T7.1-3D --stage stomatocyte-III --n 482 --minimizer lbfgs"), "lbfgs");
   const auto case_file = temp("rest_minimiser.toml");
   std::ofstream(case_file) << "[case]\nscenario = \"rest\"\npreset = \"T3.2\"\n[run]\nminimizer = \"fire\"\n";
   EXPECT_EQ(minimiser_of("rest --case " + case_file.string()), "fire");

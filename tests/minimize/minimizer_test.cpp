@@ -291,17 +291,20 @@ struct Deflation {
   }
 };
 
-// lbfgs-newton: L-BFGS to the switch tolerance, then Newton. Both phases are named in the message,
-// their iterations and evaluations summed, Newton's factorisations counted; the progress reports
-// number on across the phases; the minimum is the one L-BFGS alone reaches.
-TEST(LbfgsNewton, HandsOverToNewtonNearTheMinimum) {
+// lbfgs-newton: L-BFGS to the switch tolerance, then Newton. It is that composition exactly (the
+// same iterates bit for bit); both phases are named in the message, their iterations and
+// evaluations summed, Newton's factorisations counted; the progress reports number on across the
+// phases and state the run's tolerance, as the summary does.
+TEST(LbfgsNewton, IsLbfgsToTheSwitchThenNewton) {
   Deflation d;
   MinimizerOptions o;
   o.force_tolerance = 1e-9;
   o.callback_every = 1;
   std::vector<long> seen;
+  std::vector<double> tolerances;
   o.callback = [&](const MinimizerProgress& p) {
     seen.push_back(p.iteration);
+    tolerances.push_back(p.force_tolerance);
     return true;
   };
   Eigen::VectorXd a = d.x, b = d.x;
@@ -309,6 +312,7 @@ TEST(LbfgsNewton, HandsOverToNewtonNearTheMinimum) {
   ASSERT_TRUE(s.converged()) << s.message;
   EXPECT_EQ(s.kind, MinimizerKind::LbfgsNewton);
   EXPECT_LT(s.max_force, s.force_tolerance_abs);
+  EXPECT_NEAR(s.force_tolerance_abs, 1e-9 * d.model.force_scale(), 1e-12 * s.force_tolerance_abs);
   EXPECT_NE(s.message.find("lbfgs "), std::string::npos) << s.message;
   EXPECT_NE(s.message.find(", newton "), std::string::npos) << s.message;
   EXPECT_GE(s.factorisations, 1);
@@ -316,21 +320,23 @@ TEST(LbfgsNewton, HandsOverToNewtonNearTheMinimum) {
   ASSERT_FALSE(seen.empty());
   EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
   EXPECT_LE(seen.back(), s.iterations);
-  // The minimum Newton alone reaches (L-BFGS alone stops short of 1e-9: round-off in its line search).
-  o.callback = nullptr;
-  const MinimizerSummary n = minimize(MinimizerKind::Newton, d.model, b, o);
+  for (double t : tolerances) ASSERT_EQ(t, s.force_tolerance_abs);
+
+  // The composition by hand: L-BFGS to the switch tolerance (not yet the run's: Newton has work to
+  // do), then Newton to the run's.
+  MinimizerOptions first = o, second = o;
+  first.callback = second.callback = nullptr;
+  first.force_tolerance = o.newton_switch_tolerance;
+  const MinimizerSummary l = minimize(MinimizerKind::Lbfgs, d.model, b, first);
+  ASSERT_TRUE(l.converged()) << l.message;
+  EXPECT_GT(l.max_force, s.force_tolerance_abs);
+  const MinimizerSummary n = minimize(MinimizerKind::Newton, d.model, b, second);
   ASSERT_TRUE(n.converged()) << n.message;
-  EXPECT_NEAR(s.energy, n.energy, 1e-9 * std::abs(n.energy));
-  // The same shape (up to a rigid motion, which no term sees): every edge the same length.
-  for (const auto& [i, j] : d.m.surface->edges())
-    ASSERT_NEAR((a.segment<3>(3 * i) - a.segment<3>(3 * j)).norm(), (b.segment<3>(3 * i) - b.segment<3>(3 * j)).norm(), 1e-7);
-  // L-BFGS's state at the switch tolerance is not converged at the run's: Newton had work to do.
-  Eigen::VectorXd c = d.x;
-  MinimizerOptions loose = o;
-  loose.force_tolerance = o.newton_switch_tolerance;
-  const MinimizerSummary first = minimize(MinimizerKind::Lbfgs, d.model, c, loose);
-  EXPECT_GT(first.max_force, s.force_tolerance_abs);
-  EXPECT_GT(s.iterations, first.iterations);
+  EXPECT_EQ(s.iterations, l.iterations + n.iterations);
+  EXPECT_EQ(s.evaluations, l.evaluations + n.evaluations);
+  EXPECT_EQ(s.factorisations, n.factorisations);
+  EXPECT_EQ(s.energy, n.energy);
+  EXPECT_EQ((a - b).cwiseAbs().maxCoeff(), 0.0);
 }
 
 // A run's tolerance at or above the switch tolerance: L-BFGS alone, no Newton phase.
@@ -354,7 +360,7 @@ TEST(LbfgsNewton, IsLbfgsAloneWhenTheToleranceIsLooserThanTheSwitch) {
 TEST(LbfgsNewton, LbfgsFinishesANewtonPhaseThatStopsShort) {
   Deflation d;
   MinimizerOptions o;
-  o.force_tolerance = 1e-8;
+  o.force_tolerance = 1e-7;
   o.newton_switch_tolerance = 1;
   o.newton_max_displacement_um = 1e-7;
   o.newton_stagnation_window = 1;
@@ -366,15 +372,28 @@ TEST(LbfgsNewton, LbfgsFinishesANewtonPhaseThatStopsShort) {
   EXPECT_LT(newton, after) << s.message;
 }
 
-// The limits hold over the phases together.
+// The iteration limit holds over the phases together: a limit that ends the L-BFGS phase as it
+// reaches the switch tolerance starts no Newton phase (and is not convergence); one more
+// iteration goes to Newton, never past the limit.
 TEST(LbfgsNewton, IterationLimitCoversBothPhases) {
   Deflation d;
-  MinimizerOptions o;
-  o.force_tolerance = 1e-9;
-  o.max_iterations = 25;
-  const MinimizerSummary s = minimize(MinimizerKind::LbfgsNewton, d.model, d.x, o);
-  EXPECT_EQ(s.termination, Termination::MaxIterations) << s.message;
-  EXPECT_LE(s.iterations, 25);
+  MinimizerOptions loose;
+  loose.newton_switch_tolerance = 1e-4;
+  loose.force_tolerance = loose.newton_switch_tolerance;
+  Eigen::VectorXd y = d.x;
+  const MinimizerSummary l = minimize(MinimizerKind::Lbfgs, d.model, y, loose);
+  ASSERT_TRUE(l.converged()) << l.message;
+  for (const long extra : {0L, 1L}) {
+    MinimizerOptions o;
+    o.force_tolerance = 1e-12;  // beyond one Newton step from the switch's 1e-4
+    o.max_iterations = l.iterations + extra;
+    Eigen::VectorXd x = d.x;
+    const MinimizerSummary s = minimize(MinimizerKind::LbfgsNewton, d.model, x, o);
+    EXPECT_EQ(s.termination, Termination::MaxIterations) << extra << ": " << s.message;
+    EXPECT_LE(s.iterations, o.max_iterations) << extra << ": " << s.message;
+    EXPECT_EQ(s.message.find(", newton ") != std::string::npos, extra > 0) << extra << ": " << s.message;
+    EXPECT_NEAR(s.force_tolerance_abs, 1e-12 * d.model.force_scale(), 1e-12 * s.force_tolerance_abs);
+  }
 }
 
 }  // namespace

@@ -23,8 +23,9 @@ MinimizerOptions loading_minimizer_defaults(int dim);
 // Minimises an adhesion or loading step with `kind`. With start_with_lbfgs (a state far from
 // equilibrium, e.g. particles just moved onto the substrate) and kind Fire or Newton, L-BFGS runs
 // first to options.newton_switch_tolerance (1e-4; or the run's, if looser: cheap far from the
-// minimum, slow near it) and `kind` finishes to the run's tolerance. A Newton run that does not converge (it stops as Stagnated after
-// newton_stagnation_window steps without progress) is finished by FIRE. The summary covers every
+// minimum, slow near it) and `kind` finishes to the run's tolerance (lbfgs-newton makes that
+// approach itself). A Newton or lbfgs-newton run that does not converge (e.g. Newton stops as
+// Stagnated after newton_stagnation_window steps without progress) is finished by FIRE. The summary covers every
 // stage (evaluations and time summed, the last minimiser's termination, "a+b: " before its
 // message).
 MinimizerSummary minimize_loading(MinimizerKind kind, const EnergyModel& model, Eigen::VectorXd& x,

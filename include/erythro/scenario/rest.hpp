@@ -156,8 +156,8 @@ struct RestResult {
 // spicules' soft modes (echinocyte II at N = 1922: the last 7 000 of 11 850 iterations lowered the
 // energy by 5e-5 of it) and stops where the max force first dips below the tolerance; Newton from
 // L-BFGS's state at 1e-4 finishes in 17-71 steps. At N = 1922, three echinocyte stages and three
-// seeds: 1.08-3.29x sooner (median 1.90x), the same spicule counts, energies no higher, less
-// scatter between seeds; at N = 7682 echinocyte I 51.5 -> 20.7 s, II 52.1 -> 13.8 s, III 19-24 ->
+// seeds: 1.08-3.29x sooner (median 1.90x), the same spicule counts, energies no higher (two seeds
+// L-BFGS left at tip radii 0.5562 and 0.5517 um both end at 0.5562); at N = 7682 echinocyte I 51.5 -> 20.7 s, II 52.1 -> 13.8 s, III 19-24 ->
 // 23-60 s (its hand-over came at a passing dip of the max force: 126 Newton steps); at 30722 from
 // the discocyte echinocyte III 262 -> 91 s, the same 54 spicules.
 MinimizerKind default_rest_minimizer(const ModelParameters& params);
