@@ -41,7 +41,7 @@ void BM_EchinocyteStage(benchmark::State& state) {
   state.counters["factorisations"] = static_cast<double>(factorisations);
   state.counters["energy_J"] = energy_J;
   state.counters["converged"] = converged ? 1 : 0;
-  state.SetLabel(stage + " " + to_string(kind) + " N 1922");
+  state.SetLabel(stage + " " + to_string(kind) + " N " + std::to_string(o.params.n));
 }
 constexpr int kLbfgs = static_cast<int>(MinimizerKind::Lbfgs), kLbfgsNewton = static_cast<int>(MinimizerKind::LbfgsNewton);
 BENCHMARK(BM_EchinocyteStage)

@@ -67,9 +67,9 @@ MinimizerSummary run_lbfgs_newton(const EnergyModel& model, Eigen::VectorXd& x, 
     iterations += s.iterations;
     evaluations += s.evaluations;
     factorisations += s.factorisations;
-    const bool handover = kind == MinimizerKind::Lbfgs && tolerance > o.force_tolerance && s.converged();
+    const bool handed_over = kind == MinimizerKind::Lbfgs && tolerance > o.force_tolerance && s.converged();
     path += fmt::format("{}{} {} it{}", path.empty() ? "" : ", ", to_string(kind), s.iterations,
-                        handover ? fmt::format(" to {:g}", tolerance) : std::string());
+                        handed_over ? fmt::format(" to {:g}", tolerance) : std::string());
     return s;
   };
   // The phase after `s`, or `s` itself with the limit that stops the path before it.
