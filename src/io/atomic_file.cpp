@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <string>
@@ -14,7 +15,17 @@
 #include "erythro/core/error.hpp"
 
 namespace erythro {
+
+// The innermost DeferredFlush of this thread (null: none) and write_file_atomic's way in.
+struct DeferredFlushAccess {
+  static thread_local DeferredFlush* innermost;
+  static void record(DeferredFlush& scope, const std::filesystem::path& directory) { scope.directories_.push_back(directory); }
+};
+thread_local DeferredFlush* DeferredFlushAccess::innermost = nullptr;
+
 namespace {
+
+std::atomic<unsigned long long> flushes{0};
 
 std::string errno_text(int err) { return std::generic_category().message(err); }
 
@@ -98,10 +109,15 @@ void replace_regular_file(const std::filesystem::path& path, std::string_view co
   if (const int err = write_all(fd, content))
     fail(path, temp, fd, fmt::format("write to {} failed ({})", temp.string(), errno_text(err)));
   // Flush to disk before the rename, so that after a crash the target holds either the old or
-  // the new content, never a truncated file.
-  if (::fsync(fd) != 0) {
-    const int err = errno;
-    fail(path, temp, fd, fmt::format("flushing {} failed ({})", temp.string(), errno_text(err)));
+  // the new content, never a truncated file; in a DeferredFlush, its flush() does that for the
+  // scope's files at once, before the file that vouches for them is written.
+  DeferredFlush* scope = DeferredFlushAccess::innermost;
+  if (scope == nullptr) {
+    ++flushes;
+    if (::fsync(fd) != 0) {
+      const int err = errno;
+      fail(path, temp, fd, fmt::format("flushing {} failed ({})", temp.string(), errno_text(err)));
+    }
   }
   if (::close(fd) != 0) {
     const int err = errno;
@@ -113,6 +129,7 @@ void replace_regular_file(const std::filesystem::path& path, std::string_view co
   if (ec)
     fail(path, temp, -1,
          fmt::format("renaming {} over it failed ({})", temp.string(), ec.message()));
+  if (scope != nullptr) DeferredFlushAccess::record(*scope, std::filesystem::absolute(parent.empty() ? std::filesystem::path(".") : parent));
 }
 
 // /proc's names (/proc/self/fd/1, where /dev/stdout leads) are the process's open files, not
@@ -127,6 +144,45 @@ bool under_proc(const std::filesystem::path& path) {
 }
 
 }  // namespace
+
+DeferredFlush::DeferredFlush() : enclosing_(DeferredFlushAccess::innermost) { DeferredFlushAccess::innermost = this; }
+
+DeferredFlush::~DeferredFlush() {
+  // Scopes end in the reverse order of their start (they are not movable and live on one thread).
+  DeferredFlushAccess::innermost = enclosing_;
+  if (enclosing_ != nullptr)
+    enclosing_->directories_.insert(enclosing_->directories_.end(), directories_.begin(), directories_.end());
+}
+
+void DeferredFlush::flush() {
+  std::vector<dev_t> done;
+  for (const std::filesystem::path& dir : directories_) {
+    struct stat st {};
+    if (::stat(dir.c_str(), &st) != 0) {
+      const int err = errno;
+      if (err == ENOENT) continue;  // removed since, and its files with it: nothing to flush
+      throw Error(fmt::format("cannot flush the files written in {} to disk: cannot inspect the directory ({})", dir.string(),
+                              errno_text(err)));
+    }
+    if (std::find(done.begin(), done.end(), st.st_dev) != done.end()) continue;
+    const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd < 0) {
+      const int err = errno;
+      throw Error(fmt::format("cannot flush the files written in {} to disk: cannot open the directory ({})", dir.string(),
+                              errno_text(err)));
+    }
+    ++flushes;
+    const int rc = ::syncfs(fd);
+    const int err = errno;
+    ::close(fd);
+    if (rc != 0)
+      throw Error(fmt::format("cannot flush the files written in {} to disk: syncfs failed ({})", dir.string(), errno_text(err)));
+    done.push_back(st.st_dev);
+  }
+  directories_.clear();
+}
+
+unsigned long long disk_flush_count() { return flushes.load(); }
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   if (path.empty()) throw Error("cannot write a file with an empty path");

@@ -1,7 +1,10 @@
 // report.html and the figures' static files (see report/run_report.hpp).
 #include "erythro/report/run_report.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -159,13 +162,56 @@ std::vector<PlotSeries> energy_term_series(const std::vector<std::string>& label
   return series;
 }
 
+namespace {
+
+constexpr double kPngScale = 1.5;
+
+std::string figure_svg(const ReportFigure& f) {
+  return f.categories.empty() ? render_line_plot_svg(f.spec, f.series) : render_bar_chart_svg(f.spec, f.categories, f.series);
+}
+
+}  // namespace
+
 ReportFigure write_figure(const std::filesystem::path& dir, ReportFigure f) {
-  const std::string svg =
-      f.categories.empty() ? render_line_plot_svg(f.spec, f.series) : render_bar_chart_svg(f.spec, f.categories, f.series);
+  const std::string svg = figure_svg(f);
   write_file_atomic(dir / (f.name + ".svg"), svg);
-  write_png_from_svg(dir / (f.name + ".png"), svg, 1.5);
+  write_png_from_svg(dir / (f.name + ".png"), svg, kPngScale);
   f.files = {f.name + ".svg", f.name + ".png"};
   return f;
+}
+
+std::vector<ReportFigure> write_figures(const std::filesystem::path& dir, std::vector<ReportFigure> figures, int threads) {
+  if (threads < 0) throw Error(fmt::format("write_figures: threads = {}, expected 0 (the cores) or more", threads));
+  const std::size_t n = figures.size();
+  std::vector<std::string> svg(n), png(n);
+  std::vector<std::exception_ptr> error(n);
+  // Figure i on worker i mod T: the figures are alike in cost (erythro validate's checks).
+  auto draw = [&](std::size_t first, std::size_t step) {
+    for (std::size_t i = first; i < n; i += step) {
+      try {
+        svg[i] = figure_svg(figures[i]);
+        png[i] = svg_to_png(svg[i], kPngScale).bytes;
+      } catch (...) {
+        error[i] = std::current_exception();
+      }
+    }
+  };
+  const std::size_t cores = std::max(1u, std::thread::hardware_concurrency());
+  const std::size_t workers = std::min(n, threads == 0 ? cores : static_cast<std::size_t>(threads));
+  {
+    std::vector<std::jthread> pool;
+    for (std::size_t t = 1; t < workers; ++t) pool.emplace_back(draw, t, workers);
+    draw(0, std::max<std::size_t>(workers, 1));
+  }  // joined
+  for (const std::exception_ptr& e : error)
+    if (e) std::rethrow_exception(e);
+  for (std::size_t i = 0; i < n; ++i) {
+    ReportFigure& f = figures[i];
+    write_file_atomic(dir / (f.name + ".svg"), svg[i]);
+    write_file_atomic(dir / (f.name + ".png"), png[i]);
+    f.files = {f.name + ".svg", f.name + ".png"};
+  }
+  return figures;
 }
 
 ordered_json report_json(const RunReport& r) {

@@ -48,8 +48,10 @@ constexpr double kAdheredHeight_um = 2.1, kContactArea_um2 = 54.7;
 struct StageReference {
   const char* stage;
   double count, radius_um;
+  double cost_s;  // ValidationCase::cost_s
 };
-constexpr StageReference kStages[] = {{"echinocyte-I", 12, 0.55}, {"echinocyte-II", 17, 0.25}, {"echinocyte-III", 30, 0.16}};
+constexpr StageReference kStages[] = {
+    {"echinocyte-I", 12, 0.55, 0.92}, {"echinocyte-II", 17, 0.25, 1.14}, {"echinocyte-III", 30, 0.16, 0.97}};
 
 // The tolerances' bases.
 const char* const kAssumedShape = "assumed: the thesis gives no spread for Evans-Fung's dimensions; 10% is a typical cell-to-cell spread";
@@ -219,31 +221,41 @@ std::string tolerance_text(const CheckSpec& s, const std::string& unit) {
 
 }  // namespace
 
+std::vector<std::size_t> costliest_first(const std::vector<double>& cost) {
+  std::vector<std::size_t> order(cost.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return cost[a] > cost[b]; });
+  return order;
+}
+
 const std::vector<ValidationCase>& validation_cases() {
   static const std::vector<ValidationCase> cases = [] {
     std::vector<ValidationCase> v = {
-        {"rest-2d", "Resting shape, 2D (thesis Ch. 3, T3.2)", "rest", {opt("preset", {"T3.2"})}},
+        {"rest-2d", "Resting shape, 2D (thesis Ch. 3, T3.2)", "rest", {opt("preset", {"T3.2"})}, {}, {}, 0.12},
         {"rest-3d", "Resting shape, 3D (thesis Ch. 3, T3.3, N 482 refined once)", "rest",
-         {opt("preset", {"T3.3"}), opt("n", {"482"}), opt("refine", {"1"})}},
+         {opt("preset", {"T3.3"}), opt("n", {"482"}), opt("refine", {"1"})}, {}, {}, 0.20},
         {"indent-3d", "Adhesion and AFM indentation, 3D (thesis Ch. 4, T4.1-3D from T3.3's discocyte, N 482 refined once)", "indent",
-         {opt("preset", {"T4.1-3D"}), opt("n", {"482"}), opt("refine", {"1"})}},
-        {"indent-2d", "Adhesion and AFM indentation, 2D (thesis Ch. 4, T4.1-2D)", "indent", {opt("preset", {"T4.1-2D"})}},
+         {opt("preset", {"T4.1-3D"}), opt("n", {"482"}), opt("refine", {"1"})}, {}, {}, 1.19},
+        {"indent-2d", "Adhesion and AFM indentation, 2D (thesis Ch. 4, T4.1-2D)", "indent", {opt("preset", {"T4.1-2D"})}, {}, {}, 0.33},
         // T6.1's (and T4.1-3D's) preset start is T3.3's discocyte (data/presets.toml): the default.
         {"stretch-3d", "Optical-tweezer stretching, 3D (thesis Ch. 6, T6.1 from T3.3's discocyte, its preset start, N 482)", "stretch",
-         {opt("preset", {"T6.1"}), opt("n", {"482"})}},
+         {opt("preset", {"T6.1"}), opt("n", {"482"})}, {}, {}, 0.68},
     };
     for (const StageReference& s : kStages)
       v.push_back({std::string(s.stage) + "-3d", fmt::format("{}, 3D (thesis Ch. 7, T7.1-3D, Table 7.2)", s.stage), "shape",
-                   {opt("preset", {"T7.1-3D"}), opt("stage", {s.stage})}});
+                   {opt("preset", {"T7.1-3D"}), opt("stage", {s.stage})}, {}, {}, s.cost_s});
     // erythro's own sets (data/presets.toml, fitted by calibrations/erythro/*.toml), each at the N it
     // was fitted at, with its own preset start.
     for (ValidationCase& c : v) {
       if (c.name == "rest-3d") {
         c.erythro_parameters = {opt("preset", {"E-rest-3D"}), opt("n", {"1922"})};
+        c.erythro_cost_s = 1.27;
       } else if (c.name == "stretch-3d") {
         c.erythro_parameters = {opt("preset", {"E-stretch-3D"}), opt("n", {"1922"})};
+        c.erythro_cost_s = 3.15;
       } else if (c.name == "indent-3d") {
         c.erythro_parameters = {opt("preset", {"E-indent-3D"}), opt("n", {"1922"})};
+        c.erythro_cost_s = 1.15;
       } else if (c.name.ends_with("-2d")) {
         c.erythro_missing = "erythro's fitted sets are 3D";
       } else {
@@ -378,15 +390,19 @@ ValidationResult run_validation(const ValidationOptions& o) {
   }
   const int slots = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   CasePool pool(o.executable, slots, "local");
+  std::vector<double> cost;
+  for (const ValidationRun& run : runs) cost.push_back(run.set == "thesis" ? run.c->cost_s : run.c->erythro_cost_s);
+  const std::vector<std::size_t> order = costliest_first(cost);  // the start order; outcomes go back to the table's
   std::map<std::string, CaseRecord> records;  // by run name
   std::size_t next = 0;
   ValidationResult result;
   result.deciding_set = o.sets == ValidationSets::Thesis ? "thesis" : "erythro";
   while (records.size() < runs.size()) {
     while (next < runs.size() && pool.has_free_slot()) {
-      const std::filesystem::path dir = o.out / "cases" / runs[next].name;
+      const std::size_t i = order[next];
+      const std::filesystem::path dir = o.out / "cases" / runs[i].name;
       std::filesystem::remove_all(dir);  // a stale case must not be read as this run's
-      pool.start(specs[next], study_cases[next], static_cast<long>(next), dir);
+      pool.start(specs[i], study_cases[i], static_cast<long>(i), dir);
       ++next;
     }
     for (CaseRecord& r : pool.collect(500)) {
@@ -508,6 +524,7 @@ ReportFigure check_figure(const ValidationResult& r, std::size_t i, const std::v
 }  // namespace
 
 void write_validation_outputs(const ValidationResult& r, const ValidationOptions& o) {
+  DeferredFlush batch;  // the files reach the disk at once, before the summary.json that vouches for them
   const std::filesystem::path& dir = o.out;
   std::filesystem::create_directories(dir);
   std::filesystem::remove(dir / "summary.json");
@@ -584,7 +601,9 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     ct.rows.push_back({c.name, c.title, c.status, c.exit_code, c.wall_s, c.message});
   report.tables.push_back(std::move(ct));
 
-  // Figures: each against its reference, with the thesis figure to compare named in the caption.
+  // Figures: each against its reference, with the thesis figure to compare named in the caption;
+  // drawn side by side on the cores, which the cases have left (write_figures).
+  std::vector<ReportFigure> figures;
   {
     // One bar per check and set (a set without a value there: no bar).
     std::vector<std::string> cats;
@@ -602,9 +621,8 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
       }
     }
     if (!cats.empty())
-      report.figures.push_back(write_figure(
-          dir, {"deviations", {"Deviation from the experiment in units of the tolerance", "check", "deviation / tolerance", false, false, 980, 560},
-                devs, cats, "A check passes when its bar lies within -1 .. +1 (a missing value is drawn as 0: see the table).", {}}));
+      figures.push_back(ReportFigure{"deviations", {"Deviation from the experiment in units of the tolerance", "check", "deviation / tolerance", false, false, 980, 560},
+                devs, cats, "A check passes when its bar lies within -1 .. +1 (a missing value is drawn as 0: see the table).", {}});
   }
   const std::filesystem::path cases = dir / "cases";
   if (std::filesystem::exists(cases / "rest-3d" / "profile.csv") || std::filesystem::exists(cases / "rest-2d" / "profile.csv") ||
@@ -613,8 +631,8 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
                                  outline(cases / "rest-2d" / "profile.csv", "erythro 2D (T3.2)", "#ff7f0e", false),
                                  outline(cases / "rest-3d-erythro" / "profile.csv", "erythro 3D, erythro's set (E-rest-3D)", "#2ca02c", false),
                                  outline(cases / "rest-3d" / "evans_fung.csv", "Evans-Fung 1972", "#d62728", true)};
-    report.figures.push_back(write_figure(dir, {"rest_sections", {"Resting cross-sections against Evans-Fung", "x (um)", "z (um)", false, true},
-                                                s, {}, "Compare with the thesis's Figs. 3.7c (2D) and 3.9a (3D).", {}}));
+    figures.push_back(ReportFigure{"rest_sections", {"Resting cross-sections against Evans-Fung", "x (um)", "z (um)", false, true},
+                                                s, {}, "Compare with the thesis's Figs. 3.7c (2D) and 3.9a (3D).", {}});
   }
   if (std::filesystem::exists(cases / "indent-3d" / "curve.csv") || std::filesystem::exists(cases / "indent-2d" / "curve.csv") ||
       std::filesystem::exists(cases / "indent-3d-erythro" / "curve.csv")) {
@@ -633,8 +651,8 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     }
     lo.color = hi.color = "#f4a3a3";
     s.insert(s.end(), {ref, lo, hi});
-    report.figures.push_back(write_figure(dir, {"indentation", {"Force against depth, 5 um bead at the centre", "depth (nm)", "force (nN)"}, s,
-                                                {}, "The band is the experiment's spread of E (n = 26). Compare with the thesis's Fig. 4.6.", {}}));
+    figures.push_back(ReportFigure{"indentation", {"Force against depth, 5 um bead at the centre", "depth (nm)", "force (nN)"}, s,
+                                                {}, "The band is the experiment's spread of E (n = 26). Compare with the thesis's Fig. 4.6.", {}});
   }
   if (std::filesystem::exists(cases / "stretch-3d" / "curve.csv") || std::filesystem::exists(cases / "stretch-3d-erythro" / "curve.csv")) {
     const std::filesystem::path f = cases / "stretch-3d" / "curve.csv", fe = cases / "stretch-3d-erythro" / "curve.csv";
@@ -647,11 +665,11 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     PlotSeries dax{"axial, Dao et al.", {0, kDaoMaxForce_pN}, {dao_axial_diameter(0), dao_axial_diameter(kDaoMaxForce_pN)}, "#1f77b4", true};
     PlotSeries dtr{"transverse, Dao et al.", {0, kDaoMaxForce_pN}, {dao_transverse_diameter(0), dao_transverse_diameter(kDaoMaxForce_pN)},
                    "#ff7f0e", true};
-    report.figures.push_back(write_figure(dir, {"stretching", {"Diameters against the force per bead (T6.1)", "force per bead (pN)", "diameter (um)"},
+    figures.push_back(ReportFigure{"stretching", {"Diameters against the force per bead (T6.1)", "force per bead (pN)", "diameter (um)"},
                                                 {ax, tr, axe, tre, dax, dtr}, {},
                                                 "erythro's set was fitted to the trends at 0-100 pN (larger forces: held back). Compare with the "
                                                 "thesis's Fig. 6.7.",
-                                                {}}));
+                                                {}});
   }
   {
     std::vector<std::string> cats;
@@ -672,8 +690,8 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     std::erase_if(s, [](const PlotSeries& p) { return std::none_of(p.y.begin(), p.y.end(), [](double y) { return std::isfinite(y); }); });
     s.push_back(table);
     if (!cats.empty())
-      report.figures.push_back(write_figure(dir, {"spicules", {"Spicules per cell, echinocyte stages (3D)", "stage", "spicules"}, s, cats,
-                                                  "Compare with the thesis's Fig. 7.4.", {}}));
+      figures.push_back(ReportFigure{"spicules", {"Spicules per cell, echinocyte stages (3D)", "stage", "spicules"}, s, cats,
+                                                  "Compare with the thesis's Fig. 7.4.", {}});
   }
   // A figure per check: each set's value beside the experiment and its tolerance band.
   for (std::size_t i = 0, n = 0; i < r.rows.size(); ++i) {
@@ -682,8 +700,9 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     const ValidationRow& first = r.rows[i];
     ReportFigure f = check_figure(r, i, sets);
     f.name = fmt::format("check_{:02d}_{}", n, first.case_name);
-    report.figures.push_back(write_figure(dir, std::move(f)));
+    figures.push_back(std::move(f));
   }
+  for (ReportFigure& f : write_figures(dir, std::move(figures))) report.figures.push_back(std::move(f));
   ordered_json summary;
   summary["erythro_version"] = ERYTHRO_VERSION;
   summary["command"] = "validate";
@@ -727,7 +746,9 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
   settings["timeout_s"] = o.timeout_s;
   report.settings = settings;
   write_report_html(dir / "report.html", report);
+  batch.flush();
   write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
+  batch.flush();
 }
 
 }  // namespace erythro

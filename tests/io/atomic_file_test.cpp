@@ -1,6 +1,9 @@
 #include "erythro/io/atomic_file.hpp"
 
 #include <algorithm>
+#include <thread>
+
+#include <fmt/format.h>
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -169,6 +172,76 @@ TEST(AtomicFile, WritesTheProcessesOpenFileBehindProcSelfFd) {
 }
 
 TEST(AtomicFile, ThrowsOnEmptyPath) { EXPECT_THROW(write_file_atomic("", "x"), Error); }
+
+TEST(AtomicFile, FlushesEachFileOnItsOwnOutsideADeferredFlush) {
+  const fs::path dir = test::scratch_dir();
+  const unsigned long long before = disk_flush_count();
+  for (int i = 0; i < 3; ++i) write_file_atomic(dir / fmt::format("f{}.txt", i), "x");
+  EXPECT_EQ(disk_flush_count() - before, 3u);
+}
+
+TEST(DeferredFlush, WholeFilesAtOnceWithOneFlush) {
+  const fs::path dir = test::scratch_dir();
+  const unsigned long long before = disk_flush_count();
+  {
+    DeferredFlush batch;
+    for (int i = 0; i < 5; ++i) write_file_atomic(dir / "sub" / fmt::format("f{}.txt", i), fmt::format("content {}\n", i));
+    EXPECT_EQ(disk_flush_count(), before);  // none of the five flushed on its own
+    EXPECT_EQ(batch.pending(), 5u);
+    // Each is already whole under its name: temporary file and rename as without the scope.
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(test::read_raw(dir / "sub" / fmt::format("f{}.txt", i)), fmt::format("content {}\n", i));
+    EXPECT_EQ(entries(dir / "sub").size(), 5u);
+    batch.flush();
+    EXPECT_EQ(disk_flush_count() - before, 1u);  // one filesystem: one syncfs
+    EXPECT_EQ(batch.pending(), 0u);
+    batch.flush();  // nothing pending: nothing to do
+    EXPECT_EQ(disk_flush_count() - before, 1u);
+  }
+  write_file_atomic(dir / "after.txt", "y");  // the scope has ended: flushed on its own
+  EXPECT_EQ(disk_flush_count() - before, 2u);
+}
+
+TEST(DeferredFlush, AnInnerScopeEndingUnflushedPassesItsFilesOut) {
+  const fs::path dir = test::scratch_dir();
+  DeferredFlush outer;
+  write_file_atomic(dir / "a.txt", "a");
+  {
+    DeferredFlush inner;
+    write_file_atomic(dir / "b.txt", "b");
+    write_file_atomic(dir / "c.txt", "c");
+    EXPECT_EQ(inner.pending(), 2u);
+    EXPECT_EQ(outer.pending(), 1u);
+  }
+  EXPECT_EQ(outer.pending(), 3u);
+  {
+    DeferredFlush flushed;
+    write_file_atomic(dir / "d.txt", "d");
+    flushed.flush();
+  }
+  EXPECT_EQ(outer.pending(), 3u);  // d.txt is on disk already
+  const unsigned long long before = disk_flush_count();
+  outer.flush();
+  EXPECT_EQ(disk_flush_count() - before, 1u);
+}
+
+TEST(DeferredFlush, AFileWrittenOnAnotherThreadIsFlushedOnItsOwn) {
+  const fs::path dir = test::scratch_dir();
+  DeferredFlush batch;
+  const unsigned long long before = disk_flush_count();
+  std::thread([&] { write_file_atomic(dir / "other.txt", "z"); }).join();
+  EXPECT_EQ(disk_flush_count() - before, 1u);
+  EXPECT_EQ(batch.pending(), 0u);
+}
+
+TEST(DeferredFlush, ADirectoryRemovedSinceIsSkipped) {
+  const fs::path dir = test::scratch_dir();
+  DeferredFlush batch;
+  write_file_atomic(dir / "gone" / "x.txt", "x");
+  write_file_atomic(dir / "kept.txt", "k");
+  fs::remove_all(dir / "gone");
+  EXPECT_NO_THROW(batch.flush());
+  EXPECT_EQ(batch.pending(), 0u);
+}
 
 }  // namespace
 }  // namespace erythro

@@ -112,5 +112,48 @@ TEST(RunReport, WriteFigureWritesSvgAndPngOfTheSameSize) {
   EXPECT_EQ(test::read_raw(dir / "report.html"), report_html(small_report()));
 }
 
+std::vector<ReportFigure> several_figures() {
+  std::vector<ReportFigure> v;
+  for (int k = 0; k < 5; ++k)
+    v.push_back({"line" + std::to_string(k), {"force " + std::to_string(k), "depth (nm)", "force (nN)"},
+                 {{"erythro", {0, 100, 200}, {0, 1.0 + k, 2.5 * k}}}, {}, "", {}});
+  v.push_back({"bars", {"counts", "stage", "spicules"}, {{"erythro", {}, {12, 18, 30}}}, {"I", "II", "III"}, "", {}});
+  return v;
+}
+
+// The same files as write_figure, figure by figure, for any number of threads; the order kept.
+TEST(RunReport, WriteFiguresWritesWhatWriteFigureWritesOnAnyThreads) {
+  const auto root = test::scratch_dir();
+  const auto one_by_one = root / "serial";
+  for (const ReportFigure& f : several_figures()) write_figure(one_by_one, f);
+  for (int threads : {0, 1, 2, 3, 8}) {
+    const auto dir = root / ("threads" + std::to_string(threads));
+    const std::vector<ReportFigure> out = write_figures(dir, several_figures(), threads);
+    ASSERT_EQ(out.size(), several_figures().size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+      const std::string name = several_figures()[i].name;
+      EXPECT_EQ(out[i].name, name);
+      EXPECT_EQ(out[i].files, (std::vector<std::string>{name + ".svg", name + ".png"}));
+      for (const std::string& file : out[i].files)
+        EXPECT_EQ(test::read_raw(dir / file), test::read_raw(one_by_one / file)) << file << ", threads " << threads;
+    }
+  }
+  EXPECT_TRUE(write_figures(root / "none", {}).empty());
+  EXPECT_THROW(write_figures(root / "refused", several_figures(), -1), Error);
+  EXPECT_FALSE(std::filesystem::exists(root / "refused"));
+}
+
+// A figure that cannot be drawn (no size) throws on the calling thread, and no file is written.
+TEST(RunReport, WriteFiguresThrowsBeforeWritingWhenAFigureCannotBeDrawn) {
+  std::vector<ReportFigure> v = several_figures();
+  v[3].spec.width = 0;
+  v[3].spec.height = 0;
+  const auto root = test::scratch_dir();
+  EXPECT_THROW(write_figure(root / "alone", v[3]), Error);  // as one figure alone
+  const auto dir = root / "out";
+  EXPECT_THROW(write_figures(dir, v, 2), Error);
+  EXPECT_FALSE(std::filesystem::exists(dir));
+}
+
 }  // namespace
 }  // namespace erythro

@@ -75,6 +75,23 @@ TEST(RunDirectory, WritesEveryFileThenTheReportAndTheSummaryLast) {
   EXPECT_EQ(dir.report().summary.value("value", 0.0), 1.5);  // the report shows the summary
 }
 
+// The files reach the disk together: none flushed on its own, one flush before summary.json and
+// one after it (one filesystem), however many files the run writes.
+TEST(RunDirectory, FlushesItsFilesAtOnceBeforeTheSummary) {
+  const auto root = scratch_dir() / "run";
+  const unsigned long long before = disk_flush_count();
+  {
+    RunDirectory dir(root, {"shapes"});
+    for (int i = 0; i < 6; ++i) dir.csv("curve" + std::to_string(i) + ".csv", small_table());
+    dir.figure(small_figure());
+    EXPECT_EQ(disk_flush_count(), before);
+    dir.finish(kSummary);
+    EXPECT_EQ(disk_flush_count() - before, 2u);
+  }
+  EXPECT_EQ(read_raw(root / "summary.json"), kSummary);
+  EXPECT_EQ(read_raw(root / "curve5.csv"), small_table().to_string());
+}
+
 // A step that throws leaves no summary.json (and a stale one is gone): in a scenario's own code,
 // in a series the VTK writer refuses, or in the report.
 TEST(RunDirectory, LeavesNoSummaryWhenAStepThrows) {

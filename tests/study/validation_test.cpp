@@ -58,6 +58,19 @@ TEST(Validation, CasesHaveUniqueNamesAndKnownScenarios) {
   for (const char* needed : {"rest-2d", "rest-3d", "indent-3d", "indent-2d", "stretch-3d", "echinocyte-I-3d"}) EXPECT_TRUE(names.count(needed)) << needed;
 }
 
+// The pool starts the costliest case first (the order does not touch the results); ties keep
+// the table's order. Every case carries a positive cost for each set it runs.
+TEST(Validation, CasesStartCostliestFirst) {
+  EXPECT_EQ(costliest_first({0.1, 1.2, 0.3, 1.2, 0.9}), (std::vector<std::size_t>{1, 3, 4, 2, 0}));
+  EXPECT_TRUE(costliest_first({}).empty());
+  for (const ValidationCase& c : validation_cases()) {
+    EXPECT_GT(c.cost_s, 0) << c.name;
+    if (!c.erythro_parameters.empty()) {
+      EXPECT_GT(c.erythro_cost_s, 0) << c.name;
+    }
+  }
+}
+
 TEST(Validation, RefusesUnknownCasesAndBadOptions) {
   ValidationOptions o;
   o.executable = ERYTHRO_CLI_PATH;

@@ -79,6 +79,14 @@ std::vector<PlotSeries> energy_term_series(const std::vector<std::string>& label
 // those names (relative to dir), ready for RunReport::figures. Bar charts when categories is set.
 ReportFigure write_figure(const std::filesystem::path& dir, ReportFigure figure);
 
+// write_figure for each figure, the pictures rasterised on up to `threads` threads side by side
+// (0: the machine's cores) and the files then written in order on the calling thread (so that a
+// DeferredFlush there covers them). Returns the figures in their order, `files` set. The same
+// files as one write_figure after another; for a report of many figures (erythro validate's ~35)
+// whose writer has the cores to itself. Throws the first figure's error, writing no file, when one
+// cannot be drawn.
+std::vector<ReportFigure> write_figures(const std::filesystem::path& dir, std::vector<ReportFigure> figures, int threads = 0);
+
 // The report as the JSON the page reads (schema at the top of web/src/report.js). Throws
 // erythro::Error when the report is inconsistent (array sizes, indices), so no broken page is
 // written.

@@ -3,7 +3,9 @@
 // summary.json removed first (a stale summary must not vouch for new files), then the CSV tables,
 // the figures (SVG + PNG), the VTK files and series, report.html, and summary.json last. Every
 // file is written atomically, so a directory with a summary.json is complete; when a step throws,
-// no summary.json is left.
+// no summary.json is left. The files reach the disk together: they are written in a
+// DeferredFlush (io/atomic_file.hpp), flushed at once before summary.json is written, so that
+// even after a power loss a directory with a summary.json holds whole files.
 //
 //   RunDirectory dir(path, {"shapes"});
 //   dir.csv("curve.csv", table);
@@ -17,6 +19,7 @@
 
 #include <Eigen/Core>
 
+#include "erythro/io/atomic_file.hpp"
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/report/run_report.hpp"
 
@@ -57,10 +60,12 @@ class RunDirectory {
   // What report.html will show (title, subtitle, settings, tables, shapes; figures come from figure()).
   RunReport& report() { return report_; }
 
-  // report.html with summary_json as its summary, then summary.json: the last file written.
+  // report.html with summary_json as its summary; every file written so far flushed to disk;
+  // then summary.json, the last file written, flushed too.
   void finish(const std::string& summary_json);
 
  private:
+  DeferredFlush flush_;  // first: the scope covers every file this directory's run writes on this thread
   std::filesystem::path path_;
   RunReport report_;
 };

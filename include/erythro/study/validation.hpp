@@ -23,7 +23,16 @@ struct ValidationCase {
   // Empty when erythro has no set for this loading yet; erythro_missing then says why.
   std::vector<std::pair<std::string, StudyValue>> erythro_parameters = {};
   std::string erythro_missing = {};
+  // What the case took (s, wall, one evaluation thread: two cases side by side on the CI machine
+  // kind, release, 2026-12-25), with the thesis's set and with erythro's. Only the order the cases
+  // start in depends on them: the costliest first, so that the last to finish is a short one and
+  // no slot idles at the end (docs/performance.md, issue 17); the results do not.
+  double cost_s = 1, erythro_cost_s = 1;
 };
+
+// The order to start jobs of these costs on parallel slots: the costliest first (longest
+// processing time first), equal costs in their given order. Returns indices into cost.
+std::vector<std::size_t> costliest_first(const std::vector<double>& cost);
 
 // The parameter sets `erythro validate --sets` runs: the thesis's tables as the cases give them,
 // erythro's fitted sets, or both side by side.
