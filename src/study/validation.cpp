@@ -622,7 +622,7 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     }
     if (!cats.empty())
       figures.push_back(ReportFigure{"deviations", {"Deviation from the experiment in units of the tolerance", "check", "deviation / tolerance", false, false, 980, 560},
-                devs, cats, "A check passes when its bar lies within -1 .. +1 (a missing value is drawn as 0: see the table).", {}});
+          devs, cats, "A check passes when its bar lies within -1 .. +1 (a missing value is drawn as 0: see the table).", {}});
   }
   const std::filesystem::path cases = dir / "cases";
   if (std::filesystem::exists(cases / "rest-3d" / "profile.csv") || std::filesystem::exists(cases / "rest-2d" / "profile.csv") ||
@@ -632,7 +632,7 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
                                  outline(cases / "rest-3d-erythro" / "profile.csv", "erythro 3D, erythro's set (E-rest-3D)", "#2ca02c", false),
                                  outline(cases / "rest-3d" / "evans_fung.csv", "Evans-Fung 1972", "#d62728", true)};
     figures.push_back(ReportFigure{"rest_sections", {"Resting cross-sections against Evans-Fung", "x (um)", "z (um)", false, true},
-                                                s, {}, "Compare with the thesis's Figs. 3.7c (2D) and 3.9a (3D).", {}});
+        s, {}, "Compare with the thesis's Figs. 3.7c (2D) and 3.9a (3D).", {}});
   }
   if (std::filesystem::exists(cases / "indent-3d" / "curve.csv") || std::filesystem::exists(cases / "indent-2d" / "curve.csv") ||
       std::filesystem::exists(cases / "indent-3d-erythro" / "curve.csv")) {
@@ -652,7 +652,7 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     lo.color = hi.color = "#f4a3a3";
     s.insert(s.end(), {ref, lo, hi});
     figures.push_back(ReportFigure{"indentation", {"Force against depth, 5 um bead at the centre", "depth (nm)", "force (nN)"}, s,
-                                                {}, "The band is the experiment's spread of E (n = 26). Compare with the thesis's Fig. 4.6.", {}});
+        {}, "The band is the experiment's spread of E (n = 26). Compare with the thesis's Fig. 4.6.", {}});
   }
   if (std::filesystem::exists(cases / "stretch-3d" / "curve.csv") || std::filesystem::exists(cases / "stretch-3d-erythro" / "curve.csv")) {
     const std::filesystem::path f = cases / "stretch-3d" / "curve.csv", fe = cases / "stretch-3d-erythro" / "curve.csv";
@@ -666,10 +666,10 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     PlotSeries dtr{"transverse, Dao et al.", {0, kDaoMaxForce_pN}, {dao_transverse_diameter(0), dao_transverse_diameter(kDaoMaxForce_pN)},
                    "#ff7f0e", true};
     figures.push_back(ReportFigure{"stretching", {"Diameters against the force per bead (T6.1)", "force per bead (pN)", "diameter (um)"},
-                                                {ax, tr, axe, tre, dax, dtr}, {},
-                                                "erythro's set was fitted to the trends at 0-100 pN (larger forces: held back). Compare with the "
-                                                "thesis's Fig. 6.7.",
-                                                {}});
+        {ax, tr, axe, tre, dax, dtr}, {},
+        "erythro's set was fitted to the trends at 0-100 pN (larger forces: held back). Compare with the "
+        "thesis's Fig. 6.7.",
+        {}});
   }
   {
     std::vector<std::string> cats;
@@ -691,7 +691,7 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
     s.push_back(table);
     if (!cats.empty())
       figures.push_back(ReportFigure{"spicules", {"Spicules per cell, echinocyte stages (3D)", "stage", "spicules"}, s, cats,
-                                                  "Compare with the thesis's Fig. 7.4.", {}});
+          "Compare with the thesis's Fig. 7.4.", {}});
   }
   // A figure per check: each set's value beside the experiment and its tolerance band.
   for (std::size_t i = 0, n = 0; i < r.rows.size(); ++i) {

@@ -22,8 +22,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 // then brings them all to disk with one syncfs per filesystem they are on. A run directory
 // writes its files in such a scope, flushes, and only then writes the summary.json that vouches
 // for them, so that even after a power loss a directory with a summary.json holds whole files:
-// one flush per run instead of one per file (~3-7 ms each on the CI machines' disks, a fifth of
-// `erythro validate`'s time with its ~300 files; docs/performance.md, issue 17).
+// one flush per run instead of one per file (an fsync cost 3-7 ms on the CI machine kind's disk
+// while it was busy, and `erythro validate` writes ~320 files; docs/performance.md, issue 17).
 //
 //   DeferredFlush batch;
 //   write_file_atomic(dir / "curve.csv", csv);  // ... many files
