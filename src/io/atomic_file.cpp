@@ -182,6 +182,12 @@ void DeferredFlush::flush() {
   directories_.clear();
 }
 
+void DeferredFlush::write_last(const std::filesystem::path& path, std::string_view content) {
+  flush();
+  write_file_atomic(path, content);
+  flush();
+}
+
 unsigned long long disk_flush_count() { return flushes.load(); }
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {

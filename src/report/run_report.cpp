@@ -172,14 +172,6 @@ std::string figure_svg(const ReportFigure& f) {
 
 }  // namespace
 
-ReportFigure write_figure(const std::filesystem::path& dir, ReportFigure f) {
-  const std::string svg = figure_svg(f);
-  write_file_atomic(dir / (f.name + ".svg"), svg);
-  write_png_from_svg(dir / (f.name + ".png"), svg, kPngScale);
-  f.files = {f.name + ".svg", f.name + ".png"};
-  return f;
-}
-
 std::vector<ReportFigure> write_figures(const std::filesystem::path& dir, std::vector<ReportFigure> figures, int threads) {
   if (threads < 0) throw Error(fmt::format("write_figures: threads = {}, expected 0 (the cores) or more", threads));
   const std::size_t n = figures.size();
@@ -212,6 +204,12 @@ std::vector<ReportFigure> write_figures(const std::filesystem::path& dir, std::v
     f.files = {f.name + ".svg", f.name + ".png"};
   }
   return figures;
+}
+
+ReportFigure write_figure(const std::filesystem::path& dir, ReportFigure f) {
+  std::vector<ReportFigure> one;
+  one.push_back(std::move(f));
+  return std::move(write_figures(dir, std::move(one), 1).front());  // on this thread alone
 }
 
 ordered_json report_json(const RunReport& r) {

@@ -36,9 +36,7 @@ void RunDirectory::vtk_series(const std::string& pvd_name, const std::vector<Vtk
 void RunDirectory::finish(const std::string& summary_json) {
   report_.summary = nlohmann::ordered_json::parse(summary_json);
   write_report_html(path_ / "report.html", report_);
-  flush_.flush();  // the files summary.json vouches for are on disk before it is written
-  write_file_atomic(path_ / "summary.json", summary_json);
-  flush_.flush();
+  flush_.write_last(path_ / "summary.json", summary_json);  // the files it vouches for on disk first
 }
 
 }  // namespace erythro

@@ -746,9 +746,7 @@ void write_validation_outputs(const ValidationResult& r, const ValidationOptions
   settings["timeout_s"] = o.timeout_s;
   report.settings = settings;
   write_report_html(dir / "report.html", report);
-  batch.flush();
-  write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
-  batch.flush();
+  batch.write_last(dir / "summary.json", summary.dump(2) + "\n");
 }
 
 }  // namespace erythro

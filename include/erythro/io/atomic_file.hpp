@@ -26,9 +26,8 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
 // while it was busy, and `erythro validate` writes ~320 files; docs/performance.md, issue 17).
 //
 //   DeferredFlush batch;
-//   write_file_atomic(dir / "curve.csv", csv);  // ... many files
-//   batch.flush();                              // all of them on disk
-//   write_file_atomic(dir / "summary.json", json);  // after the scope: flushed on its own
+//   write_file_atomic(dir / "curve.csv", csv);     // ... many files
+//   batch.write_last(dir / "summary.json", json);  // all of them on disk, then the summary
 //
 // Scopes nest on a thread: the files of an inner scope that ends without flush() pass to the
 // enclosing scope. A scope that ends without flush() (a step threw) flushes nothing: its files
@@ -46,6 +45,10 @@ class DeferredFlush {
   // naming the directory when the flush fails (a write-back error: the disk is full or failing).
   // The scope stays open; later files wait for the next flush().
   void flush();
+
+  // The file that vouches for the others (a run's summary.json): flush(), then `content` written
+  // atomically to `path`, then flush() again, so that it reaches the disk after them and with them.
+  void write_last(const std::filesystem::path& path, std::string_view content);
 
   // The files waiting for this scope's flush (diagnostics, tests).
   std::size_t pending() const { return directories_.size(); }
