@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -68,11 +69,29 @@ void add_rest_flags(CLI::App* sub, RestFlags& f, const std::string& scope) {
                               "down to {} particles, each level's shape carried onto the next level's own sphere; off for "
                               "spicule stages), off (the sphere of --n directly), or N (coarse levels down to N particles)",
                               kDefaultCoarseStartMinN));
+  sub->add_option("--multilevel", f.multilevel,
+                  fmt::format("rest shape from the sphere with L-BFGS (3D, coarse-to-fine start): auto (default: the levels "
+                              "of >= {} particles alternate L-BFGS with corrections solved on the coarser levels), off "
+                              "(each level by L-BFGS alone), or N (cycles on the levels of >= N particles)",
+                              kDefaultMultilevelMinN));
   sub->add_option("--seed", f.seed, "seed of the symmetry-breaking perturbation");
   sub->add_option("--perturbation", f.perturbation, "amplitude of the symmetry-breaking perturbation, e.g. 1nm");
 }
 
 namespace {
+
+// A level setting, "auto" (nullopt), "off" (0) or a particle count from 4 to n; InputError naming
+// the field otherwise.
+std::optional<int> parse_level_setting(const std::string& text, const std::string& field, const std::string& what, int n) {
+  if (text == "auto") return std::nullopt;
+  if (text == "off") return 0;
+  long long v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || ptr != end || v < 4 || v > n)
+    throw InputError(field, text, fmt::format("auto, off, or {}, 4 to --n ({})", what, n));
+  return static_cast<int>(v);
+}
 
 // The start asked for and where it came from: a flag, the case file's [run] start, else the preset's.
 void choose_start(const RestFlags& a, const CaseFile& cf, const Preset& preset, RestBranchOptions& b) {
@@ -161,23 +180,20 @@ RestSetup rest_setup_from(const RestFlags& a) {
   if (!a.perturbation.empty()) o.perturbation_um = parse_quantity(a.perturbation, QuantityKind::Length, "--perturbation");
   else if (cf.run.perturbation_um) o.perturbation_um = *cf.run.perturbation_um;
   if (cf.run.snapshot_every) o.snapshot_every = *cf.run.snapshot_every;
-  const std::string coarse = !a.coarse_start.empty() ? a.coarse_start : cf.run.coarse_start.value_or("");
-  if (!coarse.empty()) {
-    const std::string field = !a.coarse_start.empty() ? "--coarse-start" : "run.coarse_start";
-    if (coarse == "auto") {
+  const auto flag_or_case = [](const std::string& flag, const std::optional<std::string>& key) {
+    return !flag.empty() ? flag : key.value_or("");
+  };
+  if (const std::string coarse = flag_or_case(a.coarse_start, cf.run.coarse_start); !coarse.empty()) {
+    if (const auto v = parse_level_setting(coarse, !a.coarse_start.empty() ? "--coarse-start" : "run.coarse_start",
+                                           "the smallest coarse level's particle count", o.params.n))
+      o.coarse_start_min_n = *v;
+    else
       o.coarse_start_min_n.reset();
-    } else if (coarse == "off") {
-      o.coarse_start_min_n = 0;
-    } else {
-      long long v = 0;
-      const char* end = coarse.data() + coarse.size();
-      const auto [ptr, ec] = std::from_chars(coarse.data(), end, v);
-      if (ec != std::errc() || ptr != end || v < 4 || v > o.params.n)
-        throw InputError(field, coarse,
-                         fmt::format("auto, off, or the smallest coarse level's particle count, 4 to --n ({})", o.params.n));
-      o.coarse_start_min_n = static_cast<int>(v);
-    }
   }
+  if (const std::string multilevel = flag_or_case(a.multilevel, cf.run.multilevel); !multilevel.empty())
+    o.multilevel_min_n = parse_level_setting(multilevel, !a.multilevel.empty() ? "--multilevel" : "run.multilevel",
+                                             "the smallest particle count of a level solved by multilevel cycles", o.params.n)
+                             .value_or(kDefaultMultilevelMinN);
   return setup;
 }
 

@@ -29,6 +29,7 @@ struct RestFlags {
   bool compare_starts = false;            // --compare-starts
   std::string branch;                     // --branch first-expected|lowest
   std::string coarse_start;               // --coarse-start auto|off|N
+  std::string multilevel;                 // --multilevel auto|off|N
 };
 
 // The rest's options (its start set: the user's or the preset's default) and the branch control's.

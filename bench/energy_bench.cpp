@@ -8,6 +8,7 @@
 #include <random>
 
 #include <LBFGSpp/BFGSMat.h>
+#include <fmt/format.h>
 #include <benchmark/benchmark.h>
 
 #include "../src/minimize/cholmod_llt.hpp"
@@ -293,6 +294,38 @@ BENCHMARK(BM_SphereToDiscocyte)
     ->Args({kNewton, 0, 0})->Args({kLbfgs, 0, 0})->Args({kFire, 0, 0})->Args({kDamped, 0, 0})
     ->Args({kLbfgs, 1, 0})->Args({kFire, 1, 0})->Args({kDamped, 1, 0})
     ->Args({kLbfgs, 1, 1})->Args({kFire, 1, 1})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
+
+// T3.3's rest from the sphere of N particles as `erythro rest` runs it (default L-BFGS, the
+// coarse-to-fine start from 122), with multilevel cycles on the levels of >= 7682 particles (1,
+// the default) or without (0). Counters: the finest level's own iterations and the minimisations'
+// seconds (the stages' wall_s); the time exponent from 1922 to 30722 is the issue-17 goal.
+void BM_RestFromSphere(benchmark::State& state) {
+  RestOptions o;
+  o.preset = "T3.3";
+  o.params = find_preset("T3.3").params;
+  o.params.n = static_cast<int>(state.range(0));
+  o.multilevel_min_n = state.range(1) != 0 ? kDefaultMultilevelMinN : 0;
+  o.snapshot_every = 0;
+  double minimisation_s = 0;
+  long finest = 0;
+  bool converged = true;
+  for (auto _ : state) {
+    const RestResult r = run_rest(o);
+    minimisation_s = 0;
+    for (const RestStage& st : r.stages) minimisation_s += st.summary.wall_s;
+    finest = r.stages.back().summary.iterations;
+    converged = converged && r.converged;
+  }
+  state.counters["finest_iterations"] = static_cast<double>(finest);
+  state.counters["minimisation_s"] = minimisation_s;
+  state.counters["converged"] = converged ? 1 : 0;
+  state.SetLabel(fmt::format("T3.3 N={} multilevel {}", o.params.n, state.range(1) != 0 ? "on" : "off"));
+}
+BENCHMARK(BM_RestFromSphere)
+    ->ArgsProduct({{1922, 7682, 30722}, {0, 1}})
+    ->ArgNames({"n", "multilevel"})
     ->Unit(benchmark::kSecond)
     ->Iterations(1);
 

@@ -30,7 +30,8 @@ using config_detail::TomlNode;
 
 constexpr std::string_view kMinimizers[] = {"fire", "lbfgs", "damped", "newton", "lbfgs-newton"};
 constexpr std::string_view kRunKeys[] = {"refine", "minimizer",      "force_tolerance", "max_iterations", "seed",
-                                         "perturbation", "snapshot_every", "start",           "coarse_start"};
+                                         "perturbation", "snapshot_every", "start",           "coarse_start",
+                                         "multilevel"};
 
 template <std::size_t N>
 bool contains(const std::string_view (&list)[N], std::string_view name) {
@@ -174,6 +175,13 @@ void read_run_table(const TomlNode& table, const std::string& source, RunSetting
         out.coarse_start = std::to_string(config_detail::read_integer(member, field));
       } else {
         out.coarse_start = config_detail::read_string(member, field);
+      }
+    } else if (member.key == "multilevel") {
+      // "auto", "off" or a particle count (checked where the rest is set up).
+      if (member.type == TomlNode::Type::Integer) {
+        out.multilevel = std::to_string(config_detail::read_integer(member, field));
+      } else {
+        out.multilevel = config_detail::read_string(member, field);
       }
     } else {
       throw InputError(field, member.text, "unknown key in [run]; allowed: " + join(kRunKeys));

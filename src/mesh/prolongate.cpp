@@ -72,7 +72,7 @@ class TriangleGrid {
 
 }  // namespace
 
-Eigen::VectorXd prolongate_shape(const Membrane& coarse, const Membrane& fine) {
+Prolongation make_prolongation(const Membrane& coarse, const Membrane& fine) {
   if (coarse.dim != 3 || fine.dim != 3 || !coarse.surface || !fine.surface)
     throw Error("prolongate_shape: two 3D surface membranes");
   const V3 cc = centroid(coarse.reference), cf = centroid(fine.reference);
@@ -96,7 +96,11 @@ Eigen::VectorXd prolongate_shape(const Membrane& coarse, const Membrane& fine) {
   }
   const TriangleGrid grid(centroids, 1.01 * reach, 1.01 * rc);
   const int nf = fine.num_particles();
-  Eigen::VectorXd out(3 * nf);
+  Prolongation out;
+  out.coarse_n = coarse.num_particles();
+  out.corner.resize(static_cast<std::size_t>(nf));
+  out.weight.resize(static_cast<std::size_t>(nf));
+  out.weight_sum.resize(static_cast<std::size_t>(nf));
   for (int i = 0; i < nf; ++i) {
     const V3 u = fine.reference.segment<3>(3 * i) - cf;
     const V3 p = rc * u.normalized();
@@ -122,14 +126,44 @@ Eigen::VectorXd prolongate_shape(const Membrane& coarse, const Membrane& fine) {
     });
     if (best < 0 || best_min < -1e-6)
       throw Error(fmt::format("prolongate_shape: fine vertex {} lies in no coarse triangle (best barycentric {:.3e})", i, best_min));
-    V3 x = V3::Zero();
-    for (int k = 0; k < 3; ++k)
-      x += std::max(0.0, best_w[static_cast<std::size_t>(k)]) * coarse.positions.segment<3>(3 * tris[static_cast<std::size_t>(best)][static_cast<std::size_t>(k)]);
-    const double wsum = std::max(0.0, best_w[0]) + std::max(0.0, best_w[1]) + std::max(0.0, best_w[2]);
-    out.segment<3>(3 * i) = x / wsum;
+    const auto fi = static_cast<std::size_t>(i);
+    for (std::size_t k = 0; k < 3; ++k) {
+      out.corner[fi][k] = tris[static_cast<std::size_t>(best)][k];
+      out.weight[fi][k] = std::max(0.0, best_w[k]);
+    }
+    out.weight_sum[fi] = out.weight[fi][0] + out.weight[fi][1] + out.weight[fi][2];
   }
   return out;
 }
+
+Eigen::VectorXd Prolongation::apply(const Eigen::VectorXd& coarse_x) const {
+  if (coarse_x.size() != 3 * static_cast<Eigen::Index>(coarse_n))
+    throw Error(fmt::format("Prolongation::apply: {} coordinates for {} coarse particles", coarse_x.size(), coarse_n));
+  Eigen::VectorXd out(3 * static_cast<Eigen::Index>(corner.size()));
+  for (std::size_t i = 0; i < corner.size(); ++i) {
+    V3 x = V3::Zero();
+    for (std::size_t k = 0; k < 3; ++k) x += weight[i][k] * coarse_x.segment<3>(3 * corner[i][k]);
+    out.segment<3>(3 * static_cast<Eigen::Index>(i)) = x / weight_sum[i];
+  }
+  return out;
+}
+
+void Prolongation::apply_transpose(std::span<const double> fine_g, std::span<double> coarse_g) const {
+  if (fine_g.size() != 3 * corner.size() || coarse_g.size() != 3 * static_cast<std::size_t>(coarse_n))
+    throw Error(fmt::format("Prolongation::apply_transpose: {} fine and {} coarse coordinates for {} and {} particles",
+                            fine_g.size(), coarse_g.size(), corner.size(), coarse_n));
+  std::fill(coarse_g.begin(), coarse_g.end(), 0.0);
+  for (std::size_t i = 0; i < corner.size(); ++i)
+    for (std::size_t k = 0; k < 3; ++k) {
+      const double w = weight[i][k] / weight_sum[i];
+      for (std::size_t d = 0; d < 3; ++d) coarse_g[3 * static_cast<std::size_t>(corner[i][k]) + d] += w * fine_g[3 * i + d];
+    }
+}
+
+Eigen::VectorXd prolongate_shape(const Membrane& coarse, const Membrane& fine) {
+  return make_prolongation(coarse, fine).apply(coarse.positions);
+}
+
 
 std::vector<int> coarse_sphere_chain(int n, int min_n) {
   std::vector<int> chain{n};

@@ -2,9 +2,11 @@
 // own stopping test uses ||g|| relative to ||x||, which depends on where the origin is; it is
 // switched off and erythro's max-particle-force test is applied at every evaluation instead (a
 // point accepted there is a real evaluated point). Line-search failures restart the solver from
-// the best point with a fresh history.
+// the best point with a fresh history. Given a carry (MinimizerOptions::lbfgs_carry), the first
+// direction comes from the pairs the last call left, and the call leaves its own there.
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -12,6 +14,16 @@
 
 #include "lbfgs_passes.hpp"
 #include "monitor.hpp"
+
+namespace erythro {
+
+struct LbfgsMemory {
+  std::optional<detail::LbfgsHistory> history;
+};
+
+std::shared_ptr<LbfgsMemory> make_lbfgs_memory() { return std::make_shared<LbfgsMemory>(); }
+
+}  // namespace erythro
 
 namespace erythro::detail {
 namespace {
@@ -73,7 +85,13 @@ MinimizerSummary run_lbfgs(const EnergyModel& model, Eigen::VectorXd& x, const M
   // norm only when exactly zero), as before. Line-search failures restart from the best point.
   constexpr double kFtol = 1e-4, kWolfe = 0.9, kMinStep = 1e-20, kMaxStep = 1e20, kDec = 0.5, kInc = 2.1;
   constexpr int kMaxLinesearch = 40;
-  LbfgsHistory history(n, o.lbfgs_memory);
+  std::optional<LbfgsHistory> own;
+  LbfgsMemory* carry = o.lbfgs_carry.get();
+  if (carry && (!carry->history || carry->history->size() != n || carry->history->memory() != o.lbfgs_memory))
+    carry->history.emplace(n, o.lbfgs_memory);
+  if (!carry) own.emplace(n, o.lbfgs_memory);
+  LbfgsHistory& history = carry ? *carry->history : *own;
+  bool resume = carry && history.pairs() > 0;  // the first direction from the carried pairs
   Eigen::VectorXd xa(n), xb(n), ga(n), gb(n), drt(n);
   int restarts = 0;
   for (;;) {
@@ -81,7 +99,7 @@ MinimizerSummary run_lbfgs(const EnergyModel& model, Eigen::VectorXd& x, const M
     double* gc = ga.data();  // its gradient
     double* xt = xb.data();  // the line search's trial point
     double* gt = gb.data();
-    history.clear();
+    if (!resume) history.clear();
     try {
       passes.copy(xc, best_x.data());
       double fx = objective(xc, gc);
@@ -91,6 +109,17 @@ MinimizerSummary run_lbfgs(const EnergyModel& model, Eigen::VectorXd& x, const M
         return mon.finish(Termination::Converged, iteration, x);
       }
       double step = 1.0 / std::sqrt(dd);
+      if (resume) {
+        resume = false;
+        const double dg = history.direction(passes, drt.data(), gc);
+        if (dg < 0) {
+          dg_init = dg;
+          step = 1.0;
+        } else {
+          history.clear();
+          (void)passes.negate(drt.data(), gc);
+        }
+      }
       for (;;) {
         // Line search from xc along drt (LineSearchBacktracking, strong Wolfe).
         if (step <= 0) throw std::invalid_argument("'step' must be positive");

@@ -84,6 +84,8 @@ class LbfgsHistory {
   // least one pair must be stored.
   double direction(LbfgsPasses& passes, double* drt, const double* g);
   int pairs() const { return ncorr_; }
+  std::ptrdiff_t size() const { return n_; }
+  int memory() const { return m_; }
 
  private:
   double* s(int j) { return s_.data() + static_cast<std::ptrdiff_t>(j) * n_; }

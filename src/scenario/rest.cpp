@@ -11,6 +11,7 @@
 #include "erythro/energy/build_energy_model.hpp"
 #include "erythro/mesh/generators.hpp"
 #include "erythro/mesh/prolongate.hpp"
+#include "erythro/minimize/multilevel.hpp"
 
 namespace erythro {
 namespace {
@@ -58,7 +59,16 @@ int effective_coarse_start_min_n(const RestOptions& options) {
   return options.params.morphology.spicules.active() ? 0 : kDefaultCoarseStartMinN;
 }
 
-RestResult run_rest(const RestOptions& options) {
+int effective_multilevel_min_n(const RestOptions& options) {
+  const bool applies = !options.start_shape && options.params.dim == 3 && options.minimizer == MinimizerKind::Lbfgs &&
+                       effective_coarse_start_min_n(options) > 0;
+  return applies ? options.multilevel_min_n : 0;
+}
+
+namespace {
+
+// Every option run_rest reads, checked before any computation (InputError naming the field).
+void validate_rest_options(const RestOptions& options) {
   options.params.validate(!options.start_shape);
   if (options.start_shape && options.start_shape->dim != options.params.dim)
     throw InputError("start shape", fmt::format("{}D ({})", options.start_shape->dim, options.start_shape_source),
@@ -70,9 +80,13 @@ RestResult run_rest(const RestOptions& options) {
   if (coarse_min_n < 0 || coarse_min_n > limits::kMaxParticles)
     throw InputError("coarse start", std::to_string(coarse_min_n),
                      "0 (off) or the smallest particle count of a coarse level, up to " + std::to_string(limits::kMaxParticles));
+  if (options.multilevel_min_n < 0 || options.multilevel_min_n > limits::kMaxParticles)
+    throw InputError("multilevel", std::to_string(options.multilevel_min_n),
+                     "0 (off) or the smallest particle count of a level solved by multilevel cycles, up to " +
+                         std::to_string(limits::kMaxParticles));
+  options.multilevel.validate();
   if (!(options.perturbation_um >= 0) || !std::isfinite(options.perturbation_um))
     throw InputError("perturbation", std::to_string(options.perturbation_um) + " um", "a length >= 0");
-  const auto t0 = std::chrono::steady_clock::now();
   const ModelParameters& p = options.params;
   if (options.start_params) {
     const ModelParameters& q = *options.start_params;
@@ -84,6 +98,15 @@ RestResult run_rest(const RestOptions& options) {
     if (q.reduction != p.reduction)
       throw InputError(field, "reduction " + std::to_string(q.reduction), "the run's reduction, " + std::to_string(p.reduction));
   }
+}
+
+}  // namespace
+
+RestResult run_rest(const RestOptions& options) {
+  validate_rest_options(options);
+  const auto t0 = std::chrono::steady_clock::now();
+  const ModelParameters& p = options.params;
+  const int coarse_min_n = effective_coarse_start_min_n(options);
   RestResult res;
   // Coarse-to-fine start: the sphere of n particles reached through the coarser geodesic spheres.
   res.coarse_levels = {options.start_shape ? options.start_shape->num_particles() : p.n};
@@ -113,12 +136,18 @@ RestResult run_rest(const RestOptions& options) {
 
   long offset = 0;  // cumulative iterations
   res.converged = true;
+  const int multilevel_min_n = effective_multilevel_min_n(options);
+  std::vector<MultilevelLevel> levels;     // the coarser levels of the current one, next coarser first
+  std::optional<EnergyModel> level_model;  // the last stage's model, while it is a coarse level
   for (int stage = 0; stage <= last_stage; ++stage) {
     if (stage > 0 && stage <= coarse) {
       // The next level's own sphere (not a refinement of the coarse one: the same mesh and
       // reference as a direct start), its particles placed on the coarse level's shape.
       Membrane fine = make_sphere_with_count(res.coarse_levels[static_cast<std::size_t>(stage)], p.radius_um);
-      fine.positions = prolongate_shape(m, fine);
+      Prolongation transfer = make_prolongation(m, fine);
+      fine.positions = transfer.apply(m.positions);
+      if (level_model) levels.insert(levels.begin(), MultilevelLevel(std::move(*level_model), std::move(transfer), m.positions));
+      level_model.reset();
       m = std::move(fine);
     } else if (stage > coarse && stage <= coarse + options.refine) {
       m = refine(m);
@@ -126,7 +155,11 @@ RestResult run_rest(const RestOptions& options) {
     // Continuation: the start coefficients up to the last refinement, then the run's.
     ModelParameters sp = options.start_params && stage <= coarse + options.refine ? *options.start_params : p;
     sp.n = m.num_particles();  // the k/N switch follows the refined count
-    const EnergyModel model = build_energy_model(m, sp);
+    EnergyModel built = build_energy_model(m, sp);
+    const EnergyModel& model = built;
+    // Multilevel: the coarse levels are kept (their models and shapes) while a level at or above
+    // multilevel_min_n is to come.
+    const bool multilevel = multilevel_min_n > 0 && stage <= coarse && res.coarse_levels.back() >= multilevel_min_n;
     if (res.term_names.empty()) {
       for (std::size_t i = 0; i < model.num_terms(); ++i) {
         res.term_names.emplace_back(model.term(i).name());
@@ -156,7 +189,9 @@ RestResult run_rest(const RestOptions& options) {
     if (res.snapshots.empty() || res.snapshots.back().stage != stage)
       res.snapshots.push_back(Snapshot{stage, offset, m.surface, m.positions});
     for (int attempt = 0;; ++attempt) {
-      MinimizerSummary s = minimize(options.minimizer, model, m.positions, mo);
+      MinimizerSummary s = multilevel && m.num_particles() >= multilevel_min_n
+                               ? minimize_multilevel(options.minimizer, model, m.positions, levels, mo, options.multilevel)
+                               : minimize(options.minimizer, model, m.positions, mo);
       st.summary.iterations += s.iterations;
       st.summary.evaluations += s.evaluations;
       const long its = st.summary.iterations, evs = st.summary.evaluations;
@@ -190,6 +225,7 @@ RestResult run_rest(const RestOptions& options) {
     rec.total = model.evaluate({m.positions.data(), static_cast<std::size_t>(m.positions.size())}, {}, rec.terms);
     res.energy_history.push_back(std::move(rec));
     res.snapshots.push_back(Snapshot{stage, offset, m.surface, m.positions});
+    if (multilevel && stage < coarse) level_model.emplace(std::move(built));
     if (!ok && (res.stages.back().summary.termination == Termination::Diverged ||
                 res.stages.back().summary.termination == Termination::Cancelled))
       break;  // refining a diverged shape makes no sense

@@ -89,6 +89,7 @@ ordered_json rest_settings_json(const RestOptions& o) {
   j["n_initial"] = o.params.n;
   j["refine"] = o.refine;
   j["coarse_start_min_n"] = effective_coarse_start_min_n(o);
+  j["multilevel_min_n"] = effective_multilevel_min_n(o);
   if (o.start_params) j["start_preset"] = o.start_preset;
   if (o.start_shape) j["start_shape"] = o.start_shape_source;
   j["minimizer"] = to_string(o.minimizer);
@@ -109,6 +110,7 @@ std::string rest_summary_json(const RestResult& r, const RestOptions& o) {
   j["n_initial"] = o.params.n;
   j["refine"] = o.refine;
   j["coarse_levels"] = r.coarse_levels;
+  j["multilevel_min_n"] = effective_multilevel_min_n(o);  // 0: none
   j["mesh"] = o.params.dim == 2 ? fmt::format("ring of {} particles", r.membrane.num_particles())
                                 : describe_sphere_count(r.membrane.num_particles());
   j["preset"] = o.preset;

@@ -46,6 +46,9 @@ TEST(Cli, RefusesBadThreadsAndCoarseStart) {
   expect_refused("rest --preset T3.3 --n 1922 --coarse-start 5000 --out " + temp("x").string(),
                  "invalid --coarse-start = 5000: auto, off, or the smallest coarse level's particle count, 4 to --n (1922)");
   expect_refused("rest --preset T3.3 --coarse-start sometimes --out " + temp("x").string(), "invalid --coarse-start = sometimes");
+  expect_refused("rest --preset T3.3 --n 1922 --multilevel 2 --out " + temp("x").string(),
+                 "invalid --multilevel = 2: auto, off, or the smallest particle count of a level solved by multilevel cycles, 4 to --n (1922)");
+  expect_refused("rest --preset T3.3 --multilevel sometimes --out " + temp("x").string(), "invalid --multilevel = sometimes");
 }
 TEST(Cli, ValidateRefusesUnknownCasesAndBadTimeout) {
   expect_refused("validate --cases rest-4d --out " + temp("v").string(), "invalid --cases = rest-4d");
@@ -136,16 +139,20 @@ TEST(Cli, RestWritesSummaryAndExitsZero) {
   EXPECT_TRUE(j["physical_moduli"].contains("line_bending_modulus_J_m"));
 }
 
-// The coarse-to-fine start from the flag or the case file's [run] coarse_start: the levels a rest
-// went through are in its summary (482 from the sphere: 122 first, unless off).
-TEST(Cli, CoarseStartFromTheFlagOrTheCaseFile) {
-  const auto run = [](const std::string& args, const std::string& name) {
+// The coarse-to-fine start and the multilevel cycles, from the flag or the case file's [run]: a rest's
+// summary lists the levels it went through (482 from the sphere: 122 first, unless off) and its
+// multilevel threshold.
+TEST(Cli, CoarseStartAndMultilevelFromTheFlagOrTheCaseFile) {
+  const auto summary = [](const std::string& args, const std::string& name) {
     const auto out = temp(name);
     std::filesystem::remove_all(out);
     const RunResult r = run_cli(args + " --quiet --out " + out.string());
     EXPECT_EQ(r.exit_code, 0) << args << "\n" << r.output;
     std::ifstream in(out / "summary.json");
-    return nlohmann::json::parse(in)["coarse_levels"].get<std::vector<int>>();
+    return nlohmann::json::parse(in);
+  };
+  const auto run = [&](const std::string& args, const std::string& name) {
+    return summary(args, name)["coarse_levels"].get<std::vector<int>>();
   };
   EXPECT_EQ(run("rest --preset T3.3 --n 482 --start sphere", "coarse_auto"), (std::vector<int>{122, 482}));
   EXPECT_EQ(run("rest --preset T3.3 --n 482 --start sphere --coarse-start off", "coarse_off"), (std::vector<int>{482}));
@@ -153,6 +160,16 @@ TEST(Cli, CoarseStartFromTheFlagOrTheCaseFile) {
   std::ofstream(c) << "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n[model]\nn = 482\n[run]\nstart = \"sphere\"\ncoarse_start = \"off\"\n";
   EXPECT_EQ(run("rest --case " + c.string(), "coarse_case"), (std::vector<int>{482}));
   EXPECT_EQ(run("rest --case " + c.string() + " --coarse-start auto", "coarse_flag_wins"), (std::vector<int>{122, 482}));
+  // --multilevel and run.multilevel: the summary records the threshold the run used.
+  const auto settings = [&](const std::string& args, const std::string& name) {
+    return summary(args, name)["multilevel_min_n"].get<int>();
+  };
+  EXPECT_EQ(settings("rest --preset T3.3 --n 122 --start sphere", "ml_auto"), 7682);
+  EXPECT_EQ(settings("rest --preset T3.3 --n 482 --start sphere --multilevel 482", "ml_482"), 482);
+  const auto mc = temp("ml.toml");
+  std::ofstream(mc) << "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n[model]\nn = 122\n[run]\nmultilevel = \"off\"\n";
+  EXPECT_EQ(settings("rest --case " + mc.string(), "ml_case"), 0);
+  EXPECT_EQ(settings("rest --case " + mc.string() + " --multilevel auto", "ml_flag_wins"), 7682);
   const auto bad = temp("coarse_bad.toml");
   std::ofstream(bad) << "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n[run]\ncoarse_start = 5000\n";
   expect_refused("rest --case " + bad.string() + " --out " + temp("x").string(), "invalid run.coarse_start = 5000");

@@ -1,6 +1,7 @@
 #include "erythro/mesh/prolongate.hpp"
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -47,6 +48,37 @@ TEST(ProlongateShape, ReproducesAnAffineMapOfTheCoarsePolyhedron) {
   }
   EXPECT_LE(hi, r * (1 + 1e-12));
   EXPECT_GT(lo, 0.98 * r);  // the 482 polyhedron's chords sag by under 2%
+}
+
+// The operator form (what the multilevel solver transfers corrections and gradients with) is the
+// same map, and its transpose the exact adjoint: (P v) . g = v . (P^T g) for any v, g.
+TEST(Prolongation, IsProlongateShapeAndItsTransposeIsTheAdjoint) {
+  const double r = 3.3;
+  Membrane coarse = make_sphere_with_count(482, r);
+  const Membrane fine = make_sphere_with_count(1922, r);
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < coarse.positions.size(); ++i) coarse.positions[i] *= 1.0 + 0.3 * u(rng);
+  const Prolongation p = make_prolongation(coarse, fine);
+  EXPECT_EQ(p.coarse_n, 482);
+  EXPECT_EQ(p.fine_n(), 1922);
+  const Eigen::VectorXd a = p.apply(coarse.positions), b = prolongate_shape(coarse, fine);
+  EXPECT_EQ(a, b);  // bit for bit: the coarse-to-fine start is unchanged
+  Eigen::VectorXd v(3 * 482), g(3 * 1922), pt(3 * 482);
+  for (auto* w : {&v, &g})
+    for (Eigen::Index i = 0; i < w->size(); ++i) (*w)[i] = u(rng);
+  p.apply_transpose({g.data(), static_cast<std::size_t>(g.size())}, {pt.data(), static_cast<std::size_t>(pt.size())});
+  const double lhs = p.apply(v).dot(g), rhs = v.dot(pt);
+  EXPECT_NEAR(lhs, rhs, 1e-12 * (std::abs(lhs) + p.apply(v).norm() * g.norm()));
+  // A uniform force on the fine particles restricts to the same total force.
+  Eigen::VectorXd ones = Eigen::VectorXd::Zero(3 * 1922);
+  for (int i = 0; i < 1922; ++i) ones[3 * i] = 1.0;
+  p.apply_transpose({ones.data(), static_cast<std::size_t>(ones.size())}, {pt.data(), static_cast<std::size_t>(pt.size())});
+  double fx = 0;
+  for (int i = 0; i < 482; ++i) fx += pt[3 * i];
+  EXPECT_NEAR(fx, 1922.0, 1e-9);
+  EXPECT_THROW((void)p.apply(g), Error);
+  EXPECT_THROW(p.apply_transpose({v.data(), static_cast<std::size_t>(v.size())}, {pt.data(), static_cast<std::size_t>(pt.size())}), Error);
 }
 
 TEST(ProlongateShape, IsTheIdentityOnTheCoarseVerticesOfARefinedMesh) {

@@ -153,6 +153,49 @@ TEST(Minimizer, CallbackCanCancel) {
   EXPECT_EQ(calls, 3);
 }
 
+// L-BFGS's carried pairs: an empty carry changes nothing (the same iterates as without one); a
+// minimisation cut into short calls resumes each call along the pairs the last one left, so it
+// needs fewer iterations in all than the same calls each starting with a steepest-descent step,
+// and a carry sized for other unknowns is replaced, not used.
+TEST(Lbfgs, CarriedPairsResumeWhereTheLastCallStopped) {
+  Membrane m = make_sphere_with_count(482, 3.0);
+  for (int i = 0; i < m.num_particles(); ++i) m.positions.segment<3>(3 * i) *= 1.0 + 1e-3 * std::sin(1.3 * i);
+  const EnergyModel model = build_energy_model(m, sphere_params(0.7));
+  MinimizerOptions o;
+  o.max_iterations = 60;
+  Eigen::VectorXd a = m.positions, b = m.positions;
+  (void)minimize(MinimizerKind::Lbfgs, model, a, o);
+  MinimizerOptions oc = o;
+  oc.lbfgs_carry = make_lbfgs_memory();
+  (void)minimize(MinimizerKind::Lbfgs, model, b, oc);
+  EXPECT_EQ(a, b);
+  auto chunked = [&](bool carry) {
+    Eigen::VectorXd x = m.positions;
+    MinimizerOptions c = o;
+    c.max_iterations = 25;
+    if (carry) c.lbfgs_carry = make_lbfgs_memory();
+    long total = 0;
+    for (int call = 0; call < 400; ++call) {
+      const MinimizerSummary s = minimize(MinimizerKind::Lbfgs, model, x, c);
+      total += s.iterations;
+      if (s.converged()) return total;
+      EXPECT_EQ(s.termination, Termination::MaxIterations) << s.message;
+    }
+    return -1L;
+  };
+  const long fresh = chunked(false), carried = chunked(true);
+  ASSERT_GT(carried, 0);
+  ASSERT_GT(fresh, 0);
+  EXPECT_LT(carried, fresh);
+  // The carry now holds pairs of 3 * 482 unknowns; a model of 122 particles gets a fresh history.
+  Membrane small_m = make_sphere_with_count(122, 3.0);
+  const EnergyModel small = build_energy_model(small_m, sphere_params(0.7));
+  Eigen::VectorXd y = small_m.positions, z = small_m.positions;
+  (void)minimize(MinimizerKind::Lbfgs, small, y, o);
+  (void)minimize(MinimizerKind::Lbfgs, small, z, oc);
+  EXPECT_EQ(y, z);
+}
+
 TEST(MinimizerOptions, RefusesBadValues) {
   auto expect_field = [](auto mutate, const std::string& field) {
     MinimizerOptions o;

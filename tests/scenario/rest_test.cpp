@@ -13,6 +13,8 @@
 #include "erythro/config/presets.hpp"
 #include "erythro/core/error.hpp"
 #include "erythro/io/csv_table.hpp"
+#include "erythro/mesh/generators.hpp"
+#include "support/input_error.hpp"
 
 namespace erythro {
 namespace {
@@ -123,6 +125,70 @@ TEST(Rest, CoarseToFineStartReachesTheDirectStartsDiscocyteOnTheSameMesh) {
   EXPECT_NEAR(staged.metrics.diameter_um, direct.metrics.diameter_um, 0.01);
   EXPECT_NEAR(staged.metrics.thickness_min_um, direct.metrics.thickness_min_um, 0.01);
   EXPECT_LT(staged.stages[1].summary.iterations, direct.stages[0].summary.iterations / 2);
+}
+
+// Multilevel cycles on the coarse-to-fine levels from multilevel_min_n up: T3.3 at 1922 through
+// 122 and 482 with cycles from 482 (the default, 7682, leaves this run plain) reaches the plain
+// run's discocyte on the same mesh, in fewer iterations on the 1922 level; levels below the
+// threshold are solved as without cycles, iterate for iterate.
+TEST(Rest, MultilevelCyclesReachThePlainCoarseToFineDiscocyte) {
+  RestOptions o = small_3d();
+  o.params.n = 1922;
+  EXPECT_EQ(o.multilevel_min_n, kDefaultMultilevelMinN);
+  const RestResult plain = run_rest(o);
+  o.multilevel_min_n = 482;
+  const RestResult ml = run_rest(o);
+  ASSERT_TRUE(plain.converged) << plain.termination;
+  ASSERT_TRUE(ml.converged) << ml.termination;
+  ASSERT_EQ(ml.coarse_levels, (std::vector<int>{122, 482, 1922}));
+  ASSERT_EQ(ml.stages.size(), 3u);
+  EXPECT_EQ(ml.stages[0].summary.iterations, plain.stages[0].summary.iterations);
+  EXPECT_EQ(ml.stages[0].summary.energy, plain.stages[0].summary.energy);
+  EXPECT_EQ(ml.stages[0].summary.message.find("multilevel"), std::string::npos);
+  for (std::size_t i : {1u, 2u}) EXPECT_NE(ml.stages[i].summary.message.find("multilevel: "), std::string::npos) << i;
+  for (const RestStage& st : plain.stages) EXPECT_EQ(st.summary.message.find("multilevel"), std::string::npos);
+  EXPECT_EQ(ml.membrane.surface->triangles(), plain.membrane.surface->triangles());
+  EXPECT_EQ(ml.metrics.concavity, "biconcave");
+  const double e_p = plain.stages.back().summary.energy, e_m = ml.stages.back().summary.energy;
+  EXPECT_NEAR(e_m, e_p, 1e-6 * e_p);
+  EXPECT_NEAR(ml.metrics.diameter_um, plain.metrics.diameter_um, 0.01);
+  EXPECT_NEAR(ml.metrics.thickness_min_um, plain.metrics.thickness_min_um, 0.01);
+  EXPECT_LT(ml.stages[2].summary.iterations, plain.stages[2].summary.iterations);
+  // The energy history keeps one row per record_every iterations of a stage, as a plain run.
+  for (const EnergyRecord& r : ml.energy_history)
+    if (r.stage == 2 && r.iteration != ml.energy_history.back().iteration) {
+      EXPECT_EQ((r.iteration - ml.stages[0].summary.iterations - ml.stages[1].summary.iterations) % o.record_every, 0)
+          << r.iteration;
+    }
+  o.multilevel_min_n = -1;
+  EXPECT_EQ(test::input_error_field([&] { (void)run_rest(o); }), "multilevel");
+  o.multilevel_min_n = 482;
+  o.multilevel.smoothing_iterations = 0;
+  EXPECT_EQ(test::input_error_field([&] { (void)run_rest(o); }), "multilevel smoothing_iterations");
+}
+
+TEST(Rest, MultilevelAppliesToLbfgsCoarseToFineSphereStartsOnly) {
+  RestOptions o = small_3d();
+  EXPECT_EQ(effective_multilevel_min_n(o), kDefaultMultilevelMinN);
+  o.multilevel_min_n = 482;
+  EXPECT_EQ(effective_multilevel_min_n(o), 482);
+  RestOptions q = o;
+  q.minimizer = MinimizerKind::Fire;
+  EXPECT_EQ(effective_multilevel_min_n(q), 0);
+  q = o;
+  q.coarse_start_min_n = 0;
+  EXPECT_EQ(effective_multilevel_min_n(q), 0);
+  q = o;
+  q.start_shape = make_sphere_with_count(122, o.params.radius_um);
+  EXPECT_EQ(effective_multilevel_min_n(q), 0);
+  q = o;
+  MorphologySettings ms;
+  ms.stage = "echinocyte-III";
+  q.params = apply_morphology(find_preset("T7.1-3D").params, ms, true);  // spicules: no coarse start
+  EXPECT_EQ(effective_multilevel_min_n(q), 0);
+  q = o;
+  q.params = find_preset("T3.2").params;  // 2D
+  EXPECT_EQ(effective_multilevel_min_n(q), 0);
 }
 
 TEST(Rest, CoarseStartIsAutomaticExceptForSpiculeStagesAndAnExplicitValueWins) {

@@ -48,6 +48,7 @@ struct RunSettings {
   std::optional<int> snapshot_every;         // iterations between VTK snapshots, >= 0 (0 = none)
   std::optional<StartSpec> start;            // "sphere", "preset:NAME" or a mesh file (parse_start); overrides the preset's
   std::optional<std::string> coarse_start;   // "auto", "off" or the smallest coarse level's particle count (--coarse-start)
+  std::optional<std::string> multilevel;     // "auto", "off" or the smallest level solved by multilevel cycles (--multilevel)
 };
 
 // Morphology settings (thesis Ch. 7, App. C) a case file's [morphology] table or the command

@@ -48,6 +48,13 @@ using MinimizerCallback = std::function<bool(const MinimizerProgress&)>;
 struct NewtonCache;
 std::shared_ptr<NewtonCache> make_newton_cache();
 
+// L-BFGS's correction pairs, kept between minimisations of the same unknowns whose Hessian stays
+// close (the multilevel cycle's smoothing passes, minimize/multilevel.hpp): a call given one
+// starts along the direction of the pairs the last call left (if their size and memory match)
+// instead of a steepest-descent step, and leaves its own. Opaque; one minimisation at a time.
+struct LbfgsMemory;
+std::shared_ptr<LbfgsMemory> make_lbfgs_memory();
+
 // Options shared by all minimisers, with defaults. validate() throws InputError naming the field.
 struct MinimizerOptions {
   // Convergence: max_i |F_i| < force_tolerance * force_scale_pN.
@@ -86,6 +93,7 @@ struct MinimizerOptions {
   // L-BFGS (LBFGS++).
   int lbfgs_memory = 10;
   int lbfgs_max_restarts = 50;
+  std::shared_ptr<LbfgsMemory> lbfgs_carry;  // null (the default): every call starts afresh
 
   // Newton (newton.cpp): conjugate-gradient iterations per step; the finite-difference step (um)
   // of the CG products while a factorisation is reused, and of the second derivatives of a term

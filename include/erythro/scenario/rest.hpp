@@ -14,6 +14,7 @@
 #include "erythro/config/rest_start.hpp"
 #include "erythro/io/mesh_io.hpp"
 #include "erythro/minimize/minimizer.hpp"
+#include "erythro/minimize/multilevel.hpp"
 #include "erythro/mesh/membrane.hpp"
 #include "erythro/report/run_report.hpp"
 
@@ -37,6 +38,12 @@ struct RestProgress {
 // rest (docs/performance.md).
 inline constexpr int kDefaultCoarseStartMinN = 100;
 
+// The default smallest level solved by multilevel cycles, 7682: from there up the finest level's
+// L-BFGS iterations grow with N (T3.3: 1042 at 7682, 3448 at 30722) and the cycles cut them (to
+// 399 and 555; docs/performance.md, tenth part); below it every level converges in a few hundred
+// iterations and keeps the path of the plain coarse-to-fine start, result for result.
+inline constexpr int kDefaultMultilevelMinN = 7682;
+
 struct RestOptions {
   std::string preset;               // name, for the record
   ModelParameters params;           // params.n = particles of the first stage
@@ -49,6 +56,11 @@ struct RestOptions {
   // Unset (auto): kDefaultCoarseStartMinN, except with spicule regions (echinocytes,
   // stomatocytes), whose spicule count and branch depend on the path: off for them.
   std::optional<int> coarse_start_min_n;
+  // Multilevel cycles (minimize/multilevel.hpp) on the coarse-to-fine start's levels of at least
+  // this many particles: the level's L-BFGS alternates with corrections solved on the coarser
+  // levels already built. 0 = off. Only with the L-BFGS minimiser and a coarse-to-fine start.
+  int multilevel_min_n = kDefaultMultilevelMinN;
+  MultilevelOptions multilevel;
   // Continuation to another branch: when set, every stage minimises with these coefficients
   // instead, and the final shape is then re-minimised with `params` as one more stage on the same
   // mesh (e.g. T6.1's biconcave discocyte, reached from T3.3's; from the sphere T6.1 rests as a
@@ -165,6 +177,11 @@ MinimizerKind default_rest_minimizer(const ModelParameters& params);
 // The smallest coarse level of the coarse-to-fine start run_rest uses for these options (0 =
 // none): options.coarse_start_min_n, or when it is unset the automatic choice documented there.
 int effective_coarse_start_min_n(const RestOptions& options);
+
+// The smallest level run_rest solves by multilevel cycles for these options: 0 (none) unless the
+// run starts from the 3D sphere with a coarse-to-fine start and the L-BFGS minimiser, else
+// options.multilevel_min_n.
+int effective_multilevel_min_n(const RestOptions& options);
 
 // Sphere/circle -> resting shape: reduce the enclosed volume/area by R_V/R_A and minimise,
 // refining `refine` times. Returns everything the outputs need; never writes files.
