@@ -33,6 +33,13 @@ constexpr std::string_view kRunKeys[] = {"refine", "minimizer",      "force_tole
                                          "perturbation", "snapshot_every", "start",           "coarse_start",
                                          "multilevel"};
 
+// A level setting's text: "auto", "off" or a particle count, given as a string or an integer
+// (checked against the run's N where the rest is set up).
+std::string read_level_setting(const TomlNode& member, const std::string& field) {
+  return member.type == TomlNode::Type::Integer ? std::to_string(config_detail::read_integer(member, field))
+                                                : config_detail::read_string(member, field);
+}
+
 template <std::size_t N>
 bool contains(const std::string_view (&list)[N], std::string_view name) {
   for (std::string_view s : list)
@@ -170,19 +177,9 @@ void read_run_table(const TomlNode& table, const std::string& source, RunSetting
     } else if (member.key == "start") {
       out.start = parse_start(config_detail::read_string(member, field), field);
     } else if (member.key == "coarse_start") {
-      // "auto", "off" or a particle count (checked against the run's N where the rest is set up).
-      if (member.type == TomlNode::Type::Integer) {
-        out.coarse_start = std::to_string(config_detail::read_integer(member, field));
-      } else {
-        out.coarse_start = config_detail::read_string(member, field);
-      }
+      out.coarse_start = read_level_setting(member, field);
     } else if (member.key == "multilevel") {
-      // "auto", "off" or a particle count (checked where the rest is set up).
-      if (member.type == TomlNode::Type::Integer) {
-        out.multilevel = std::to_string(config_detail::read_integer(member, field));
-      } else {
-        out.multilevel = config_detail::read_string(member, field);
-      }
+      out.multilevel = read_level_setting(member, field);
     } else {
       throw InputError(field, member.text, "unknown key in [run]; allowed: " + join(kRunKeys));
     }

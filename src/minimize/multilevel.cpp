@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "erythro/core/error.hpp"
+#include "monitor.hpp"
 
 namespace erythro {
 
@@ -36,8 +37,8 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::span<const double> cs(const Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
-std::span<double> ms(Eigen::VectorXd& v) { return {v.data(), static_cast<std::size_t>(v.size())}; }
+using detail::cspan;
+using detail::mspan;
 
 class Cycle {
  public:
@@ -118,13 +119,13 @@ bool Cycle::correct(std::size_t l, const EnergyModel& model, Eigen::VectorXd& x,
   MultilevelLevel& c = coarser_[l];
   const Prolongation& p = c.to_finer();
   Eigen::VectorXd g(x.size()), r(c.x().size()), gc(c.x().size());
-  const double e0 = model.evaluate(cs(x), ms(g));
-  p.apply_transpose(cs(g), ms(r));
+  const double e0 = model.evaluate(cspan(x), mspan(g));
+  p.apply_transpose(cspan(g), mspan(r));
   // The coarse gradient at its state, the current shift included; the new shift makes it r.
-  (void)c.model().evaluate(cs(c.x()), ms(gc));
+  (void)c.model().evaluate(cspan(c.x()), mspan(gc));
   Eigen::VectorXd shift = Eigen::Map<const Eigen::VectorXd>(c.shift().coefficients().data(), gc.size()) + r - gc;
-  c.shift().set_coefficients(cs(shift));
-  const double tol = ml_.coarse_tolerance * c.model().max_particle_force(cs(r));
+  c.shift().set_coefficients(cspan(shift));
+  const double tol = ml_.coarse_tolerance * c.model().max_particle_force(cspan(r));
   if (!(tol > 0) || !std::isfinite(e0)) {
     ++rejected;
     return false;
@@ -153,7 +154,7 @@ bool Cycle::correct(std::size_t l, const EnergyModel& model, Eigen::VectorXd& x,
   double alpha = 1.0;
   for (int k = 0; k < 8; ++k, alpha *= 0.5) {
     trial = x + alpha * d;
-    const double e = model.evaluate(cs(trial), {});
+    const double e = model.evaluate(cspan(trial), {});
     if (std::isfinite(e) && e <= e0 + 1e-4 * alpha * slope) {
       x = trial;
       c.x() += alpha * dy;

@@ -17,7 +17,9 @@ using testing_support::check_gradient;
 using testing_support::random_values;
 
 // E = c . x: the value is the dot product, the gradient c everywhere (finite differences of a
-// linear function are exact up to round-off), the Hessian exactly zero.
+// linear function are exact up to round-off), the Hessian exactly zero. No invariance test: the
+// term is constant external forces -c by design, not a mechanism of the membrane (it only shifts
+// a coarse level's gradient in the multilevel cycle), so a rigid motion changes its energy.
 TEST(LinearTerm, ValueGradientAndZeroHessian) {
   LinearTerm t(12);
   EXPECT_EQ(t.evaluate(std::vector<double>(12, 1.0), {}), 0.0);  // starts at c = 0
