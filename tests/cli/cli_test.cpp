@@ -173,6 +173,9 @@ TEST(Cli, CoarseStartAndMultilevelFromTheFlagOrTheCaseFile) {
   const auto bad = temp("coarse_bad.toml");
   std::ofstream(bad) << "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n[run]\ncoarse_start = 5000\n";
   expect_refused("rest --case " + bad.string() + " --out " + temp("x").string(), "invalid run.coarse_start = 5000");
+  const auto bad_ml = temp("multilevel_bad.toml");
+  std::ofstream(bad_ml) << "[case]\nscenario = \"rest\"\npreset = \"T3.3\"\n[run]\nmultilevel = \"sometimes\"\n";
+  expect_refused("rest --case " + bad_ml.string() + " --out " + temp("x").string(), "invalid run.multilevel = sometimes");
 }
 
 TEST(Cli, ModuliPrintsSiValuesWithRelationsAndFollowsOverrides) {
